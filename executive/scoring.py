@@ -1,0 +1,134 @@
+"""Score sheets (data files) and the referee interface.
+
+A score sheet lists items as the RoboCup@Home sheets do: points per
+occurrence, how often an item can be scored, and its kind (main, bonus,
+penalty, deus). Penalties and deus-ex-machina items are stored with positive
+points and subtracted. Each item may carry a ``judge``: a small mapping that a
+referee (for example the simulator's) interprets to decide when the item is
+scored; the executive never reads it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Literal, Protocol
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+
+ItemKind = Literal["main", "bonus", "penalty", "deus"]
+
+
+class ScoreSheetError(ValueError):
+    """A score sheet file is missing or malformed."""
+
+
+class ScoreItem(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    id: str
+    kind: ItemKind
+    points: int = Field(ge=0)
+    times: int = Field(default=1, description="how often it can be scored; -1 = unlimited")
+    what: str
+    judge: dict[str, Any] | None = None
+
+    @property
+    def sign(self) -> int:
+        return -1 if self.kind in ("penalty", "deus") else 1
+
+    @property
+    def max_points(self) -> int:
+        """Largest positive contribution of this item (0 for penalties)."""
+        return self.points * self.times if self.sign > 0 and self.times > 0 else 0
+
+
+class ScoreSheet(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    task: str
+    rules: str
+    time_limit_s: float = Field(gt=0)
+    items: tuple[ScoreItem, ...]
+
+    @model_validator(mode="after")
+    def _unique_ids(self) -> ScoreSheet:
+        ids = [i.id for i in self.items]
+        dup = sorted({i for i in ids if ids.count(i) > 1})
+        if dup:
+            raise ValueError(f"duplicate item ids: {', '.join(dup)}")
+        return self
+
+    @property
+    def max_score(self) -> int:
+        return sum(i.max_points for i in self.items)
+
+    def item(self, item_id: str) -> ScoreItem:
+        for it in self.items:
+            if it.id == item_id:
+                return it
+        raise KeyError(f"score sheet {self.task}/{self.rules} has no item {item_id!r}")
+
+
+def load_score_sheet(path: Path) -> ScoreSheet:
+    """Load and validate a score sheet YAML file; errors name the file and field."""
+    try:
+        raw = yaml.safe_load(path.read_text(encoding="utf-8"))
+    except OSError as exc:
+        raise ScoreSheetError(f"{path}: cannot read score sheet: {exc.strerror}") from exc
+    except yaml.YAMLError as exc:
+        raise ScoreSheetError(f"{path}: not valid YAML: {exc}") from exc
+    try:
+        return ScoreSheet.model_validate(raw)
+    except ValidationError as exc:
+        err = exc.errors()[0]
+        where = ".".join(str(p) for p in err["loc"]) or "(top level)"
+        raise ScoreSheetError(f"{path}: field {where}: {err['msg']}") from exc
+
+
+@dataclass(frozen=True, slots=True)
+class ItemScore:
+    """How an item of the sheet was scored in one trial."""
+
+    id: str
+    kind: str
+    count: int
+    points: int  # signed total
+    what: str
+
+
+@dataclass(frozen=True, slots=True)
+class ScoreSummary:
+    score: int
+    max_score: int
+    items: tuple[ItemScore, ...]
+
+    def as_json(self) -> list[dict[str, Any]]:
+        return [
+            {"id": i.id, "kind": i.kind, "count": i.count, "points": i.points, "what": i.what}
+            for i in self.items
+        ]
+
+
+def summarise(sheet: ScoreSheet, counts: dict[str, int]) -> ScoreSummary:
+    """Total a sheet given how often each item was awarded (capped at ``times``)."""
+    items = []
+    for it in sheet.items:
+        n = counts.get(it.id, 0)
+        if it.times >= 0:
+            n = min(n, it.times)
+        items.append(ItemScore(it.id, it.kind, n, it.sign * it.points * n, it.what))
+    return ScoreSummary(sum(i.points for i in items), sheet.max_score, tuple(items))
+
+
+class Referee(Protocol):
+    """Scores a trial as it runs; the simulator's referee reads ground truth."""
+
+    def summary(self) -> ScoreSummary:
+        """The score so far."""
+        ...
+
+    def finish(self, t_s: float, outcome: str) -> ScoreSummary:
+        """Judge the items decided at the end of the trial and return the final score."""
+        ...

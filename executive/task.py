@@ -1,0 +1,81 @@
+"""What a task is to the executive, and the context its skills are built with.
+
+A task package exposes a :class:`TaskDefinition` under the ``athome.tasks``
+entry point group. Its ``build_tree`` makes the behaviour tree from a
+:class:`TaskContext`; the tree can be built and rendered offline because the
+context is only *bound* to a robot, a world model and an event sink when the
+runner starts a trial, before ``setup()``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+from executive.events import Event, EventSink, NullSink
+from executive.scoring import ScoreSheet
+
+if TYPE_CHECKING:
+    import py_trees
+
+    from executive.port import RobotPort
+    from world_model import WorldModel
+
+
+class ContextNotBound(RuntimeError):
+    """A skill touched the robot before the runner bound one (e.g. while rendering)."""
+
+
+class TaskContext:
+    """Late-bound dependencies of a task's skills."""
+
+    def __init__(self, task: str, rules: str) -> None:
+        self.task = task
+        self.rules = rules
+        self._robot: RobotPort | None = None
+        self._world: WorldModel | None = None
+        self._sink: EventSink = NullSink()
+
+    def bind(self, robot: RobotPort, world: WorldModel, sink: EventSink) -> None:
+        self._robot, self._world, self._sink = robot, world, sink
+
+    @property
+    def bound(self) -> bool:
+        return self._robot is not None
+
+    @property
+    def robot(self) -> RobotPort:
+        if self._robot is None:
+            raise ContextNotBound("no robot bound to the task context")
+        return self._robot
+
+    @property
+    def world(self) -> WorldModel:
+        if self._world is None:
+            raise ContextNotBound("no world model bound to the task context")
+        return self._world
+
+    def now_s(self) -> float:
+        return self.robot.clock.now_s()
+
+    def emit(self, kind: str, data: dict[str, object] | None = None) -> None:
+        """Record an event at the robot's current time (dropped if unbound)."""
+        if self._robot is not None:
+            self._sink.emit(Event(kind, self._robot.clock.now_s(), data or {}))
+
+
+@dataclass(frozen=True)
+class TaskDefinition:
+    """A task as registered under the ``athome.tasks`` entry point group."""
+
+    name: str
+    title: str
+    rules: tuple[str, ...]  # rulebook years (or other rule sets) supported
+    default_scenario: str  # scenario name resolved by the adapter
+    build_tree: Callable[[TaskContext], py_trees.behaviour.Behaviour]
+    score_sheet: Callable[[str], ScoreSheet]  # rules -> sheet
+
+    @property
+    def default_rules(self) -> str:
+        return self.rules[-1]
