@@ -27,7 +27,6 @@ import numpy as np
 
 from world_model.geometry import Point3D, Pose2D
 
-
 T = TypeVar("T")
 
 
@@ -190,7 +189,9 @@ class CameraIntrinsics:
     def from_fov(width_px: int, height_px: int, hfov_rad: float) -> CameraIntrinsics:
         """Square-pixel intrinsics from a horizontal field of view [rad]."""
         f = (width_px / 2.0) / math.tan(hfov_rad / 2.0)
-        return CameraIntrinsics(width_px, height_px, f, f, (width_px - 1) / 2.0, (height_px - 1) / 2.0)
+        return CameraIntrinsics(
+            width_px, height_px, f, f, (width_px - 1) / 2.0, (height_px - 1) / 2.0
+        )
 
 
 #: OpenPose COCO-18 keypoint order used by :attr:`CameraFrame.keypoints`.

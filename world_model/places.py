@@ -41,7 +41,9 @@ def polygon_centroid(polygon: Polygon) -> tuple[float, float]:
     area = cross.sum() / 2.0
     if abs(area) < 1e-12:
         return float(x.mean()), float(y.mean())
-    return float(((x + xn) * cross).sum() / (6 * area)), float(((y + yn) * cross).sum() / (6 * area))
+    return float(((x + xn) * cross).sum() / (6 * area)), float(
+        ((y + yn) * cross).sum() / (6 * area)
+    )
 
 
 @dataclass(frozen=True, slots=True)
@@ -131,8 +133,13 @@ class LearnedPlaces:
 
     _places: dict[int, LearnedPlace] = field(default_factory=dict)
 
-    def add(self, pose: Pose2D, name: str | None = None,
-            descriptor: np.ndarray | None = None, t_s: float = 0.0) -> LearnedPlace:
+    def add(
+        self,
+        pose: Pose2D,
+        name: str | None = None,
+        descriptor: np.ndarray | None = None,
+        t_s: float = 0.0,
+    ) -> LearnedPlace:
         place = LearnedPlace(len(self._places) + 1, pose, name, descriptor, t_s)
         self._places[place.id] = place
         return place
@@ -165,8 +172,10 @@ class SemanticMap:
         self.doors: dict[str, Door] = {}
         self.locations: dict[str, NamedLocation] = {}
         for table, items in (
-            (self.rooms, rooms), (self.furniture, furniture),
-            (self.doors, doors), (self.locations, locations),
+            (self.rooms, rooms),
+            (self.furniture, furniture),
+            (self.doors, doors),
+            (self.locations, locations),
         ):
             for item in items:
                 if item.name in table:
