@@ -1,0 +1,251 @@
+"""The ``athome`` command line.
+
+``athome tasks`` lists the installed tasks, ``athome run TASK`` runs one trial,
+``athome tree TASK`` renders a task's tree offline and ``athome replay DIR``
+rebuilds the report of a recorded trial from its trace.
+
+Exit codes: 0 success (of the command; a trial that FAILED still exits 0 and
+says so), 1 for an error while running, 2 for bad arguments or a bad scenario
+file. Errors are one line on stderr, never a traceback.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+import time
+from collections.abc import Sequence
+from pathlib import Path
+
+from executive.adapter import AdapterError, AdapterOptions, ScenarioError
+from executive.registry import RegistryError, load_adapter, load_task, task_names
+from executive.scoring import ScoreSheetError
+from executive.task import TaskContext, TaskDefinition
+
+EXIT_ERROR = 1
+EXIT_USAGE = 2
+
+
+class CliError(Exception):
+    def __init__(self, message: str, code: int = EXIT_ERROR) -> None:
+        super().__init__(message)
+        self.code = code
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(
+        prog="athome", description="Behaviour-tree task executive for RoboCup@Home robots."
+    )
+    sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    sub.add_parser("tasks", help="list installed tasks and the rulebook years they support")
+
+    run = sub.add_parser("run", help="run one trial of a task")
+    run.add_argument("task")
+    run.add_argument("--scenario", type=Path, default=None, help="scenario file or shipped name")
+    run.add_argument("--seed", type=int, default=0)
+    run.add_argument("--rules", default=None, help="rulebook year (default: the newest)")
+    run.add_argument("--adapter", default="sim", help="robot adapter (default: sim)")
+    run.add_argument("--record", type=Path, default=None, metavar="DIR",
+                     help="write trace.jsonl and the report into DIR")  # fmt: skip
+    run.add_argument("--tick-hz", type=float, default=10.0)
+    run.add_argument("--json", action="store_true", help="end stdout with one JSON line")
+    run.add_argument("--quiet", action="store_true", help="no live progress")
+
+    tree = sub.add_parser("tree", help="render a task's behaviour tree")
+    tree.add_argument("task")
+    tree.add_argument("--format", choices=("unicode", "dot"), default="unicode")
+    tree.add_argument("--rules", default=None)
+
+    replay = sub.add_parser("replay", help="rebuild the report of a recorded trial")
+    replay.add_argument("dir", type=Path)
+    return p
+
+
+def _task(name: str) -> TaskDefinition:
+    try:
+        return load_task(name)
+    except RegistryError as exc:
+        raise CliError(str(exc), EXIT_USAGE) from exc
+
+
+def _rules(task: TaskDefinition, rules: str | None) -> str:
+    if rules is None:
+        return task.default_rules
+    if rules not in task.rules:
+        raise CliError(
+            f"task {task.name!r} does not support rules {rules!r} (supported: "
+            f"{', '.join(task.rules)})",
+            EXIT_USAGE,
+        )
+    return rules
+
+
+def cmd_tasks() -> int:
+    from rich.console import Console
+    from rich.table import Table
+
+    table = Table(title="athome tasks")
+    for col in ("task", "title", "rules", "default scenario"):
+        table.add_column(col)
+    for name in task_names():
+        try:
+            t = load_task(name)
+        except RegistryError as exc:
+            table.add_row(name, f"[red]{exc}[/red]", "", "")
+            continue
+        table.add_row(t.name, t.title, ", ".join(t.rules), t.default_scenario)
+    Console().print(table)
+    return 0
+
+
+def cmd_tree(args: argparse.Namespace) -> int:
+    import py_trees
+
+    task = _task(args.task)
+    root = task.build_tree(TaskContext(task.name, _rules(task, args.rules)))
+    if args.format == "unicode":
+        print(py_trees.display.unicode_tree(root, show_status=False))
+    else:
+        print(py_trees.display.dot_tree(root).to_string())
+    return 0
+
+
+def cmd_run(args: argparse.Namespace) -> int:
+    from executive.runner import Progress, RunConfig, Runner
+
+    task = _task(args.task)
+    rules = _rules(task, args.rules)
+    if args.tick_hz <= 0:
+        raise CliError("--tick-hz must be positive", EXIT_USAGE)
+    if args.record is not None and (args.record / "trace.jsonl").exists():
+        raise CliError(f"{args.record}: already holds a trace; refusing to overwrite", EXIT_USAGE)
+    try:
+        sheet = task.score_sheet(rules)
+        factory = load_adapter(args.adapter)
+        session = factory(
+            AdapterOptions(
+                task=task.name,
+                rules=rules,
+                score_sheet=sheet,
+                scenario=args.scenario,
+                default_scenario=task.default_scenario,
+                seed=args.seed,
+            )
+        )
+    except (ScenarioError, RegistryError, ScoreSheetError) as exc:
+        raise CliError(str(exc), EXIT_USAGE) from exc
+    except AdapterError as exc:
+        raise CliError(str(exc)) from exc
+
+    scenario = str(args.scenario) if args.scenario is not None else task.default_scenario
+    live = None if args.quiet else _LiveProgress()
+    runner = Runner(
+        task, session, rules=rules, seed=args.seed, scenario=scenario,
+        config=RunConfig(tick_hz=args.tick_hz, record_dir=args.record),
+        on_tick=None if live is None else live.update,
+    )  # fmt: skip
+    try:
+        result = runner.run()
+    finally:
+        if live is not None:
+            live.close()
+        session.close()
+
+    if args.record is not None:
+        from executive.report import write_report
+        from executive.trace_reader import load_trace
+
+        write_report(load_trace(args.record), args.record)
+
+    _print_summary(result, args.record)
+    if args.json:
+        sys.stdout.write(json.dumps(result.as_json(), separators=(",", ":")) + "\n")
+    _ = Progress  # the callback's type, imported with the runner
+    return 0
+
+
+class _LiveProgress:
+    """One status line on stderr: task step, sim time, score so far."""
+
+    def __init__(self) -> None:
+        from rich.console import Console
+
+        self.console = Console(stderr=True)
+        self._status = self.console.status("starting")
+        self._status.start()
+
+    def update(self, p: object) -> None:
+        step, t, score, best = p.step, p.t_s, p.score, p.max_score  # type: ignore[attr-defined]
+        self._status.update(f"[bold]{step}[/bold]  t={t:6.1f} s  score {score}/{best}")
+
+    def close(self) -> None:
+        self._status.stop()
+
+
+def _print_summary(result: object, record: Path | None) -> None:
+    from rich.console import Console
+    from rich.table import Table
+
+    r = result  # TrialResult
+    console = Console(stderr=False)
+    table = Table(title=f"{r.task} ({r.rules}), seed {r.seed}")  # type: ignore[attr-defined]
+    for col in ("item", "kind", "count", "points"):
+        table.add_column(col, justify="right" if col in ("count", "points") else "left")
+    for it in r.summary.items:  # type: ignore[attr-defined]
+        table.add_row(it.id, it.kind, str(it.count), str(it.points))
+    console.print(table)
+    colour = {"SUCCESS": "green", "FAILURE": "red", "TIMEOUT": "yellow"}[r.outcome.value]  # type: ignore[attr-defined]
+    console.print(
+        f"[bold {colour}]{r.outcome.value}[/]  score {r.summary.score}/{r.summary.max_score}"  # type: ignore[attr-defined]
+        f"  sim {r.sim_time_s:.1f} s  wall {r.wall_time_s:.2f} s"  # type: ignore[attr-defined]
+        + (f"  ({r.reason})" if r.reason else "")  # type: ignore[attr-defined]
+    )
+    if record is not None:
+        console.print(f"report: {record / 'report.md'}  top view: {record / 'topview.png'}")
+
+
+def cmd_replay(args: argparse.Namespace) -> int:
+    from executive.report import report_text, write_report
+    from executive.trace_reader import TraceError, load_trace
+
+    try:
+        trace = load_trace(args.dir)
+    except TraceError as exc:
+        raise CliError(str(exc), EXIT_USAGE) from exc
+    paths = write_report(trace, args.dir if args.dir.is_dir() else args.dir.parent)
+    print(report_text(trace))
+    for w in trace.warnings:
+        print(f"warning: {w}", file=sys.stderr)
+    print("wrote " + ", ".join(str(p) for p in paths), file=sys.stderr)
+    return 0
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = _parser().parse_args(argv)
+    started = time.perf_counter()
+    try:
+        if args.command == "tasks":
+            return cmd_tasks()
+        if args.command == "tree":
+            return cmd_tree(args)
+        if args.command == "run":
+            return cmd_run(args)
+        return cmd_replay(args)
+    except CliError as exc:
+        print(f"athome: error: {exc}", file=sys.stderr)
+        return exc.code
+    except KeyboardInterrupt:
+        print(f"athome: interrupted after {time.perf_counter() - started:.1f} s", file=sys.stderr)
+        return 130
+    except Exception as exc:  # one clear line, no traceback (ATHOME_DEBUG=1 shows it)
+        if os.environ.get("ATHOME_DEBUG"):
+            raise
+        print(f"athome: error: {type(exc).__name__}: {exc}", file=sys.stderr)
+        return EXIT_ERROR
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,121 @@
+"""Dialogue skills: say a sentence, wait for a spoken command.
+
+Recognised text is matched with :func:`skills.matching.contains_any`, which is
+tolerant of the recogniser's typical errors (case, punctuation).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import ClassVar
+
+from executive import events
+from executive.port import ActionHandle, Capability, GoalStatus, Utterance
+from executive.skill import ExecutionResult, HandleSkill, SkillBehaviour
+from executive.task import TaskContext
+from skills.matching import contains_any
+
+
+def speaking_time_s(text: str, words_per_s: float = 2.5) -> float:
+    """A generous estimate of how long ``text`` takes to say [s]."""
+    return 2.0 + len(text.split()) / words_per_s
+
+
+class Say(HandleSkill):
+    """Say one sentence and succeed when it has been spoken."""
+
+    requires: ClassVar[tuple[Capability, ...]] = (Capability.SPEECH_OUT,)
+
+    def __init__(
+        self, ctx: TaskContext, text: str, name: str | None = None, timeout_s: float | None = None
+    ) -> None:
+        super().__init__(
+            name or f'Say "{text[:32]}"', ctx, timeout_s or 2.0 * speaking_time_s(text)
+        )
+        self.text = text
+
+    def send(self) -> ActionHandle[None]:
+        self.ctx.emit(events.SAID, {"text": self.text})
+        return self.ctx.robot.speech_out.say(self.text)  # type: ignore[union-attr]
+
+
+class WaitForCommand(SkillBehaviour):
+    """Listen until someone says one of ``keywords``; re-prompt after silence.
+
+    Each listening window lasts ``listen_s``; after ``reprompt_after`` windows
+    without a matching utterance the robot says ``prompt`` (if given) and
+    listens again. Fails with a reason at the timeout. Heard text (matching or
+    not) is recorded as HEARD events; the matching utterance is kept in
+    :attr:`heard`.
+    """
+
+    requires: ClassVar[tuple[Capability, ...]] = (Capability.SPEECH_IN,)
+    waits_for_people: ClassVar[bool] = True
+
+    def __init__(
+        self,
+        ctx: TaskContext,
+        keywords: Sequence[str],
+        *,
+        prompt: str | None = None,
+        listen_s: float = 6.0,
+        reprompt_after: int = 2,
+        name: str = "Wait for command",
+        timeout_s: float = 120.0,
+    ) -> None:
+        super().__init__(name, ctx, timeout_s)
+        if not keywords:
+            raise ValueError("WaitForCommand needs at least one keyword")
+        self.keywords = tuple(k.lower() for k in keywords)
+        self.prompt = prompt
+        self.listen_s = listen_s
+        self.reprompt_after = reprompt_after
+        self.heard: Utterance | None = None
+        self._listening: ActionHandle[Utterance] | None = None
+        self._speaking: ActionHandle[None] | None = None
+        self._misses = 0
+
+    def on_setup(self) -> None:
+        if self.prompt is not None and self.ctx.robot.speech_out is None:
+            raise ValueError(f"{self.name}: a prompt needs speech output")
+
+    def start(self) -> None:
+        self.heard = None
+        self._misses = 0
+        self._speaking = None
+        self._listen()
+
+    def _listen(self) -> None:
+        self._listening = self.track(self.ctx.robot.speech_in.listen(self.listen_s))  # type: ignore[union-attr]
+        self.feedback("listening for: " + ", ".join(self.keywords))
+
+    def step(self) -> ExecutionResult | None:
+        if self._speaking is not None:
+            if not self._speaking.status.done:
+                return None
+            self._speaking = None
+            self._listen()
+            return None
+        handle = self._listening
+        assert handle is not None
+        if not handle.status.done:
+            return None
+        if handle.status is not GoalStatus.SUCCEEDED:
+            return ExecutionResult.failure(f"listening failed: {handle.message}")
+        utt = handle.result
+        self.ctx.emit(
+            events.HEARD,
+            {"text": None if utt is None else utt.text,
+             "confidence": None if utt is None else round(utt.confidence, 3)},
+        )  # fmt: skip
+        if utt is not None and contains_any(utt.text, self.keywords):
+            self.heard = utt
+            return ExecutionResult.success(f'heard "{utt.text}"')
+        self._misses += 1
+        if self.prompt is not None and self._misses % self.reprompt_after == 0:
+            self.ctx.emit(events.SAID, {"text": self.prompt})
+            self._speaking = self.track(self.ctx.robot.speech_out.say(self.prompt))  # type: ignore[union-attr]
+            self.feedback("asking again")
+            return None
+        self._listen()
+        return None
