@@ -1,0 +1,118 @@
+"""The athome command line, run as a user would (a subprocess per call)."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pydot
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def athome(*args: str, timeout_s: float = 120.0) -> subprocess.CompletedProcess[str]:
+    return subprocess.run(
+        [sys.executable, "-m", "executive.cli", *args],
+        cwd=ROOT, capture_output=True, text=True, timeout=timeout_s,
+    )  # fmt: skip
+
+
+def test_tasks_lists_inspection_with_its_rule_years() -> None:
+    out = athome("tasks")
+    assert out.returncode == 0, out.stderr
+    assert "inspection" in out.stdout
+    assert "2019" in out.stdout and "2026" in out.stdout
+
+
+def test_run_json_last_line() -> None:
+    out = athome("run", "inspection", "--seed", "1", "--json", "--quiet")
+    assert out.returncode == 0, out.stderr
+    last = out.stdout.strip().splitlines()[-1]
+    result = json.loads(last)
+    for key in ("task", "rules", "seed", "outcome", "score", "max_score", "items",
+                "sim_time_s", "wall_time_s"):  # fmt: skip
+        assert key in result, key
+    assert result["task"] == "inspection" and result["seed"] == 1
+    assert result["outcome"] == "SUCCESS", result
+    assert result["score"] == result["max_score"] == 300
+    assert {i["id"] for i in result["items"]} >= {"enter_arena", "leave_arena"}
+    assert 10.0 < result["sim_time_s"] < 300.0
+
+
+def test_run_is_deterministic_per_seed() -> None:
+    a = json.loads(athome("run", "inspection", "--seed", "3", "--json", "--quiet").stdout
+                   .strip().splitlines()[-1])  # fmt: skip
+    b = json.loads(athome("run", "inspection", "--seed", "3", "--json", "--quiet").stdout
+                   .strip().splitlines()[-1])  # fmt: skip
+    for key in ("outcome", "score", "items", "sim_time_s"):
+        assert a[key] == b[key], key
+
+
+def test_tree_dot_is_a_valid_graph() -> None:
+    out = athome("tree", "inspection", "--format", "dot")
+    assert out.returncode == 0, out.stderr
+    graphs = pydot.graph_from_dot_data(out.stdout)
+    assert graphs, "pydot could not parse the output"
+    names = {n.get_label() or n.get_name() for n in graphs[0].get_nodes()}
+    assert any("Wait for the door to open" in str(n) for n in names), names
+
+
+def test_tree_unicode() -> None:
+    out = athome("tree", "inspection")
+    assert out.returncode == 0, out.stderr
+    assert "Robot Inspection" in out.stdout and "Introduce myself" in out.stdout
+
+
+def test_record_and_replay_rebuild_the_report(tmp_path: Path) -> None:
+    rec = tmp_path / "trial"
+    out = athome("run", "inspection", "--seed", "2", "--record", str(rec), "--quiet")
+    assert out.returncode == 0, out.stderr
+    for name in ("trace.jsonl", "report.md", "report.html", "topview.png"):
+        assert (rec / name).is_file(), name
+    first = (rec / "report.md").read_text()
+    for name in ("report.md", "report.html", "topview.png"):
+        (rec / name).unlink()
+    out = athome("replay", str(rec))
+    assert out.returncode == 0, out.stderr
+    assert (rec / "report.md").read_text() == first
+    assert (rec / "topview.png").stat().st_size > 10_000
+
+
+def test_record_refuses_to_overwrite_a_trace(tmp_path: Path) -> None:
+    rec = tmp_path / "trial"
+    rec.mkdir()
+    (rec / "trace.jsonl").write_text("precious\n")
+    out = athome("run", "inspection", "--record", str(rec), "--quiet")
+    assert out.returncode == 2
+    assert (rec / "trace.jsonl").read_text() == "precious\n"
+
+
+def test_malformed_scenario_exits_2_with_one_line(tmp_path: Path) -> None:
+    bad = tmp_path / "bad.yaml"
+    text = (ROOT / "scenarios" / "apartment_inspection.yaml").read_text()
+    bad.write_text(text + "\nnot_a_field: 1\n")
+    out = athome("run", "inspection", "--scenario", str(bad), "--quiet")
+    assert out.returncode == 2
+    lines = out.stderr.strip().splitlines()
+    assert len(lines) == 1, out.stderr
+    assert str(bad) in lines[0] and "not_a_field" in lines[0]
+    assert "Traceback" not in out.stderr
+
+
+@pytest.mark.parametrize(
+    ("args", "needle"),
+    [
+        (("run", "nosuchtask"), "unknown task"),
+        (("run", "inspection", "--rules", "1999"), "does not support rules"),
+        (("run", "inspection", "--scenario", "no/such/file.yaml"), "file.yaml"),
+        (("run", "inspection", "--seed", "x"), "invalid int"),
+    ],
+)
+def test_bad_arguments_exit_2(args: tuple[str, ...], needle: str) -> None:
+    out = athome(*args, "--quiet") if args[0] == "run" and "--seed" not in args else athome(*args)
+    assert out.returncode == 2, out
+    assert needle in out.stderr
+    assert "Traceback" not in out.stderr
