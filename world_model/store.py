@@ -108,7 +108,8 @@ def _checked_person(p: KnownPerson) -> _PersonRow:
         what = f"KnownPerson({name!r}).face_embeddings[{i}]"
         if arr.dtype.kind not in "iuf":
             raise ValueError(f"{what} must be numeric, got dtype {arr.dtype}")
-        arr = arr.astype("<f4")
+        with np.errstate(over="ignore"):  # overflow to inf is caught just below
+            arr = arr.astype("<f4")
         if arr.ndim != 1 or arr.size == 0:
             raise ValueError(f"{what} must be a non-empty 1-D vector, got shape {arr.shape}")
         if not np.all(np.isfinite(arr)):
