@@ -1,0 +1,281 @@
+"""Reading scenario files: YAML, ``extends``, validation, one-line error messages.
+
+Every problem is an :class:`executive.adapter.ScenarioError` whose message is one line,
+``<file>: <field path>: <problem>``, the path in YAML names with ``[i]`` indices (or
+``line N`` for YAML syntax errors).
+"""
+
+from __future__ import annotations
+
+import types
+import typing
+from pathlib import Path
+from typing import Any
+
+import yaml
+from pydantic import BaseModel, ValidationError
+from pydantic_core import ErrorDetails
+
+from executive.adapter import ScenarioError
+from sim_adapters.sim.scenario.checks import FieldProblem
+from sim_adapters.sim.scenario.schema import Scenario
+from sim_adapters.sim.scenario.steps import STEP_KINDS
+
+REPO_ROOT = Path(__file__).resolve().parents[3]
+SCENARIO_DIR = REPO_ROOT / "scenarios"
+"""Where shipped scenarios live; a bare name ``x`` means ``SCENARIO_DIR / "x.yaml"``."""
+
+
+# --------------------------------------------------------------------------- names
+
+
+def available_scenarios(directory: Path = SCENARIO_DIR) -> list[str]:
+    """Names of the scenarios in ``directory`` (file stems, sorted)."""
+    return sorted(p.stem for p in directory.glob("*.yaml"))
+
+
+def _is_bare_name(text: str) -> bool:
+    return "/" not in text and "\\" not in text and not text.endswith((".yaml", ".yml"))
+
+
+def resolve_scenario(name_or_path: str | Path) -> Path:
+    """An existing path as is; a bare name as ``<repo>/scenarios/<name>.yaml``."""
+    path = Path(name_or_path)
+    if path.exists():
+        return path
+    text = str(name_or_path)
+    if isinstance(name_or_path, str) and _is_bare_name(text):
+        candidate = SCENARIO_DIR / f"{text}.yaml"
+        if candidate.is_file():
+            return candidate
+        available = ", ".join(available_scenarios()) or "none"
+        raise ScenarioError(f"{text}: unknown scenario (available in {SCENARIO_DIR}: {available})")
+    raise ScenarioError(f"{text}: no such scenario file")
+
+
+# --------------------------------------------------------------------------- YAML
+
+
+class _StrictLoader(yaml.SafeLoader):
+    """A safe loader that rejects repeated keys in a mapping."""
+
+
+def _construct_mapping(loader: _StrictLoader, node: yaml.MappingNode) -> dict[Any, Any]:
+    loader.flatten_mapping(node)
+    seen: set[Any] = set()
+    for key_node, _ in node.value:
+        key = loader.construct_object(key_node, deep=True)
+        if key in seen:
+            raise yaml.constructor.ConstructorError(
+                None, None, f"duplicate key {key!r}", key_node.start_mark
+            )
+        seen.add(key)
+    return loader.construct_mapping(node, deep=True)
+
+
+_StrictLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
+
+
+def _read_text(path: Path) -> str:
+    try:
+        return path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise ScenarioError(f"{path}: no such scenario file") from None
+    except UnicodeDecodeError as exc:
+        raise ScenarioError(f"{path}: not UTF-8 text ({exc.reason} at byte {exc.start})") from None
+    except OSError as exc:
+        raise ScenarioError(f"{path}: cannot read: {exc.strerror or exc}") from None
+
+
+def _parse_yaml(text: str, source: str) -> dict[str, Any]:
+    try:
+        data = yaml.load(text, Loader=_StrictLoader)  # noqa: S506 - a SafeLoader subclass
+    except yaml.MarkedYAMLError as exc:
+        mark = exc.problem_mark or exc.context_mark
+        where = f"line {mark.line + 1}, column {mark.column + 1}" if mark else "YAML"
+        problem = " ".join(str(p) for p in (exc.context, exc.problem) if p)
+        raise ScenarioError(f"{source}: {where}: invalid YAML: {problem}") from None
+    except yaml.YAMLError as exc:
+        raise ScenarioError(f"{source}: YAML: invalid YAML: {' '.join(str(exc).split())}") from None
+    if data is None:
+        raise ScenarioError(f"{source}: (top level): the file is empty")
+    if not isinstance(data, dict):
+        raise ScenarioError(
+            f"{source}: (top level): must be a mapping of fields, got {_yaml_type(data)}"
+        )
+    return data
+
+
+# --------------------------------------------------------------------------- extends
+
+
+def deep_merge(base: dict[str, Any], override: dict[str, Any]) -> dict[str, Any]:
+    """``override`` onto ``base``: mappings merge key by key, anything else (lists too) is
+    replaced; neither input is modified."""
+    out = dict(base)
+    for key, value in override.items():
+        if isinstance(value, dict) and isinstance(out.get(key), dict):
+            out[key] = deep_merge(out[key], value)
+        else:
+            out[key] = value
+    return out
+
+
+def _extended(data: dict[str, Any], source: str, chain: tuple[Path, ...]) -> dict[str, Any]:
+    """``data`` with its ``extends`` parent merged underneath (recursively)."""
+    if "extends" not in data:
+        return data
+    parent_name = data["extends"]
+    if not isinstance(parent_name, str) or not parent_name:
+        raise ScenarioError(
+            f"{source}: extends: must be a scenario name or path, got {parent_name!r}"
+        )
+    here = Path(source).parent if chain else Path.cwd()
+    if _is_bare_name(parent_name):
+        beside = here / f"{parent_name}.yaml"
+        parent = beside if beside.is_file() else None
+    else:
+        parent = here / parent_name
+    try:
+        parent = parent if parent is not None else resolve_scenario(parent_name)
+    except ScenarioError as exc:
+        raise ScenarioError(f"{source}: extends: {exc}") from None
+    if not parent.is_file():
+        raise ScenarioError(f"{source}: extends: {parent}: no such scenario file")
+    if parent.resolve() in chain:
+        raise ScenarioError(f"{source}: extends: {parent} extends itself (a cycle)")
+    parent_source = str(parent)
+    parent_data = _extended(
+        _parse_yaml(_read_text(parent), parent_source),
+        parent_source,
+        (*chain, parent.resolve()),
+    )
+    _validate(parent_data, parent_source)  # report the parent's own errors against its file
+    child = {k: v for k, v in data.items() if k != "extends"}
+    return deep_merge(parent_data, child)
+
+
+# --------------------------------------------------------------------------- validation
+
+
+def _validate(data: dict[str, Any], source: str) -> Scenario:
+    try:
+        return Scenario.model_validate(data)
+    except ValidationError as exc:
+        errors = exc.errors(include_url=False)
+        more = f" (and {len(errors) - 1} more problems)" if len(errors) > 1 else ""
+        raise ScenarioError(f"{source}: {format_error(errors[0])}{more}") from None
+    except FieldProblem as exc:
+        raise ScenarioError(f"{source}: {exc.path}: {exc.problem}") from None
+
+
+def parse_scenario(text: str, source: str) -> Scenario:
+    """Parse and validate scenario YAML ``text``; ``source`` names it in errors (a path:
+    a relative ``extends`` is looked up beside it)."""
+    data = _parse_yaml(text, source)
+    chain = (Path(source).resolve(),) if source else ()
+    return _validate(_extended(data, source, chain), source)
+
+
+def load_scenario(path: Path) -> Scenario:
+    """Read, parse and validate a scenario file."""
+    return parse_scenario(_read_text(Path(path)), str(path))
+
+
+# --------------------------------------------------------------------------- messages
+
+
+def _yaml_type(value: Any) -> str:
+    if value is None:
+        return "null"
+    return {
+        bool: "a boolean",
+        int: "a number",
+        float: "a number",
+        str: "a string",
+        list: "a list",
+        tuple: "a list",
+        dict: "a mapping",
+    }.get(type(value), type(value).__name__)
+
+
+def _short(value: Any, limit: int = 60) -> str:
+    text = repr(value)
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+def _path(loc: tuple[int | str, ...]) -> str:
+    out = ""
+    for i, part in enumerate(loc):
+        if isinstance(part, int):
+            out += f"[{part}]"
+        elif (
+            i >= 2 and loc[i - 2] == "script" and isinstance(loc[i - 1], int) and part in STEP_KINDS
+        ):
+            continue  # pydantic's tag of the discriminated union, not a YAML key
+        else:
+            out += f".{part}" if out else str(part)
+    return out or "(top level)"
+
+
+def _unwrap(annotation: Any) -> list[Any]:
+    """The concrete classes an annotation may stand for (Annotated/Optional/unions opened)."""
+    origin = typing.get_origin(annotation)
+    if origin is typing.Annotated:
+        return _unwrap(typing.get_args(annotation)[0])
+    if origin in (typing.Union, types.UnionType):
+        return [t for arg in typing.get_args(annotation) for t in _unwrap(arg)]
+    return [annotation]
+
+
+def _allowed_fields(loc: tuple[int | str, ...]) -> list[str] | None:
+    """The YAML keys allowed in the mapping at ``loc`` (best effort, None if unknown)."""
+    current: list[Any] = [Scenario]
+    for part in loc:
+        if isinstance(part, str) and STEP_KINDS.get(part) in current:
+            current = [STEP_KINDS[part]]  # the discriminated union's tag
+            continue
+        nxt: list[Any] = []
+        for ann in current:
+            if isinstance(ann, type) and issubclass(ann, BaseModel) and isinstance(part, str):
+                for name, info in ann.model_fields.items():
+                    if part in (name, info.alias):
+                        nxt.extend(_unwrap(info.annotation))
+            elif isinstance(part, int) and typing.get_origin(ann) is tuple:
+                nxt.extend(_unwrap(typing.get_args(ann)[0]))
+        current = nxt
+        if not current:
+            return None
+    models = [a for a in current if isinstance(a, type) and issubclass(a, BaseModel)]
+    if len(models) != 1:
+        return None
+    return [info.alias or name for name, info in models[0].model_fields.items()]
+
+
+def format_error(error: ErrorDetails) -> str:
+    """``"<field path>: <problem>"`` for one pydantic error."""
+    loc = tuple(error["loc"])
+    kind, msg, value = error["type"], error["msg"], error.get("input")
+    path = _path(loc)
+    if kind == "missing":
+        return f"{path}: missing required field"
+    if kind == "extra_forbidden":
+        allowed = _allowed_fields(loc[:-1])
+        known = f" (allowed: {', '.join(allowed)})" if allowed else ""
+        return f"{path}: unknown field{known}"
+    if kind == "union_tag_not_found":
+        return f"{path}.do: missing step kind 'do' (one of: {', '.join(STEP_KINDS)})"
+    if kind == "union_tag_invalid":
+        tag = error.get("ctx", {}).get("tag", value)
+        return f"{path}.do: unknown step kind {tag!r} (known: {', '.join(STEP_KINDS)})"
+    if kind == "finite_number":
+        return f"{path}: must be a finite number, got {_short(value)}"
+    if kind in ("model_type", "model_attributes_type", "dict_type"):
+        return f"{path}: must be a mapping, got {_yaml_type(value)}"
+    if kind in ("tuple_type", "list_type"):
+        return f"{path}: must be a list, got {_yaml_type(value)}"
+    if kind == "value_error":
+        return f"{path}: {msg.removeprefix('Value error, ')}"
+    if kind == "assertion_error":
+        return f"{path}: {msg.removeprefix('Assertion failed, ')}"
+    return f"{path}: {msg[:1].lower()}{msg[1:]}, got {_short(value)}"

@@ -1,0 +1,214 @@
+"""Person script steps: one model per step kind, told apart by the ``do`` key.
+
+Times are simulated seconds [s] since the trial start; distances [m]; speeds [m/s].
+A step finishes before the next one starts (a script is a sequence).
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Annotated, Any, Literal
+
+from pydantic import BaseModel, ConfigDict, Field, PlainValidator, model_validator
+
+Point = tuple[float, float]
+
+
+class StepModel(BaseModel):
+    model_config = ConfigDict(
+        extra="forbid", frozen=True, allow_inf_nan=False, validate_by_name=True
+    )
+
+
+def _target(value: Any) -> str | Point:
+    """A location name, or an ``[x, y]`` point [m]."""
+    if isinstance(value, str) and value:
+        return value
+    if (
+        isinstance(value, list | tuple)
+        and len(value) == 2
+        and all(isinstance(v, int | float) and not isinstance(v, bool) for v in value)
+        and all(math.isfinite(v) for v in value)
+    ):
+        return (float(value[0]), float(value[1]))
+    raise ValueError(f"must be a location name or an [x, y] point of finite numbers, got {value!r}")
+
+
+Target = Annotated[str | Point, PlainValidator(_target)]
+"""A location name or a point [m]."""
+
+Name = Annotated[str, Field(min_length=1)]
+
+
+class WaitStep(StepModel):
+    """Do nothing for ``duration_s`` [s]."""
+
+    do: Literal["wait"]
+    duration_s: float = Field(ge=0)
+
+
+class WaitUntilStep(StepModel):
+    """Do nothing until the trial clock reads ``t_s`` [s] (no-op if already past)."""
+
+    do: Literal["wait_until"]
+    t_s: float = Field(ge=0)
+
+
+class ArriveStep(StepModel):
+    """Appear in the arena at location ``at`` (at time ``t_s`` if given, else now)."""
+
+    do: Literal["arrive"]
+    at: Name
+    t_s: float | None = Field(default=None, ge=0)
+
+
+class RingBellStep(StepModel):
+    """Ring the doorbell (a sound the robot hears anywhere in the apartment)."""
+
+    do: Literal["ring_bell"]
+
+
+class KnockStep(StepModel):
+    """Knock on the nearest door (heard within earshot)."""
+
+    do: Literal["knock"]
+
+
+class GoToStep(StepModel):
+    """Walk to a location or point at ``speed_mps`` [m/s], around walls and furniture."""
+
+    do: Literal["go_to"]
+    target: Target
+    speed_mps: float = Field(default=1.0, gt=0, le=3.0)
+
+
+class OpenDoorStep(StepModel):
+    """Open a door (the person must be within reach of it, the simulator decides)."""
+
+    do: Literal["open_door"]
+    door: Name
+
+
+class CloseDoorStep(StepModel):
+    """Close a door."""
+
+    do: Literal["close_door"]
+    door: Name
+
+
+class WaitForRobotStep(StepModel):
+    """Wait until the robot is within ``within_m`` of ``near`` (a location or ``me``, the
+    person) and has stayed there, nearly still, for ``still_for_s``."""
+
+    do: Literal["wait_for_robot"]
+    near: Name
+    within_m: float = Field(default=1.0, gt=0)
+    still_for_s: float = Field(default=0.0, ge=0)
+
+
+class WaitForRobotToSayStep(StepModel):
+    """Wait until the robot says a sentence containing any of the words (case-insensitive),
+    heard by this person: within earshot, or within ``within_m`` if given."""
+
+    do: Literal["wait_for_robot_to_say"]
+    any_of: tuple[Name, ...] = Field(min_length=1)
+    within_m: float | None = Field(default=None, gt=0)
+
+
+class SayStep(StepModel):
+    """Say ``text`` (heard by the robot within earshot); with ``repeat_every_s`` [s] say it
+    again that long after each start, ``max_times`` in all. The step ends after the last."""
+
+    do: Literal["say"]
+    text: Name
+    repeat_every_s: float | None = Field(default=None, gt=0)
+    max_times: int = Field(default=1, ge=1)
+
+    @model_validator(mode="after")
+    def _repeat_needs_period(self) -> SayStep:
+        if self.max_times > 1 and self.repeat_every_s is None:
+            raise ValueError("max_times > 1 needs repeat_every_s")
+        return self
+
+
+class FollowRobotStep(StepModel):
+    """Follow the robot (about 1 m behind) until it reaches ``until``, or for ever."""
+
+    do: Literal["follow_robot"]
+    until: Name | None = None
+
+
+class SitStep(StepModel):
+    """Walk to a seat and sit down: ``seat`` by id, or the seat the robot points at."""
+
+    do: Literal["sit"]
+    seat: Name | None = None
+
+
+class PaceStep(StepModel):
+    """Step left and right (sideways to the facing direction) by ``amplitude_m`` [m] with
+    period ``period_s`` [s], for ``duration_s`` [s]."""
+
+    do: Literal["pace"]
+    amplitude_m: float = Field(default=0.5, gt=0)
+    period_s: float = Field(default=6.0, gt=0)
+    duration_s: float = Field(gt=0)
+
+
+class SwapSeatsStep(StepModel):
+    """Swap seats with another (seated) person."""
+
+    do: Literal["swap_seats"]
+    with_: Name = Field(alias="with")
+
+
+class LeaveStep(StepModel):
+    """Walk out through a door and disappear from the arena."""
+
+    do: Literal["leave"]
+    via: Name
+
+
+Step = Annotated[
+    WaitStep
+    | WaitUntilStep
+    | ArriveStep
+    | RingBellStep
+    | KnockStep
+    | GoToStep
+    | OpenDoorStep
+    | CloseDoorStep
+    | WaitForRobotStep
+    | WaitForRobotToSayStep
+    | SayStep
+    | FollowRobotStep
+    | SitStep
+    | PaceStep
+    | SwapSeatsStep
+    | LeaveStep,
+    Field(discriminator="do"),
+]
+"""One script step; the ``do`` key selects the kind."""
+
+STEP_KINDS: dict[str, type[StepModel]] = {
+    cls.model_fields["do"].annotation.__args__[0]: cls  # type: ignore[union-attr]
+    for cls in (
+        WaitStep,
+        WaitUntilStep,
+        ArriveStep,
+        RingBellStep,
+        KnockStep,
+        GoToStep,
+        OpenDoorStep,
+        CloseDoorStep,
+        WaitForRobotStep,
+        WaitForRobotToSayStep,
+        SayStep,
+        FollowRobotStep,
+        SitStep,
+        PaceStep,
+        SwapSeatsStep,
+        LeaveStep,
+    )
+}
+"""Step kind (the ``do`` value) -> its model."""
