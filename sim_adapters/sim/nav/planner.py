@@ -1,0 +1,322 @@
+"""Grid path planning: A* over 8-connected cells, then line-of-sight shortcutting.
+
+The planner works on an *inflated* occupancy grid (obstacles grown by the robot
+radius), so the robot centre may go anywhere the grid is free. An optional
+per-cell cost field makes paths keep away from walls.
+"""
+
+from __future__ import annotations
+
+import heapq
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy import ndimage
+
+from sim_adapters.sim.nav.occupancy import OccupancyGrid
+
+_SQRT2 = math.sqrt(2.0)
+
+
+@dataclass(frozen=True, slots=True)
+class PlanResult:
+    """Outcome of :func:`plan_path`.
+
+    ``path_m`` is ``(P, 2)`` waypoints [m] from the start to the (possibly snapped)
+    goal, empty when ``ok`` is False; ``length_m`` is its polyline length; ``reason``
+    says why planning failed, or notes an escape/snap on success ("" otherwise).
+    """
+
+    ok: bool
+    path_m: np.ndarray
+    length_m: float
+    reason: str
+
+
+def obstacle_cost_field(
+    grid_inflated: OccupancyGrid, weight: float = 4.0, clearance_m: float = 0.5
+) -> np.ndarray:
+    """Per-cell penalty ``weight * max(0, clearance_m - d)`` with d the distance to obstacles [m].
+
+    Use as ``cost_field`` for :func:`plan_path`: a step of length L into a cell costs
+    ``L * (1 + penalty)``, so paths prefer to stay ``clearance_m`` clear of the
+    inflated obstacles.
+    """
+    if weight < 0.0 or clearance_m < 0.0:
+        raise ValueError(f"weight and clearance_m must be >= 0, got {weight}, {clearance_m}")
+    return weight * np.maximum(0.0, clearance_m - grid_inflated.distance_field_m())
+
+
+def plan_path(
+    grid_inflated: OccupancyGrid,
+    start_xy: tuple[float, float] | np.ndarray,
+    goal_xy: tuple[float, float] | np.ndarray,
+    *,
+    cost_field: np.ndarray | None = None,
+    goal_tolerance_m: float = 0.0,
+) -> PlanResult:
+    """Plan a collision-free path for the robot centre from ``start_xy`` to ``goal_xy`` [m].
+
+    - A start inside an obstacle (the robot grazing an inflated wall) escapes to the
+      nearest free cell; the path then begins at the true start.
+    - A goal inside an obstacle snaps to the nearest free cell centre within
+      ``goal_tolerance_m``, else planning fails.
+    - ``cost_field`` (grid-shaped, >= 0, e.g. :func:`obstacle_cost_field`) multiplies
+      the length of each step into a cell by ``1 + cost``.
+    """
+    sx, sy = (float(v) for v in np.asarray(start_xy, dtype=np.float64).reshape(2))
+    gx, gy = (float(v) for v in np.asarray(goal_xy, dtype=np.float64).reshape(2))
+    if not goal_tolerance_m >= 0.0:
+        raise ValueError(f"goal_tolerance_m must be >= 0, got {goal_tolerance_m}")
+    occ = grid_inflated.occupied
+    penalty = _check_cost_field(cost_field, occ.shape)
+    free = ~occ
+    free_rows, free_cols = np.nonzero(free)
+    if free_rows.shape[0] == 0:
+        return _fail("the map has no free space")
+    notes: list[str] = []
+
+    # Start: inside the grid; escape to the nearest free cell if blocked.
+    s_cell = grid_inflated.world_to_cell(sx, sy)
+    if not grid_inflated.in_bounds(*s_cell):
+        return _fail(f"start {_fmt(sx, sy)} is outside the map")
+    start_blocked = bool(occ[s_cell])
+    if start_blocked:
+        s_cell, escape_m = _nearest_free(grid_inflated, free_rows, free_cols, sx, sy)
+        notes.append(f"start {_fmt(sx, sy)} escaped {escape_m:.2f} m from an obstacle")
+
+    # Goal: snap to a free cell within tolerance if blocked.
+    g_cell = grid_inflated.world_to_cell(gx, gy)
+    goal_in_map = bool(grid_inflated.in_bounds(*g_cell))
+    goal_blocked = not goal_in_map or bool(occ[g_cell])
+    end_xy = (gx, gy)
+    if goal_blocked:
+        g_cell, snap_m = _nearest_free(grid_inflated, free_rows, free_cols, gx, gy)
+        if snap_m > goal_tolerance_m:
+            where = "is inside an obstacle" if goal_in_map else "is outside the map"
+            return _fail(f"goal {_fmt(gx, gy)} {where}")
+        end_xy = grid_inflated.cell_to_world(*g_cell)
+        notes.append(f"goal {_fmt(gx, gy)} snapped {snap_m:.2f} m to free space")
+
+    # Reachability first (fast, in C): diagonal moves never cut corners, so
+    # 4-connected components are exactly the reachable sets.
+    labels, _ = ndimage.label(free)
+    if labels[s_cell] != labels[g_cell]:
+        return _fail(f"no path from {_fmt(sx, sy)} to {_fmt(gx, gy)}")
+
+    cells = _astar(free, penalty, s_cell, g_cell)
+    if cells is None:  # cannot happen after the component check; kept as a guard
+        return _fail(f"no path from {_fmt(sx, sy)} to {_fmt(gx, gy)}")
+
+    rows = np.array([c[0] for c in cells], dtype=np.float64)
+    cols = np.array([c[1] for c in cells], dtype=np.float64)
+    xs, ys = grid_inflated.cell_to_world(rows, cols)
+    pts = np.column_stack([np.atleast_1d(xs), np.atleast_1d(ys)])
+    pts[-1] = end_xy
+    if not start_blocked:
+        pts[0] = (sx, sy)
+    path = _shortcut(grid_inflated, penalty, pts)
+    if start_blocked:
+        path = np.vstack([[sx, sy], path])
+    path = _dedupe(path)
+    return PlanResult(True, path, polyline_length_m(path), "; ".join(notes))
+
+
+def polyline_length_m(path_m: np.ndarray) -> float:
+    """Length of a ``(P, 2)`` polyline [m]."""
+    p = np.asarray(path_m, dtype=np.float64)
+    if p.shape[0] < 2:
+        return 0.0
+    return float(np.sum(np.hypot(*np.diff(p, axis=0).T)))
+
+
+# --------------------------------------------------------------------------- internals
+
+
+def _fmt(x: float, y: float) -> str:
+    return f"({x:.2f}, {y:.2f})"
+
+
+def _fail(reason: str) -> PlanResult:
+    return PlanResult(False, np.zeros((0, 2)), 0.0, reason)
+
+
+def _check_cost_field(cost_field: np.ndarray | None, shape: tuple[int, ...]) -> np.ndarray | None:
+    if cost_field is None:
+        return None
+    cost = np.asarray(cost_field, dtype=np.float64)
+    if cost.shape != shape:
+        raise ValueError(f"cost_field shape {cost.shape} does not match the grid shape {shape}")
+    if not np.all(np.isfinite(cost)) or np.any(cost < 0.0):
+        raise ValueError("cost_field must be finite and >= 0")
+    return cost
+
+
+def _nearest_free(
+    grid: OccupancyGrid, free_rows: np.ndarray, free_cols: np.ndarray, x: float, y: float
+) -> tuple[tuple[int, int], float]:
+    """The free cell whose centre is nearest to ``(x, y)`` and that distance [m]."""
+    cx, cy = grid.cell_to_world(free_rows, free_cols)
+    d2 = (cx - x) ** 2 + (cy - y) ** 2
+    i = int(np.argmin(d2))
+    return (int(free_rows[i]), int(free_cols[i])), math.sqrt(float(d2[i]))
+
+
+def _astar(
+    free: np.ndarray,
+    penalty: np.ndarray | None,
+    start: tuple[int, int],
+    goal: tuple[int, int],
+) -> list[tuple[int, int]] | None:
+    """A* on 8-connected cells (no corner cutting) with the octile heuristic.
+
+    Costs are in cells: 1 per straight step, sqrt(2) per diagonal, each times
+    ``1 + penalty`` of the entered cell. Returns the cell sequence start..goal.
+    """
+    n_rows, n_cols = free.shape
+    width = n_cols + 2  # one blocked border cell on every side removes bounds checks
+    passable = bytearray(np.pad(free, 1, constant_values=False).astype(np.uint8).tobytes())
+    if penalty is None:
+        factor = None
+    else:
+        factor = (np.pad(penalty, 1, constant_values=0.0) + 1.0).ravel().tolist()
+    n = len(passable)
+    s = (start[0] + 1) * width + start[1] + 1
+    g_idx = (goal[0] + 1) * width + goal[1] + 1
+    g_row, g_col = divmod(g_idx, width)
+    diag_gain = _SQRT2 - 2.0
+    # (offset, base step cost, orthogonal offsets that must be free)
+    moves = (
+        (1, 1.0, 1, 1),
+        (-1, 1.0, -1, -1),
+        (width, 1.0, width, width),
+        (-width, 1.0, -width, -width),
+        (width + 1, _SQRT2, width, 1),
+        (width - 1, _SQRT2, width, -1),
+        (-width + 1, _SQRT2, -width, 1),
+        (-width - 1, _SQRT2, -width, -1),
+    )
+    inf = math.inf
+    g = [inf] * n
+    parent = [-1] * n
+    closed = bytearray(n)
+    g[s] = 0.0
+    heap: list[tuple[float, float, int]] = [(0.0, 0.0, s)]
+    push, pop = heapq.heappush, heapq.heappop
+    found = False
+    while heap:
+        _, _, cur = pop(heap)
+        if closed[cur]:
+            continue
+        if cur == g_idx:
+            found = True
+            break
+        closed[cur] = 1
+        g_cur = g[cur]
+        for off, base, o1, o2 in moves:
+            nb = cur + off
+            if not passable[nb] or closed[nb] or not passable[cur + o1] or not passable[cur + o2]:
+                continue
+            g_new = g_cur + (base if factor is None else base * factor[nb])
+            if g_new < g[nb]:
+                g[nb] = g_new
+                parent[nb] = cur
+                r, c = divmod(nb, width)
+                dr = r - g_row if r > g_row else g_row - r
+                dc = c - g_col if c > g_col else g_col - c
+                h = dr + dc + diag_gain * (dr if dr < dc else dc)
+                push(heap, (g_new + h, h, nb))
+    if not found:
+        return None
+    out: list[tuple[int, int]] = []
+    cur = g_idx
+    while cur != -1:
+        r, c = divmod(cur, width)
+        out.append((r - 1, c - 1))
+        cur = parent[cur]
+    out.reverse()
+    return out
+
+
+def _segment_clear(
+    grid: OccupancyGrid,
+    penalty: np.ndarray | None,
+    a: np.ndarray,
+    b: np.ndarray,
+    max_penalty: float,
+) -> bool:
+    """True if segment a-b stays in free cells (sampled every quarter cell) whose
+    penalty does not exceed ``max_penalty``."""
+    length = float(math.hypot(b[0] - a[0], b[1] - a[1]))
+    n = max(2, math.ceil(length / (0.25 * grid.resolution_m)) + 1)
+    t = np.linspace(0.0, 1.0, n)[:, None]
+    pts = a[None, :] * (1.0 - t) + b[None, :] * t
+    rows, cols = grid.world_to_cell(pts[:, 0], pts[:, 1])
+    if not np.all(grid.in_bounds(rows, cols)):
+        return False
+    if np.any(grid.occupied[rows, cols]):
+        return False
+    return penalty is None or float(penalty[rows, cols].max()) <= max_penalty + 1e-12
+
+
+def _shortcut(grid: OccupancyGrid, penalty: np.ndarray | None, pts: np.ndarray) -> np.ndarray:
+    """Greedy line-of-sight simplification of a cell path.
+
+    From each kept waypoint, extend the straight segment along the path for as long
+    as it stays free (and, with a cost field, no costlier than the path it replaces).
+    """
+    n = pts.shape[0]
+    if n <= 2:
+        return pts.copy()
+    if penalty is not None:
+        rows, cols = grid.world_to_cell(pts[:, 0], pts[:, 1])
+        rows = np.clip(rows, 0, grid.shape[0] - 1)
+        cols = np.clip(cols, 0, grid.shape[1] - 1)
+        path_pen = penalty[rows, cols]
+    kept = [0]
+    anchor = 0
+    j = 1
+    while j < n - 1:
+        limit = 0.0 if penalty is None else float(path_pen[anchor : j + 2].max())
+        if _segment_clear(grid, penalty, pts[anchor], pts[j + 1], limit):
+            j += 1
+        else:
+            kept.append(j)
+            anchor = j
+            j += 1
+    kept.append(n - 1)
+    return pts[kept]
+
+
+def _dedupe(path: np.ndarray) -> np.ndarray:
+    """Drop consecutive duplicate waypoints."""
+    if path.shape[0] < 2:
+        return path
+    step = np.hypot(*np.diff(path, axis=0).T)
+    keep = np.concatenate([[True], step > 1e-9])
+    return path[keep]
+
+
+if __name__ == "__main__":
+    # Toy demo: two rooms joined by a doorway; plan from one to the other.
+    import time
+
+    walls = np.array(
+        [
+            [0.0, 0.0, 12.0, 0.0, 0.1],
+            [12.0, 0.0, 12.0, 10.0, 0.1],
+            [12.0, 10.0, 0.0, 10.0, 0.1],
+            [0.0, 10.0, 0.0, 0.0, 0.1],
+            [6.0, 0.0, 6.0, 4.0, 0.1],  # dividing wall with a 1 m doorway at y = 4..5
+            [6.0, 5.0, 6.0, 10.0, 0.1],
+        ]
+    )
+    table = np.array([[2.0, 6.0], [4.0, 6.0], [4.0, 7.0], [2.0, 7.0]])
+    grid = OccupancyGrid.from_geometry((0.0, 0.0, 12.0, 10.0), walls, [table], None, 0.05)
+    inflated = grid.inflated(0.3)
+    t0 = time.perf_counter()
+    result = plan_path(inflated, (1.0, 8.5), (11.0, 1.0), cost_field=obstacle_cost_field(inflated))
+    elapsed_ms = (time.perf_counter() - t0) * 1e3
+    print(f"ok={result.ok} length={result.length_m:.2f} m waypoints={len(result.path_m)}")
+    print(f"planned in {elapsed_ms:.1f} ms: {np.round(result.path_m, 2).tolist()}")
