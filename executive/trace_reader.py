@@ -1,0 +1,659 @@
+"""Read a trial trace (``trace.jsonl``) back into memory.
+
+The runner writes one JSON object per line; ``k`` names the record kind:
+``meta`` (first line), ``arena``, ``tree``, ``status``, ``event`` and ``end``
+(last line; missing when the run crashed). Every record has ``t``, the sim time
+[s] since the start of the trial. The report is rebuilt from this file alone,
+so the reader checks every field it relies on and names file and line on error.
+A truncated last line (a crash while writing) is tolerated with a warning.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from pydantic import ValidationError
+
+from executive import events as ev
+from executive.scoring import ScoreSheet
+
+TRACE_FILE = "trace.jsonl"
+SUPPORTED_VERSIONS = (1,)
+OUTCOMES = ("SUCCESS", "FAILURE", "TIMEOUT")
+STATUS_CODES = {"R": "running", "S": "success", "F": "failure", "I": "invalid"}
+
+
+class TraceError(ValueError):
+    """A trace file is missing or malformed; the message names file and line."""
+
+
+@dataclass(frozen=True, slots=True)
+class TraceEvent:
+    """One ``event`` record: ``t`` [s], the event kind and its data."""
+
+    t: float
+    kind: str
+    data: Mapping[str, Any]
+
+
+@dataclass(frozen=True, slots=True)
+class TreeNode:
+    id: int
+    name: str
+    type: str
+    parent: int | None
+    depth: int  # 0 for a root
+
+
+@dataclass(frozen=True, slots=True)
+class TreeSnapshot:
+    """One ``tree`` record: the tree's structure from time ``t`` [s] on."""
+
+    t: float
+    tick: int
+    nodes: tuple[TreeNode, ...]
+
+    def names(self) -> dict[int, str]:
+        return {n.id: n.name for n in self.nodes}
+
+
+@dataclass(frozen=True, slots=True)
+class StatusChange:
+    node_id: int
+    name: str  # from the tree in force when the status record was written
+    depth: int
+    status: str  # "R", "S", "F" or "I"
+    reason: str | None  # failures only (may be None)
+
+
+@dataclass(frozen=True, slots=True)
+class StatusRecord:
+    """One ``status`` record: the nodes whose status changed at one tick."""
+
+    t: float
+    tick: int
+    changes: tuple[StatusChange, ...]
+
+
+@dataclass(frozen=True, slots=True)
+class Track:
+    """Timed poses: ``t`` (N,) [s] and ``poses`` (N, 3) of x [m], y [m], theta [rad].
+
+    Rows of NaN mark samples where the tracked thing was absent (people only).
+    """
+
+    t: np.ndarray
+    poses: np.ndarray
+
+    def __len__(self) -> int:
+        return int(self.t.shape[0])
+
+    def present(self) -> Track:
+        """The samples without NaN rows."""
+        keep = ~np.isnan(self.poses).any(axis=1)
+        return Track(self.t[keep], self.poses[keep])
+
+    def at(self, t: float) -> np.ndarray | None:
+        """Pose at time ``t`` [s]: x, y interpolated, theta of the latest earlier sample.
+
+        Clamped to the first/last sample outside the tracked span; None if empty.
+        """
+        trk = self.present()
+        if len(trk) == 0:
+            return None
+        x = float(np.interp(t, trk.t, trk.poses[:, 0]))
+        y = float(np.interp(t, trk.t, trk.poses[:, 1]))
+        i = max(int(np.searchsorted(trk.t, t, side="right")) - 1, 0)
+        return np.array([x, y, trk.poses[i, 2]])
+
+
+@dataclass(frozen=True, slots=True)
+class TimelineEntry:
+    """One line of the trial's story.
+
+    ``kind`` is ``"step"`` (with ``end`` [s], when the next step began or the
+    trial ended), an event kind (said, heard, score, collision, nav_goal,
+    nav_result) or ``"failure"`` (a tree node failed; ``text`` has the reason).
+    ``step`` is the task step in progress at ``t`` [s] (None before the first).
+    """
+
+    t: float
+    kind: str
+    text: str
+    step: str | None
+    end: float | None = None
+
+
+TIMELINE_EVENTS = (ev.SAID, ev.HEARD, ev.SCORE, ev.COLLISION, ev.NAV_GOAL, ev.NAV_RESULT)
+
+
+@dataclass
+class Trace:
+    """A whole trace, as read by :func:`load_trace` (treat it as read-only)."""
+
+    path: Path
+    meta: dict[str, Any]
+    score_sheet: ScoreSheet  # validated from meta["score_sheet"]
+    arena: dict[str, Any] | None
+    trees: list[TreeSnapshot]
+    statuses: list[StatusRecord]
+    events: list[TraceEvent]
+    end: dict[str, Any] | None
+    last_t: float  # largest ``t`` of any record [s]
+    warnings: list[str] = field(default_factory=list)
+
+    @property
+    def complete(self) -> bool:
+        return self.end is not None
+
+    def events_of(self, kind: str) -> list[TraceEvent]:
+        return [e for e in self.events if e.kind == kind]
+
+    def robot_track(self) -> Track:
+        """Robot poses over time: simulator ground truth if any, else the robot's belief."""
+        truth = [e for e in self.events if e.kind == ev.TRUTH and e.data.get("robot") is not None]
+        if truth:
+            return _track([e.t for e in truth], [e.data["robot"] for e in truth])
+        poses = self.events_of(ev.ROBOT_POSE)
+        return _track(
+            [e.t for e in poses],
+            [(e.data["x_m"], e.data["y_m"], e.data["theta_rad"]) for e in poses],
+        )
+
+    def robot_path(self) -> np.ndarray:
+        """(N, 3) robot poses x [m], y [m], theta [rad] in time order."""
+        return self.robot_track().poses
+
+    def people_tracks(self) -> dict[str, Track]:
+        """Ground-truth track of each person, with NaN rows where the person was absent."""
+        truth = [e for e in self.events if e.kind == ev.TRUTH]
+        ids: dict[str, None] = {}
+        for e in truth:
+            for pid in e.data.get("people", {}):
+                ids.setdefault(pid, None)
+        nan = (math.nan, math.nan, math.nan)
+        times = [e.t for e in truth]
+        out = {}
+        for pid in ids:
+            rows = []
+            for e in truth:
+                p = e.data.get("people", {}).get(pid)
+                rows.append(nan if p is None else p)
+            out[pid] = _track(times, rows)
+        return out
+
+    def people_paths(self) -> dict[str, np.ndarray]:
+        """(N, 3) poses of each person while present, in time order."""
+        return {pid: trk.present().poses for pid, trk in self.people_tracks().items()}
+
+    def node_names(self) -> dict[int, str]:
+        """Node id -> name from the latest tree record."""
+        return self.trees[-1].names() if self.trees else {}
+
+    def end_t(self) -> float:
+        """When the trial ended [s]: the end record's time, else the last record's."""
+        return float(self.end["t"]) if self.end is not None else self.last_t
+
+    def timeline(self) -> list[TimelineEntry]:
+        """Task steps, speech, score, collisions, navigation and failures, in time order."""
+        raw: list[tuple[float, str, str]] = []
+        for e in self.events:
+            if e.kind == ev.STEP:
+                raw.append((e.t, ev.STEP, str(e.data["step"])))
+            elif e.kind in TIMELINE_EVENTS:
+                raw.append((e.t, e.kind, describe_event(e)))
+        for rec in self.statuses:
+            raw.extend((rec.t, "failure", text) for text in _failures(rec))
+        raw.sort(key=lambda r: r[0])  # stable: ties keep file order
+
+        step_starts = [i for i, r in enumerate(raw) if r[1] == ev.STEP]
+        ends: dict[int, float] = {}
+        for j, i in enumerate(step_starts):
+            nxt = step_starts[j + 1] if j + 1 < len(step_starts) else None
+            ends[i] = raw[nxt][0] if nxt is not None else max(self.end_t(), raw[i][0])
+        out = []
+        step: str | None = None
+        for i, (t, kind, text) in enumerate(raw):
+            if kind == ev.STEP:
+                step = text
+            out.append(TimelineEntry(t, kind, text, step, ends.get(i)))
+        return out
+
+
+def describe_event(e: TraceEvent) -> str:
+    """A short human sentence for a timeline event."""
+    d = e.data
+    if e.kind == ev.SAID:
+        return f"said “{d['text']}”"
+    if e.kind == ev.HEARD:
+        if d["text"] is None:
+            return "heard nothing"
+        conf = d.get("confidence")
+        return f"heard “{d['text']}”" + ("" if conf is None else f" (confidence {conf:.2f})")
+    if e.kind == ev.SCORE:
+        note = d.get("note")
+        return f"score {d['points']:+d} {d['item']}" + (f": {note}" if note else "")
+    if e.kind == ev.COLLISION:
+        what = f" with {d['with']}" if d.get("with") else ""
+        return f"collision{what} at ({d['x_m']:.2f}, {d['y_m']:.2f})"
+    if e.kind == ev.NAV_GOAL:
+        kind = d.get("kind") or "navigate"
+        return (
+            f"{kind} goal ({d['x_m']:.2f}, {d['y_m']:.2f}) m, {math.degrees(d['theta_rad']):.0f}°"
+        )
+    if e.kind == ev.NAV_RESULT:
+        msg = d.get("message")
+        return f"navigation {d['status']}" + (f": {msg}" if msg else "")
+    return f"{e.kind} {dict(d)}"
+
+
+def _failures(rec: StatusRecord) -> list[str]:
+    """One text per distinct failure reason of a status record, naming the deepest node.
+
+    A failing leaf usually makes its ancestors fail in the same tick with the
+    same reason; they are listed after it rather than as separate lines.
+    """
+    by_reason: dict[str | None, list[StatusChange]] = {}
+    for c in rec.changes:
+        if c.status == "F":
+            by_reason.setdefault(c.reason, []).append(c)
+    texts = []
+    for reason, changes in by_reason.items():
+        changes = sorted(changes, key=lambda c: -c.depth)
+        text = f"{changes[0].name} failed" + (f": {reason}" if reason else "")
+        if len(changes) > 1:
+            others = [c.name for c in changes[1:4]]
+            more = len(changes) - 4
+            text += f" (also failed: {', '.join(others)}" + (f" +{more}" if more > 0 else "") + ")"
+        texts.append(text)
+    return texts
+
+
+def _track(times: list[float], rows: list[Any]) -> Track:
+    t = np.asarray(times, dtype=np.float64).reshape(-1)
+    poses = np.asarray(rows, dtype=np.float64).reshape(-1, 3)
+    order = np.argsort(t, kind="stable")
+    return Track(t[order], poses[order])
+
+
+# --- validation helpers -------------------------------------------------------------------------
+
+
+def _is_num(v: Any) -> bool:
+    return isinstance(v, (int, float)) and not isinstance(v, bool)
+
+
+def _is_int(v: Any) -> bool:
+    return isinstance(v, int) and not isinstance(v, bool)
+
+
+def _is_str(v: Any) -> bool:
+    return isinstance(v, str)
+
+
+def _is_bool(v: Any) -> bool:
+    return isinstance(v, bool)
+
+
+def _is_pose(v: Any) -> bool:
+    return isinstance(v, list) and len(v) == 3 and all(_is_num(x) for x in v)
+
+
+def _is_point(v: Any) -> bool:
+    return isinstance(v, list) and len(v) == 2 and all(_is_num(x) for x in v)
+
+
+def _is_polygon(v: Any) -> bool:
+    return isinstance(v, list) and len(v) >= 3 and all(_is_point(p) for p in v)
+
+
+def _or_none(check: Callable[[Any], bool]) -> Callable[[Any], bool]:
+    return lambda v: v is None or check(v)
+
+
+_Check = tuple[str, bool, Callable[[Any], bool], str]  # field, required, check, expected
+
+_NUM = (_is_num, "a number")
+_XY = [("x_m", True, *_NUM), ("y_m", True, *_NUM)]
+_XYZ = [*_XY, ("z_m", True, *_NUM)]
+
+_EVENT_FIELDS: dict[str, list[_Check]] = {
+    ev.SAID: [("text", True, _is_str, "a string")],
+    ev.HEARD: [
+        ("text", True, _or_none(_is_str), "a string or null"),
+        ("confidence", False, _or_none(_is_num), "a number or null"),
+    ],
+    ev.NAV_GOAL: [
+        *_XY,
+        ("theta_rad", True, *_NUM),
+        ("kind", False, _or_none(_is_str), "a string"),
+    ],
+    ev.NAV_RESULT: [
+        ("status", True, _is_str, "a string"),
+        ("message", False, _or_none(_is_str), "a string or null"),
+    ],
+    ev.LOOK_AT: _XYZ,
+    ev.POINT_AT: _XYZ,
+    ev.STEP: [("step", True, _is_str, "a string")],
+    ev.SCORE: [
+        ("item", True, _is_str, "a string"),
+        ("points", True, _is_int, "an integer"),
+        ("note", False, _or_none(_is_str), "a string or null"),
+    ],
+    ev.COLLISION: [("with", False, _or_none(_is_str), "a string or null"), *_XY],
+    ev.DOOR: [("door", True, _is_str, "a string"), ("open", True, _is_bool, "true or false")],
+    ev.ROBOT_POSE: [*_XY, ("theta_rad", True, *_NUM)],
+    ev.TRUTH: [
+        ("robot", True, _is_pose, "[x, y, theta]"),
+        ("people", False, lambda v: isinstance(v, dict), "an object"),
+    ],
+}
+
+
+def _is_named(v: Any) -> bool:
+    return isinstance(v, dict) and _is_str(v.get("name"))
+
+
+def _is_wall(v: Any) -> bool:
+    return isinstance(v, list) and len(v) == 4 and all(_is_num(x) for x in v)
+
+
+def _is_area(v: Any) -> bool:
+    return _is_named(v) and _is_polygon(v.get("polygon"))
+
+
+def _is_door(v: Any) -> bool:
+    if not _is_named(v):
+        return False
+    return _is_point(v.get("a")) and _is_point(v.get("b")) and _is_bool(v.get("open"))
+
+
+def _is_location(v: Any) -> bool:
+    return _is_named(v) and _is_num(v.get("x")) and _is_num(v.get("y"))
+
+
+def _is_person(v: Any) -> bool:
+    return isinstance(v, dict) and _is_str(v.get("id"))
+
+
+_ARENA_LISTS: dict[str, tuple[Callable[[Any], bool], str]] = {
+    "walls": (_is_wall, "[x1, y1, x2, y2]"),
+    "rooms": (_is_area, "{name, polygon: [[x, y], ...]}"),
+    "furniture": (_is_area, "{name, kind, polygon: [[x, y], ...]}"),
+    "doors": (_is_door, "{name, a: [x, y], b: [x, y], open: bool}"),
+    "locations": (_is_location, "{name, x, y, theta}"),
+    "people": (_is_person, "{id, name, role}"),
+}
+
+_END_FIELDS: list[_Check] = [
+    ("outcome", True, lambda v: v in OUTCOMES, " or ".join(OUTCOMES)),
+    ("reason", True, _or_none(_is_str), "a string or null"),
+    ("score", True, _is_int, "an integer"),
+    ("max_score", True, _is_int, "an integer"),
+    ("items", True, lambda v: isinstance(v, list), "a list"),
+    ("sim_time_s", True, *_NUM),
+    ("wall_time_s", True, *_NUM),
+    ("ticks", True, _is_int, "an integer"),
+]
+
+_END_ITEM_FIELDS: list[_Check] = [
+    ("id", True, _is_str, "a string"),
+    ("kind", True, _is_str, "a string"),
+    ("count", True, _is_int, "an integer"),
+    ("points", True, _is_int, "an integer"),
+    ("what", True, _is_str, "a string"),
+]
+
+
+class _Builder:
+    """Collects records line by line and checks them."""
+
+    def __init__(self, file: Path) -> None:
+        self.file = file
+        self.meta: dict[str, Any] | None = None
+        self.sheet: ScoreSheet | None = None
+        self.arena: dict[str, Any] | None = None
+        self.trees: list[TreeSnapshot] = []
+        self.statuses: list[StatusRecord] = []
+        self.events: list[TraceEvent] = []
+        self.end: dict[str, Any] | None = None
+        self.last_t = 0.0
+        self._nodes: dict[int, TreeNode] = {}
+        self.line = 0
+
+    def fail(self, msg: str) -> TraceError:
+        return TraceError(f"{self.file}:{self.line}: {msg}")
+
+    def check(self, where: str, obj: Mapping[str, Any], checks: list[_Check]) -> None:
+        for name, required, ok, expected in checks:
+            if name not in obj:
+                if required:
+                    raise self.fail(f"{where}: missing field {name!r}")
+                continue
+            if not ok(obj[name]):
+                raise self.fail(f"{where}: field {name!r} must be {expected}, got {obj[name]!r}")
+
+    def add(self, line: int, rec: Any) -> None:
+        self.line = line
+        if not isinstance(rec, dict):
+            raise self.fail("record is not a JSON object")
+        k = rec.get("k")
+        t = rec.get("t")
+        if not _is_str(k):
+            raise self.fail("record has no kind 'k'")
+        if self.meta is None and k != "meta":
+            raise self.fail(f"first record must be 'meta', got {k!r}")
+        if self.end is not None:
+            raise self.fail(f"{k!r} record after the end record")
+        if not _is_num(t) or not math.isfinite(t):
+            raise self.fail(f"{k} record: field 't' must be a finite number, got {t!r}")
+        if t > self.last_t:
+            self.last_t = float(t)
+        if k == "event":
+            self._event(rec)
+        elif k == "status":
+            self._status(rec)
+        elif k == "tree":
+            self._tree(rec)
+        elif k == "meta":
+            self._meta(rec)
+        elif k == "arena":
+            self._arena(rec)
+        elif k == "end":
+            self._end(rec)
+        else:
+            raise self.fail(f"unknown record kind {k!r}")
+
+    def _meta(self, rec: dict[str, Any]) -> None:
+        if self.meta is not None:
+            raise self.fail("second 'meta' record")
+        version = rec.get("version")
+        if version not in SUPPORTED_VERSIONS:
+            raise self.fail(
+                f"meta: unsupported trace version {version!r} (this reader knows "
+                f"{', '.join(map(str, SUPPORTED_VERSIONS))})"
+            )
+        self.check(
+            "meta",
+            rec,
+            [("task", True, _is_str, "a string"), ("rules", True, _is_str, "a string")],
+        )
+        if "score_sheet" not in rec:
+            raise self.fail("meta: missing field 'score_sheet'")
+        try:
+            self.sheet = ScoreSheet.model_validate(rec["score_sheet"])
+        except ValidationError as exc:
+            err = exc.errors()[0]
+            where = ".".join(str(p) for p in err["loc"]) or "(top level)"
+            raise self.fail(f"meta: field score_sheet.{where}: {err['msg']}") from exc
+        self.meta = rec
+
+    def _arena(self, rec: dict[str, Any]) -> None:
+        if self.arena is not None:
+            raise self.fail("second 'arena' record")
+        bounds = rec.get("bounds_m")
+        if bounds is not None and not (
+            isinstance(bounds, list)
+            and len(bounds) == 4
+            and all(map(_is_num, bounds))
+            and bounds[0] < bounds[2]
+            and bounds[1] < bounds[3]
+        ):
+            raise self.fail(
+                f"arena: field 'bounds_m' must be [xmin, ymin, xmax, ymax], got {bounds!r}"
+            )
+        for key, (ok, expected) in _ARENA_LISTS.items():
+            items = rec.get(key)
+            if items is None:
+                continue
+            if not isinstance(items, list):
+                raise self.fail(f"arena: field {key!r} must be a list")
+            for i, item in enumerate(items):
+                if not ok(item):
+                    raise self.fail(f"arena: {key}[{i}] must be {expected}, got {item!r}")
+        self.arena = rec
+
+    def _tree(self, rec: dict[str, Any]) -> None:
+        tick = rec.get("tick")
+        nodes = rec.get("nodes")
+        if not _is_int(tick):
+            raise self.fail(f"tree: field 'tick' must be an integer, got {tick!r}")
+        if not isinstance(nodes, list) or not nodes:
+            raise self.fail("tree: field 'nodes' must be a non-empty list")
+        parents: dict[int, int | None] = {}
+        raw: dict[int, dict[str, Any]] = {}
+        for i, n in enumerate(nodes):
+            if not (
+                isinstance(n, dict)
+                and _is_int(n.get("id"))
+                and _is_str(n.get("name"))
+                and _is_str(n.get("type"))
+                and (n.get("parent") is None or _is_int(n.get("parent")))
+            ):
+                raise self.fail(f"tree: nodes[{i}] must be {{id, name, type, parent}}, got {n!r}")
+            if n["id"] in raw:
+                raise self.fail(f"tree: duplicate node id {n['id']}")
+            raw[n["id"]] = n
+            parents[n["id"]] = n.get("parent")
+        depth: dict[int, int] = {}
+        for nid in raw:
+            chain = [nid]
+            while chain[-1] not in depth and parents[chain[-1]] is not None:
+                parent = parents[chain[-1]]
+                if parent not in raw:
+                    raise self.fail(f"tree: node {chain[-1]} has unknown parent {parent}")
+                if parent in chain:
+                    raise self.fail(f"tree: node {parent} is its own ancestor")
+                chain.append(parent)
+            base = depth.get(chain[-1], 0)
+            for j, c in enumerate(reversed(chain)):
+                depth[c] = base + j
+        self._nodes = {
+            nid: TreeNode(nid, n["name"], n["type"], n.get("parent"), depth[nid])
+            for nid, n in raw.items()
+        }
+        self.trees.append(TreeSnapshot(float(rec["t"]), tick, tuple(self._nodes.values())))
+
+    def _status(self, rec: dict[str, Any]) -> None:
+        tick = rec.get("tick")
+        c = rec.get("c")
+        if not _is_int(tick):
+            raise self.fail(f"status: field 'tick' must be an integer, got {tick!r}")
+        if not isinstance(c, list):
+            raise self.fail("status: field 'c' must be a list")
+        changes = []
+        for change in c:
+            if not (
+                isinstance(change, list)
+                and len(change) in (2, 3)
+                and _is_int(change[0])
+                and change[1] in STATUS_CODES
+                and (len(change) == 2 or change[2] is None or _is_str(change[2]))
+            ):
+                raise self.fail(
+                    f"status: change {change!r} must be [id, R|S|F|I] or [id, 'F', reason]"
+                )
+            node = self._nodes.get(change[0])
+            if node is None:
+                raise self.fail(f"status: node {change[0]} is not in the current tree")
+            reason = change[2] if len(change) == 3 else None
+            changes.append(StatusChange(node.id, node.name, node.depth, change[1], reason))
+        self.statuses.append(StatusRecord(float(rec["t"]), tick, tuple(changes)))
+
+    def _event(self, rec: dict[str, Any]) -> None:
+        kind = rec.get("e")
+        data = rec.get("d", {})
+        if not _is_str(kind):
+            raise self.fail("event: field 'e' must be a string")
+        if not isinstance(data, dict):
+            raise self.fail(f"event {kind!r}: field 'd' must be an object")
+        checks = _EVENT_FIELDS.get(kind)
+        if checks is not None:
+            self.check(f"event {kind!r}", data, checks)
+            if kind == ev.TRUTH:
+                for pid, pose in data.get("people", {}).items():
+                    if pose is not None and not _is_pose(pose):
+                        raise self.fail(
+                            f"event 'truth': people[{pid!r}] must be [x, y, theta] or null"
+                        )
+        self.events.append(TraceEvent(float(rec["t"]), kind, data))
+
+    def _end(self, rec: dict[str, Any]) -> None:
+        self.check("end", rec, _END_FIELDS)
+        for i, item in enumerate(rec["items"]):
+            if not isinstance(item, dict):
+                raise self.fail(f"end: items[{i}] must be an object")
+            self.check(f"end: items[{i}]", item, _END_ITEM_FIELDS)
+        self.end = rec
+
+
+def load_trace(path: Path) -> Trace:
+    """Read ``trace.jsonl`` (``path`` is the record dir or the file itself).
+
+    Raises :class:`TraceError` naming the file (and line) if the file is missing,
+    has no valid ``meta`` first record, or has a malformed line other than the
+    last; a broken last line is dropped and reported in ``Trace.warnings``.
+    """
+    path = Path(path)
+    file = path / TRACE_FILE if path.is_dir() else path
+    try:
+        fh = file.open("rb")
+    except OSError as exc:
+        raise TraceError(f"{file}: cannot read trace: {exc.strerror or exc}") from exc
+    b = _Builder(file)
+    bad: tuple[int, str] | None = None  # a broken line is only allowed as the last one
+    with fh:
+        for lineno, raw in enumerate(fh, start=1):
+            if not raw.strip():
+                continue
+            if bad is not None:
+                raise TraceError(f"{file}:{bad[0]}: not valid JSON ({bad[1]})")
+            try:
+                rec = json.loads(raw)
+            except ValueError as exc:  # JSONDecodeError, UnicodeDecodeError
+                bad = (lineno, str(exc))
+                continue
+            b.add(lineno, rec)
+    warnings = []
+    if bad is not None:
+        warnings.append(f"{file}:{bad[0]}: truncated last line ignored ({bad[1]})")
+    if b.meta is None or b.sheet is None:
+        raise TraceError(f"{file}: no 'meta' record (empty or truncated trace)")
+    return Trace(
+        path=file,
+        meta=b.meta,
+        score_sheet=b.sheet,
+        arena=b.arena,
+        trees=b.trees,
+        statuses=b.statuses,
+        events=b.events,
+        end=b.end,
+        last_t=b.last_t,
+        warnings=warnings,
+    )
