@@ -7,6 +7,7 @@ Every problem is an :class:`executive.adapter.ScenarioError` whose message is on
 
 from __future__ import annotations
 
+import re
 import types
 import typing
 from pathlib import Path
@@ -57,7 +58,18 @@ def resolve_scenario(name_or_path: str | Path) -> Path:
 
 
 class _StrictLoader(yaml.SafeLoader):
-    """A safe loader that rejects repeated keys in a mapping."""
+    """A safe loader that rejects repeated keys and reads only ``true``/``false`` as booleans
+    (as YAML 1.2 does), so that keys like ``on`` and values like ``no`` stay strings."""
+
+
+_BOOL_TAG = "tag:yaml.org,2002:bool"
+_StrictLoader.yaml_implicit_resolvers = {
+    first: [(tag, rx) for tag, rx in resolvers if tag != _BOOL_TAG]
+    for first, resolvers in yaml.SafeLoader.yaml_implicit_resolvers.items()
+}
+_StrictLoader.add_implicit_resolver(
+    _BOOL_TAG, re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$"), list("tTfF")
+)
 
 
 def _construct_mapping(loader: _StrictLoader, node: yaml.MappingNode) -> dict[Any, Any]:
