@@ -16,9 +16,14 @@ from scipy import ndimage
 from sim_adapters.sim.nav.geometry import (
     as_points,
     as_polygon,
+    point_in_polygon,
     point_segment_distance,
-    signed_distance_to_polygon,
+    polygon_edges,
 )
+
+# Overlaps of area shapes thinner than this [m] do not occupy a cell (avoids
+# floating-point ties when a shape's face lies exactly on a cell border).
+_TOUCH_M = 1e-9
 
 
 class OccupancyGrid:
@@ -58,9 +63,10 @@ class OccupancyGrid:
 
         ``segments_with_thickness`` is ``(N, 5)``: ``[x1, y1, x2, y2, thickness_m]``;
         ``polygons`` are filled ``(K, 2)`` vertex arrays; ``circles`` is ``(C, 3)``:
-        ``[x, y, radius_m]``. A cell is occupied when a shape overlaps the disc inscribed
-        in the cell (its centre lies within half a cell of the shape), so shapes thinner
-        than a cell still leave a solid line.
+        ``[x, y, radius_m]``. A cell is occupied when its square overlaps a shape, so every
+        point of every shape lies in an occupied cell and thin or diagonal walls leave no
+        gaps. A zero-thickness segment occupies every cell it touches (both cells when it
+        runs along a cell border); area shapes must overlap a cell by more than 1 nm.
         """
         x_min, y_min, x_max, y_max = (float(v) for v in bounds_m)
         if not (x_max > x_min and y_max > y_min):
@@ -84,22 +90,26 @@ class OccupancyGrid:
         if np.any(segs[:, 4] < 0.0) or not np.all(np.isfinite(segs)):
             raise ValueError("segments_with_thickness has negative or non-finite values")
         for seg in segs:
-            reach = 0.5 * seg[4] + half
-            win = _window(occ.shape, x_min, y_min, res, seg[[0, 2]], seg[[1, 3]], reach)
+            rho = 0.5 * seg[4]
+            win = _window(occ.shape, x_min, y_min, res, seg[[0, 2]], seg[[1, 3]], rho + res)
             if win is None:
                 continue
             rows, cols, centres = win
-            d = point_segment_distance(centres, seg[None, :4])[:, 0]
-            occ[rows, cols] |= (d < reach).reshape(rows.stop - rows.start, cols.stop - cols.start)
+            hit = _squares_touch_segments(centres, half + _TOUCH_M, seg[None, :4])[:, 0]
+            if rho > 0.0:
+                hit |= _squares_near_segment(centres, half, seg[:4], rho)
+            occ[rows, cols] |= hit.reshape(rows.stop - rows.start, cols.stop - cols.start)
 
         for i, poly in enumerate(polygons):
             p = as_polygon(poly, f"polygons[{i}]")
-            win = _window(occ.shape, x_min, y_min, res, p[:, 0], p[:, 1], half)
+            win = _window(occ.shape, x_min, y_min, res, p[:, 0], p[:, 1], res)
             if win is None:
                 continue
             rows, cols, centres = win
-            inside = signed_distance_to_polygon(centres, p) < half
-            occ[rows, cols] |= inside.reshape(rows.stop - rows.start, cols.stop - cols.start)
+            hit = point_in_polygon(centres, p)
+            edges = polygon_edges(p)
+            hit |= _squares_touch_segments(centres, half - _TOUCH_M, edges).any(axis=1)
+            occ[rows, cols] |= hit.reshape(rows.stop - rows.start, cols.stop - cols.start)
 
         circ = np.zeros((0, 3)) if circles is None else np.asarray(circles, dtype=np.float64)
         if circ.size == 0:
@@ -111,17 +121,12 @@ class OccupancyGrid:
         if np.any(circ[:, 2] <= 0.0):
             raise ValueError("circles must have positive radii")
         for cx, cy, r in circ:
-            reach = r + half
-            win = _window(
-                occ.shape, x_min, y_min, res, np.array([cx, cx]), np.array([cy, cy]), reach
-            )
+            win = _window(occ.shape, x_min, y_min, res, np.array([cx]), np.array([cy]), r + res)
             if win is None:
                 continue
             rows, cols, centres = win
-            d2 = (centres[:, 0] - cx) ** 2 + (centres[:, 1] - cy) ** 2
-            occ[rows, cols] |= (d2 < reach * reach).reshape(
-                rows.stop - rows.start, cols.stop - cols.start
-            )
+            hit = _point_box_distance(np.array([cx, cy]), centres, half) < r - _TOUCH_M
+            occ[rows, cols] |= hit.reshape(rows.stop - rows.start, cols.stop - cols.start)
         return cls(res, (x_min, y_min), occ)
 
     # ------------------------------------------------------------------ geometry
@@ -225,3 +230,43 @@ def _window(
     cy = y_min + (np.arange(r0, r1) + 0.5) * res
     gx, gy = np.meshgrid(cx, cy)
     return slice(r0, r1), slice(c0, c1), np.column_stack([gx.ravel(), gy.ravel()])
+
+
+def _squares_touch_segments(centres: np.ndarray, half_m: float, segs: np.ndarray) -> np.ndarray:
+    """Separating-axis test of axis-aligned squares against segments: ``(M, N)`` bool.
+
+    Squares have centres ``(M, 2)`` and half side ``half_m``; touching counts.
+    """
+    cx, cy = centres[:, 0:1], centres[:, 1:2]
+    x1, y1, x2, y2 = segs[:, 0], segs[:, 1], segs[:, 2], segs[:, 3]
+    hit = (np.maximum(x1, x2) >= cx - half_m) & (np.minimum(x1, x2) <= cx + half_m)
+    hit &= (np.maximum(y1, y2) >= cy - half_m) & (np.minimum(y1, y2) <= cy + half_m)
+    nx, ny = y1 - y2, x2 - x1  # segment normal (unnormalised)
+    hit &= np.abs(nx * (cx - x1) + ny * (cy - y1)) <= half_m * (np.abs(nx) + np.abs(ny))
+    return hit
+
+
+def _point_box_distance(point: np.ndarray, centres: np.ndarray, half_m: float) -> np.ndarray:
+    """Distance from one point to each axis-aligned square: ``(M,)`` [m] (0 inside)."""
+    gap = np.maximum(np.abs(centres - point) - half_m, 0.0)
+    return np.hypot(gap[:, 0], gap[:, 1])
+
+
+def _squares_near_segment(
+    centres: np.ndarray, half_m: float, seg: np.ndarray, rho_m: float
+) -> np.ndarray:
+    """True where a square comes closer than ``rho_m`` to the segment (disjoint case).
+
+    The distance between two disjoint convex polygons is attained at a vertex of one
+    of them, so checking the square's corners against the segment and the segment's
+    end points against the square is exact.
+    """
+    limit = rho_m - _TOUCH_M
+    corners = np.concatenate(
+        [centres + (sx * half_m, sy * half_m) for sx in (-1, 1) for sy in (-1, 1)]
+    )
+    d_corner = point_segment_distance(corners, seg[None, :])[:, 0].reshape(4, -1).min(axis=0)
+    near = d_corner < limit
+    near |= _point_box_distance(seg[:2], centres, half_m) < limit
+    near |= _point_box_distance(seg[2:], centres, half_m) < limit
+    return near

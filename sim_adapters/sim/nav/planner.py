@@ -17,6 +17,9 @@ from scipy import ndimage
 from sim_adapters.sim.nav.occupancy import OccupancyGrid
 
 _SQRT2 = math.sqrt(2.0)
+# A shortcut may cost this factor more than the path stretch it replaces (absorbs the
+# sampling error of the cost estimate; keeps waypoints few without hugging walls).
+_COST_SLACK = 1.02
 
 
 @dataclass(frozen=True, slots=True)
@@ -239,47 +242,51 @@ def _astar(
     return out
 
 
-def _segment_clear(
-    grid: OccupancyGrid,
-    penalty: np.ndarray | None,
-    a: np.ndarray,
-    b: np.ndarray,
-    max_penalty: float,
-) -> bool:
-    """True if segment a-b stays in free cells (sampled every quarter cell) whose
-    penalty does not exceed ``max_penalty``."""
+def _segment_cost(
+    grid: OccupancyGrid, penalty: np.ndarray | None, a: np.ndarray, b: np.ndarray
+) -> float:
+    """Cost of the straight segment a-b [m]: its length times the mean ``1 + penalty``
+    of cells sampled every quarter cell, or ``inf`` if any sample is not free."""
     length = float(math.hypot(b[0] - a[0], b[1] - a[1]))
     n = max(2, math.ceil(length / (0.25 * grid.resolution_m)) + 1)
     t = np.linspace(0.0, 1.0, n)[:, None]
     pts = a[None, :] * (1.0 - t) + b[None, :] * t
     rows, cols = grid.world_to_cell(pts[:, 0], pts[:, 1])
-    if not np.all(grid.in_bounds(rows, cols)):
-        return False
-    if np.any(grid.occupied[rows, cols]):
-        return False
-    return penalty is None or float(penalty[rows, cols].max()) <= max_penalty + 1e-12
+    if not np.all(grid.in_bounds(rows, cols)) or np.any(grid.occupied[rows, cols]):
+        return math.inf
+    if penalty is None:
+        return length
+    return length * (1.0 + float(penalty[rows, cols].mean()))
 
 
 def _shortcut(grid: OccupancyGrid, penalty: np.ndarray | None, pts: np.ndarray) -> np.ndarray:
     """Greedy line-of-sight simplification of a cell path.
 
     From each kept waypoint, extend the straight segment along the path for as long
-    as it stays free (and, with a cost field, no costlier than the path it replaces).
+    as it stays free and (with a cost field) costs no more than the stretch of path
+    it replaces, so shortcuts never pull the path toward walls.
     """
     n = pts.shape[0]
     if n <= 2:
         return pts.copy()
+    step = np.hypot(*np.diff(pts, axis=0).T)
     if penalty is not None:
-        rows, cols = grid.world_to_cell(pts[:, 0], pts[:, 1])
+        # Cost of each path step, sampled like _segment_cost so the two compare fairly.
+        t = np.linspace(0.0, 1.0, 7)[None, :, None]
+        samples = pts[:-1, None, :] * (1.0 - t) + pts[1:, None, :] * t  # (P-1, 7, 2)
+        rows, cols = grid.world_to_cell(samples[..., 0], samples[..., 1])
         rows = np.clip(rows, 0, grid.shape[0] - 1)
         cols = np.clip(cols, 0, grid.shape[1] - 1)
-        path_pen = penalty[rows, cols]
+        step = step * (1.0 + penalty[rows, cols].mean(axis=1))
+    cum = np.concatenate([[0.0], np.cumsum(step)])
     kept = [0]
     anchor = 0
     j = 1
     while j < n - 1:
-        limit = 0.0 if penalty is None else float(path_pen[anchor : j + 2].max())
-        if _segment_clear(grid, penalty, pts[anchor], pts[j + 1], limit):
+        # Without a cost field any free shortcut is shorter than the path it replaces.
+        budget = math.inf if penalty is None else float(cum[j + 1] - cum[anchor]) * _COST_SLACK
+        cost = _segment_cost(grid, penalty, pts[anchor], pts[j + 1])
+        if cost < math.inf and cost <= budget:
             j += 1
         else:
             kept.append(j)
