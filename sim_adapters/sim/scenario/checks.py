@@ -78,6 +78,14 @@ def _in_some_room(path: str, arena: ArenaSpec, x_m: float, y_m: float) -> str:
     return room
 
 
+def _in_free_space(path: str, arena: ArenaSpec, x_m: float, y_m: float) -> None:
+    """In some room and not inside a piece of furniture."""
+    _in_some_room(path, arena, x_m, y_m)
+    for piece in arena.furniture:
+        if point_in_polygon(x_m, y_m, piece.polygon()):
+            raise FieldProblem(path, f"point {_fmt(x_m, y_m)} lies inside {piece.name!r}")
+
+
 def check_scenario(scenario: Scenario) -> None:
     """Raise :class:`FieldProblem` at the first broken cross-reference."""
     arena = scenario.arena
@@ -85,7 +93,7 @@ def check_scenario(scenario: Scenario) -> None:
     _check_doors(arena)
     _check_furniture(arena)
     _check_locations(arena)
-    _in_some_room("robot.start", arena, *scenario.robot.start[:2])
+    _in_free_space("robot.start", arena, *scenario.robot.start[:2])
     for i, person in enumerate(scenario.people):
         _check_person(f"people[{i}]", person, scenario)
 
@@ -172,7 +180,8 @@ def _check_locations(arena: ArenaSpec) -> None:
     for i, loc in enumerate(arena.locations):
         path = f"arena.locations[{i}]"
         x, y = loc.pose[0], loc.pose[1]
-        found = _in_some_room(f"{path}.pose", arena, x, y)
+        _in_free_space(f"{path}.pose", arena, x, y)
+        found = arena.room_at(x, y)
         if loc.room is not None:
             _ref(f"{path}.room", loc.room, rooms, "room")
             if not point_in_polygon(x, y, rooms[loc.room].polygon):
@@ -230,7 +239,7 @@ def _check_step(
         if isinstance(step.target, str):
             _ref(f"{at}.target", step.target, locations, "location")
         else:
-            _in_some_room(f"{at}.target", arena, *step.target)
+            _in_free_space(f"{at}.target", arena, *step.target)
     elif isinstance(step, OpenDoorStep | CloseDoorStep):
         _ref(f"{at}.door", step.door, doors, "door")
     elif isinstance(step, LeaveStep):

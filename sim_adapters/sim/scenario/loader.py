@@ -105,8 +105,13 @@ def _parse_yaml(text: str, source: str) -> dict[str, Any]:
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         where = f"line {mark.line + 1}, column {mark.column + 1}" if mark else "YAML"
-        problem = " ".join(str(p) for p in (exc.context, exc.problem) if p)
-        raise ScenarioError(f"{source}: {where}: invalid YAML: {problem}") from None
+        problem = str(exc.problem or exc.context)
+        if exc.context and exc.problem:
+            started = f" at line {exc.context_mark.line + 1}" if exc.context_mark else ""
+            problem += f" ({exc.context}{started})"
+        raise ScenarioError(
+            f"{source}: {where}: invalid YAML: {' '.join(problem.split())}"
+        ) from None
     except yaml.YAMLError as exc:
         raise ScenarioError(f"{source}: YAML: invalid YAML: {' '.join(str(exc).split())}") from None
     if data is None:
@@ -155,7 +160,10 @@ def _extended(data: dict[str, Any], source: str, chain: tuple[Path, ...]) -> dic
     if not parent.is_file():
         raise ScenarioError(f"{source}: extends: {parent}: no such scenario file")
     if parent.resolve() in chain:
-        raise ScenarioError(f"{source}: extends: {parent} extends itself (a cycle)")
+        raise ScenarioError(
+            f"{source}: extends: {parent_name!r} is {parent}, which is already being "
+            "extended (a cycle)"
+        )
     parent_source = str(parent)
     parent_data = _extended(
         _parse_yaml(_read_text(parent), parent_source),
@@ -286,6 +294,11 @@ def format_error(error: ErrorDetails) -> str:
         return f"{path}: must be a mapping, got {_yaml_type(value)}"
     if kind in ("tuple_type", "list_type"):
         return f"{path}: must be a list, got {_yaml_type(value)}"
+    if kind == "string_pattern_mismatch":
+        return (
+            f"{path}: must be a lower-case name of letters, digits, '_' and '-', "
+            f"got {_short(value)}"
+        )
     if kind == "value_error":
         return f"{path}: {msg.removeprefix('Value error, ')}"
     if kind == "assertion_error":
