@@ -11,6 +11,7 @@ from __future__ import annotations
 import base64
 import html
 import io
+import math
 import re
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
@@ -27,7 +28,7 @@ from matplotlib.patches import Patch
 from matplotlib.path import Path as MplPath
 
 from executive import events as ev
-from executive.trace_reader import TimelineEntry, Trace
+from executive.trace_reader import TimelineEntry, Trace, TraceEvent, Track
 from world_model.places import polygon_centroid
 
 FORMATS = ("md", "html", "png")
@@ -328,17 +329,28 @@ def report_html(trace: Trace, *, png: bytes | None = None) -> str:
 _ROOM_COLOURS = ("#8dd3c7", "#ffffb3", "#bebada", "#fb8072", "#80b1d3", "#fdb462", "#b3de69")
 _PEOPLE_COLOURS = ("#e6550d", "#756bb1", "#8c564b", "#e377c2", "#17becf", "#bcbd22", "#7f7f7f")
 _WALL = "#2b2b2b"
+_FURNITURE, _FURNITURE_EDGE = "#bdbdbd", "#757575"
 _DOOR_OPEN, _DOOR_CLOSED = "#2ca02c", "#d62728"
+_LOCATION = "#424242"
 _GOAL = "#08519c"
+_SPEECH = "#1f3b73"
 _POINT_AT = "#c51b8a"
+_COLLISION = "#d62728"
+_SCORE_PLUS, _SCORE_MINUS = "#ffc107", "#9c27b0"
+_LABEL = "#333333"
 
 
 def _speech_marker() -> MplPath:
     """A speech bubble whose tail tip is at the marker's anchor point."""
     verts = [(0.0, 0.0), (0.5, 0.6), (1.6, 0.6), (1.6, 1.6), (-0.4, 1.6), (-0.4, 0.6), (0.1, 0.6)]
-    return MplPath(
-        [*verts, (0.0, 0.0)], [MplPath.MOVETO] + [MplPath.LINETO] * 6 + [MplPath.CLOSEPOLY]
-    )
+    codes = [MplPath.MOVETO] + [MplPath.LINETO] * 6 + [MplPath.CLOSEPOLY]
+    return MplPath([*verts, (0.0, 0.0)], codes)
+
+
+def _proxy(label: str, **style: Any) -> Line2D:
+    """A legend entry drawn like ``style`` (Line2D keywords)."""
+    style.setdefault("linestyle", "none")
+    return Line2D([], [], label=label, **style)
 
 
 def _door_states(trace: Trace) -> dict[str, bool]:
@@ -349,14 +361,15 @@ def _door_states(trace: Trace) -> dict[str, bool]:
     return state
 
 
-def _extent(points: list[np.ndarray], bounds: Sequence[float] | None) -> tuple[float, ...]:
+def _extent(points: Sequence[np.ndarray], bounds: Sequence[float] | None) -> tuple[float, ...]:
+    """(xmin, ymin, xmax, ymax) [m] covering the arena bounds and all drawn points, padded."""
     xs: list[float] = []
     ys: list[float] = []
     if bounds is not None:
         xs += [bounds[0], bounds[2]]
         ys += [bounds[1], bounds[3]]
     for p in points:
-        p = p[~np.isnan(p).any(axis=1)] if p.size else p
+        p = p[~np.isnan(p[:, :2]).any(axis=1)] if p.size else p
         if p.size:
             xs += [float(p[:, 0].min()), float(p[:, 0].max())]
             ys += [float(p[:, 1].min()), float(p[:, 1].max())]
@@ -367,366 +380,200 @@ def _extent(points: list[np.ndarray], bounds: Sequence[float] | None) -> tuple[f
     return (x0 - pad, y0 - pad, x1 + pad, y1 + pad)
 
 
+def _centre(polygon: list[list[float]]) -> tuple[float, float]:
+    return polygon_centroid(tuple((float(x), float(y)) for x, y in polygon))
+
+
 def _draw_arena(ax: Any, arena: dict[str, Any], doors_open: dict[str, bool]) -> list[Any]:
+    """Rooms, furniture, walls, doors and named locations; returns legend handles."""
     handles: list[Any] = []
     rooms = arena.get("rooms", [])
     if rooms:
-        polys = [np.asarray(r["polygon"], dtype=float) for r in rooms]
         colours = [to_rgba(_ROOM_COLOURS[i % len(_ROOM_COLOURS)], 0.35) for i in range(len(rooms))]
+        polys = [np.asarray(r["polygon"], dtype=float) for r in rooms]
         ax.add_collection(PolyCollection(polys, facecolors=colours, edgecolors="none", zorder=0))
         for r in rooms:
-            cx, cy = polygon_centroid(tuple(map(tuple, r["polygon"])))
-            ax.text(
-                cx,
-                cy,
-                r["name"],
-                ha="center",
-                va="center",
-                fontsize=9,
-                color="#555555",
-                style="italic",
-                alpha=0.9,
-                zorder=1,
-            )
+            ax.text(*_centre(r["polygon"]), r["name"], ha="center", va="center", fontsize=9,
+                    color="#555555", style="italic", zorder=1)  # fmt: skip
     furniture = arena.get("furniture", [])
     if furniture:
         polys = [np.asarray(f["polygon"], dtype=float) for f in furniture]
-        ax.add_collection(
-            PolyCollection(
-                polys, facecolors="#bdbdbd", edgecolors="#757575", linewidths=0.8, zorder=2
-            )
-        )
+        ax.add_collection(PolyCollection(polys, facecolors=_FURNITURE, edgecolors=_FURNITURE_EDGE,
+                                         linewidths=0.8, zorder=2))  # fmt: skip
         for f in furniture:
-            cx, cy = polygon_centroid(tuple(map(tuple, f["polygon"])))
-            ax.text(
-                cx, cy, f["name"], ha="center", va="center", fontsize=6, color="#333333", zorder=3
-            )
-        handles.append(_patch_handle("#bdbdbd", "#757575", "furniture"))
+            ax.text(*_centre(f["polygon"]), f["name"], ha="center", va="center", fontsize=6,
+                    color=_LABEL, zorder=3)  # fmt: skip
+        handles.append(Patch(facecolor=_FURNITURE, edgecolor=_FURNITURE_EDGE, label="furniture"))
     walls = arena.get("walls", [])
     if walls:
         segs = [((w[0], w[1]), (w[2], w[3])) for w in walls]
-        ax.add_collection(
-            LineCollection(segs, colors=_WALL, linewidths=3.0, capstyle="round", zorder=4)
-        )
-        handles.append(Line2D([], [], color=_WALL, linewidth=3.0, label="wall"))
+        ax.add_collection(LineCollection(segs, colors=_WALL, linewidths=3.0, capstyle="round",
+                                         zorder=4))  # fmt: skip
+        handles.append(_proxy("wall", color=_WALL, linewidth=3.0, linestyle="-"))
     doors = arena.get("doors", [])
     if doors:
+        is_open = [doors_open[d["name"]] for d in doors]
         segs = [(tuple(d["a"]), tuple(d["b"])) for d in doors]
-        colours = [
-            _DOOR_OPEN if doors_open.get(d["name"], d["open"]) else _DOOR_CLOSED for d in doors
-        ]
-        ax.add_collection(
-            LineCollection(segs, colors=colours, linewidths=4.0, capstyle="butt", zorder=5)
-        )
+        colours = [_DOOR_OPEN if o else _DOOR_CLOSED for o in is_open]
+        ax.add_collection(LineCollection(segs, colors=colours, linewidths=4.5, capstyle="butt",
+                                         zorder=5))  # fmt: skip
         for d in doors:
-            mx, my = (d["a"][0] + d["b"][0]) / 2, (d["a"][1] + d["b"][1]) / 2
-            ax.annotate(
-                d["name"],
-                (mx, my),
-                xytext=(4, 4),
-                textcoords="offset points",
-                fontsize=6,
-                color="#333333",
-                zorder=6,
-            )
-        if any(doors_open.get(d["name"], d["open"]) for d in doors):
-            handles.append(Line2D([], [], color=_DOOR_OPEN, linewidth=4.0, label="door (open)"))
-        if not all(doors_open.get(d["name"], d["open"]) for d in doors):
-            handles.append(Line2D([], [], color=_DOOR_CLOSED, linewidth=4.0, label="door (closed)"))
+            mid = ((d["a"][0] + d["b"][0]) / 2, (d["a"][1] + d["b"][1]) / 2)
+            ax.annotate(d["name"], mid, xytext=(4, -9), textcoords="offset points", fontsize=6,
+                        color=_LABEL, zorder=6)  # fmt: skip
+        if any(is_open):
+            handles.append(_proxy("door (open at end)", color=_DOOR_OPEN, linewidth=4.5,
+                                  linestyle="-"))  # fmt: skip
+        if not all(is_open):
+            handles.append(_proxy("door (closed at end)", color=_DOOR_CLOSED, linewidth=4.5,
+                                  linestyle="-"))  # fmt: skip
     locations = arena.get("locations", [])
     if locations:
-        ax.plot(
-            [p["x"] for p in locations],
-            [p["y"] for p in locations],
-            linestyle="none",
-            marker="D",
-            markersize=3.5,
-            color="#424242",
-            zorder=6,
-        )
+        style = {"marker": "D", "markersize": 3.5, "color": _LOCATION}
+        ax.plot([p["x"] for p in locations], [p["y"] for p in locations], linestyle="none",
+                zorder=6, **style)  # fmt: skip
         for p in locations:
-            ax.annotate(
-                p["name"],
-                (p["x"], p["y"]),
-                xytext=(3, -8),
-                textcoords="offset points",
-                fontsize=6,
-                color="#424242",
-                zorder=6,
-            )
-        handles.append(
-            Line2D(
-                [],
-                [],
-                linestyle="none",
-                marker="D",
-                markersize=3.5,
-                color="#424242",
-                label="named location",
-            )
-        )
+            ax.annotate(p["name"], (p["x"], p["y"]), xytext=(3, -8), textcoords="offset points",
+                        fontsize=6, color=_LOCATION, zorder=6)  # fmt: skip
+        handles.append(_proxy("named location", **style))
     return handles
 
 
-def _patch_handle(face: str, edge: str, label: str) -> Patch:
-    return Patch(facecolor=face, edgecolor=edge, label=label)
-
-
-def _draw_topview(fig: Figure, trace: Trace) -> None:
-    ax = fig.add_subplot()
-    arena = trace.arena or {}
-    handles = _draw_arena(ax, arena, _door_states(trace)) if arena else []
-
-    robot = trace.robot_track()
-    people = trace.people_tracks()
-    goals = trace.events_of(ev.NAV_GOAL)
-    extent = _extent(
-        [robot.poses, *(p.poses for p in people.values())]
-        + [np.array([[g.data["x_m"], g.data["y_m"]] for g in goals]).reshape(-1, 2)],
-        arena.get("bounds_m"),
-    )
-    span = max(extent[2] - extent[0], extent[3] - extent[1])
-
-    names = {p["id"]: p.get("name") or p["id"] for p in arena.get("people", [])}
+def _draw_people(ax: Any, trace: Trace, people: dict[str, Track]) -> list[Any]:
+    """One dashed path per person (named from the arena), a dot where last seen."""
+    handles: list[Any] = []
+    names = {p["id"]: p.get("name") or p["id"] for p in (trace.arena or {}).get("people", [])}
     for i, (pid, trk) in enumerate(sorted(people.items())):
         colour = _PEOPLE_COLOURS[i % len(_PEOPLE_COLOURS)]
-        (line,) = ax.plot(
-            trk.poses[:, 0],
-            trk.poses[:, 1],
-            color=colour,
-            linewidth=1.4,
-            linestyle="--",
-            alpha=0.9,
-            zorder=7,
-            label=f"person: {names.get(pid, pid)}",
-        )
+        label = f"person: {names.get(pid, pid)}"
+        (line,) = ax.plot(trk.poses[:, 0], trk.poses[:, 1], color=colour, linewidth=1.4,
+                          linestyle="--", zorder=7, label=label)  # fmt: skip
         handles.append(line)
         here = trk.present()
         if len(here):
             ax.plot(*here.poses[-1, :2], marker="o", markersize=5, color=colour, zorder=8)
     if people:
-        handles.append(
-            Line2D(
-                [],
-                [],
-                linestyle="none",
-                marker="o",
-                markersize=5,
-                color="#7f7f7f",
-                label="person last seen",
-            )
-        )
+        handles.append(_proxy("person last seen", marker="o", markersize=5, color="#7f7f7f"))
+    return handles
 
+
+def _draw_robot(fig: Figure, ax: Any, robot: Track) -> list[Any]:
+    """The robot's path coloured by time (with a colour bar), start and end markers."""
+    if len(robot) == 0:
+        ax.text(0.5, 0.02, "no robot poses in the trace", transform=ax.transAxes, ha="center",
+                fontsize=8, color="#8a6d00")  # fmt: skip
+        return []
+    handles: list[Any] = []
     if len(robot) >= 2:
         pts = robot.poses[:, :2]
-        segs = np.stack([pts[:-1], pts[1:]], axis=1)
-        lc = LineCollection(segs, cmap="viridis", linewidths=2.2, zorder=9, capstyle="round")
+        lc = LineCollection(np.stack([pts[:-1], pts[1:]], axis=1), cmap="viridis",
+                            linewidths=2.2, capstyle="round", zorder=9)  # fmt: skip
         lc.set_array(robot.t[:-1])
         ax.add_collection(lc)
         cbar = fig.colorbar(lc, ax=ax, shrink=0.7, pad=0.01, aspect=30)
         cbar.set_label("robot path: time [s]", fontsize=8)
         cbar.ax.tick_params(labelsize=7)
-    if len(robot) >= 1:
-        ax.plot(
-            *robot.poses[0, :2],
-            marker="o",
-            markersize=8,
-            color="#2ca02c",
-            markeredgecolor="black",
-            zorder=11,
-        )
-        ax.plot(
-            *robot.poses[-1, :2],
-            marker="s",
-            markersize=8,
-            color="#d62728",
-            markeredgecolor="black",
-            zorder=11,
-        )
-        handles += [
-            Line2D([], [], color="#21918c", linewidth=2.2, label="robot path"),
-            Line2D(
-                [],
-                [],
-                linestyle="none",
-                marker="o",
-                markersize=7,
-                color="#2ca02c",
-                markeredgecolor="black",
-                label="robot start",
-            ),
-            Line2D(
-                [],
-                [],
-                linestyle="none",
-                marker="s",
-                markersize=7,
-                color="#d62728",
-                markeredgecolor="black",
-                label="robot end",
-            ),
+        handles.append(_proxy("robot path", color="#21918c", linewidth=2.2, linestyle="-"))
+    start = {"marker": "o", "markersize": 8, "color": "#2ca02c", "markeredgecolor": "black"}
+    end = {"marker": "s", "markersize": 8, "color": "#d62728", "markeredgecolor": "black"}
+    ax.plot(*robot.poses[0, :2], zorder=11, **start)
+    ax.plot(*robot.poses[-1, :2], zorder=11, **end)
+    handles += [_proxy("robot start", **start), _proxy("robot end", **end)]
+    return handles
+
+
+def _draw_goals(ax: Any, goals: list[TraceEvent], arrow_m: float) -> list[Any]:
+    """Navigation goals: a dot, and an arrow ``arrow_m`` long showing theta when given."""
+    if not goals:
+        return []
+    g = np.array(
+        [
+            [
+                e.data["x_m"],
+                e.data["y_m"],
+                math.nan if e.data["theta_rad"] is None else e.data["theta_rad"],
+            ]
+            for e in goals
         ]
+    )
+    ax.plot(g[:, 0], g[:, 1], linestyle="none", marker="o", markersize=3, color=_GOAL, zorder=10)
+    h = g[~np.isnan(g[:, 2])]
+    if len(h):
+        ax.quiver(h[:, 0], h[:, 1], np.cos(h[:, 2]) * arrow_m, np.sin(h[:, 2]) * arrow_m,
+                  angles="xy", scale_units="xy", scale=1.0, color=_GOAL, edgecolor="white",
+                  linewidth=0.6, width=0.006, headwidth=3.5, headlength=4, headaxislength=3.5,
+                  zorder=10)  # fmt: skip
+    return [_proxy("navigation goal", marker=r"$\rightarrow$", markersize=11, color=_GOAL)]
 
-    if goals:
-        g = np.array([[e.data["x_m"], e.data["y_m"], e.data["theta_rad"]] for e in goals])
-        length = 0.05 * span
-        ax.quiver(
-            g[:, 0],
-            g[:, 1],
-            np.cos(g[:, 2]) * length,
-            np.sin(g[:, 2]) * length,
-            angles="xy",
-            scale_units="xy",
-            scale=1.0,
-            color=_GOAL,
-            edgecolor="white",
-            linewidth=0.6,
-            width=0.006,
-            headwidth=3.5,
-            headlength=4,
-            headaxislength=3.5,
-            zorder=10,
-        )
-        handles.append(
-            Line2D(
-                [],
-                [],
-                linestyle="none",
-                marker=r"$\rightarrow$",
-                markersize=11,
-                color=_GOAL,
-                label="navigation goal",
-            )
-        )
 
-    def at(t: float) -> np.ndarray | None:
-        return robot.at(t)
+def _draw_events(ax: Any, trace: Trace, robot: Track) -> list[Any]:
+    """Said, point_at and score at the robot's position at the time; collisions where they were."""
+    handles: list[Any] = []
 
-    said = [p for p in (at(e.t) for e in trace.events_of(ev.SAID)) if p is not None]
+    said = [p for p in (robot.at(e.t) for e in trace.events_of(ev.SAID)) if p is not None]
     if said:
+        style = {"marker": _speech_marker(), "markerfacecolor": "white",
+                 "markeredgecolor": _SPEECH, "markeredgewidth": 1.0}  # fmt: skip
         s = np.array(said)
-        ax.plot(
-            s[:, 0],
-            s[:, 1],
-            linestyle="none",
-            marker=_speech_marker(),
-            markersize=13,
-            markerfacecolor="white",
-            markeredgecolor="#1f3b73",
-            markeredgewidth=1.0,
-            zorder=12,
-        )
-        handles.append(
-            Line2D(
-                [],
-                [],
-                linestyle="none",
-                marker=_speech_marker(),
-                markersize=11,
-                markerfacecolor="white",
-                markeredgecolor="#1f3b73",
-                label="said",
-            )
-        )
+        ax.plot(s[:, 0], s[:, 1], linestyle="none", markersize=13, zorder=12, **style)
+        handles.append(_proxy("said", markersize=11, **style))
 
-    pointing = trace.events_of(ev.POINT_AT)
-    drawn_point = False
-    for e in pointing:
-        p = at(e.t)
+    pointed = False
+    for e in trace.events_of(ev.POINT_AT):
+        p = robot.at(e.t)
         if p is None:
             continue
-        ax.plot(
-            [p[0], e.data["x_m"]],
-            [p[1], e.data["y_m"]],
-            color=_POINT_AT,
-            linewidth=1.2,
-            linestyle=":",
-            zorder=12,
-        )
-        ax.plot(e.data["x_m"], e.data["y_m"], marker="o", markersize=4, color=_POINT_AT, zorder=12)
-        drawn_point = True
-    if drawn_point:
-        handles.append(
-            Line2D(
-                [], [], color=_POINT_AT, linestyle=":", marker="o", markersize=4, label="pointed at"
-            )
-        )
+        x, y = e.data["x_m"], e.data["y_m"]
+        ax.plot([p[0], x], [p[1], y], color=_POINT_AT, linewidth=1.2, linestyle=":", zorder=12)
+        ax.plot(x, y, marker="o", markersize=4, color=_POINT_AT, zorder=12)
+        pointed = True
+    if pointed:
+        handles.append(_proxy("pointed at", color=_POINT_AT, linestyle=":", marker="o",
+                              markersize=4))  # fmt: skip
 
     collisions = trace.events_of(ev.COLLISION)
     if collisions:
+        style = {"marker": "x", "markersize": 9, "markeredgewidth": 2.2, "color": _COLLISION}
         c = np.array([[e.data["x_m"], e.data["y_m"]] for e in collisions])
-        ax.plot(
-            c[:, 0],
-            c[:, 1],
-            linestyle="none",
-            marker="x",
-            markersize=9,
-            markeredgewidth=2.2,
-            color="#d62728",
-            zorder=13,
-        )
-        handles.append(
-            Line2D(
-                [],
-                [],
-                linestyle="none",
-                marker="x",
-                markersize=8,
-                markeredgewidth=2.2,
-                color="#d62728",
-                label="collision",
-            )
-        )
+        ax.plot(c[:, 0], c[:, 1], linestyle="none", zorder=13, **style)
+        handles.append(_proxy("collision", **style))
 
-    scores = [(at(e.t), int(e.data["points"])) for e in trace.events_of(ev.SCORE)]
-    scores = [(p, pts) for p, pts in scores if p is not None]
-    for p, pts in scores:
-        colour = "#ffc107" if pts >= 0 else "#9c27b0"
-        ax.plot(
-            p[0],
-            p[1],
-            marker="*",
-            markersize=15,
-            color=colour,
-            markeredgecolor="black",
-            markeredgewidth=0.7,
-            zorder=14,
-        )
-        ax.annotate(
-            f"{pts:+d}",
-            (p[0], p[1]),
-            xytext=(7, 5),
-            textcoords="offset points",
-            fontsize=8,
-            fontweight="bold",
-            color="black",
-            zorder=15,
-            bbox={"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none", "alpha": 0.75},
-        )
-    if scores:
-        handles.append(
-            Line2D(
-                [],
-                [],
-                linestyle="none",
-                marker="*",
-                markersize=12,
-                color="#ffc107",
-                markeredgecolor="black",
-                label="score (points)",
-            )
-        )
+    scored = False
+    for e in trace.events_of(ev.SCORE):
+        p = robot.at(e.t)
+        if p is None:
+            continue
+        pts = int(e.data["points"])
+        ax.plot(p[0], p[1], marker="*", markersize=15, markeredgecolor="black",
+                markeredgewidth=0.7, color=_SCORE_PLUS if pts >= 0 else _SCORE_MINUS,
+                zorder=14)  # fmt: skip
+        ax.annotate(_signed(pts), (p[0], p[1]), xytext=(7, 5), textcoords="offset points",
+                    fontsize=8, fontweight="bold", zorder=15,
+                    bbox={"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none",
+                          "alpha": 0.75})  # fmt: skip
+        scored = True
+    if scored:
+        handles.append(_proxy("score (points)", marker="*", markersize=12, color=_SCORE_PLUS,
+                              markeredgecolor="black"))  # fmt: skip
+    return handles
 
-    if len(robot) == 0:
-        ax.text(
-            0.5,
-            0.02,
-            "no robot poses in the trace",
-            transform=ax.transAxes,
-            ha="center",
-            fontsize=8,
-            color="#8a6d00",
-        )
+
+def _draw_topview(fig: Figure, trace: Trace) -> None:
+    ax = fig.add_subplot()
+    arena = trace.arena or {}
+    robot = trace.robot_track().present()
+    people = trace.people_tracks()
+    goals = trace.events_of(ev.NAV_GOAL)
+    goal_xy = np.array([[g.data["x_m"], g.data["y_m"]] for g in goals]).reshape(-1, 2)
+    extent = _extent([robot.poses, goal_xy, *(p.poses for p in people.values())],
+                     arena.get("bounds_m"))  # fmt: skip
+    span_m = max(extent[2] - extent[0], extent[3] - extent[1])
+
+    handles = _draw_arena(ax, arena, _door_states(trace))
+    handles += _draw_people(ax, trace, people)
+    handles += _draw_robot(fig, ax, robot)
+    handles += _draw_goals(ax, goals, 0.05 * span_m)
+    handles += _draw_events(ax, trace, robot)
 
     ax.set_xlim(extent[0], extent[2])
     ax.set_ylim(extent[1], extent[3])
@@ -734,29 +581,21 @@ def _draw_topview(fig: Figure, trace: Trace) -> None:
     ax.set_xlabel("x [m]", fontsize=8)
     ax.set_ylabel("y [m]", fontsize=8)
     ax.tick_params(labelsize=7)
-    ax.grid(True, color="#e0e0e0", linewidth=0.5, zorder=-1)
+    ax.grid(True, color="#e0e0e0", linewidth=0.5)
     ax.set_axisbelow(True)
-    if trace.end is not None:
-        verdict = f"{trace.end['outcome']} — score {trace.end['score']} / {trace.end['max_score']}"
+
+    meta, end = trace.meta, trace.end
+    if end is not None:
+        verdict = f"{end['outcome']} — score {end['score']} / {end['max_score']}"
     else:
         verdict = f"INCOMPLETE (no end record) — max score {trace.score_sheet.max_score}"
-    scenario = trace.meta.get("scenario")
-    where = f" · {arena['name']}" if arena.get("name") else ""
-    fig.suptitle(
-        f"{trace.meta['task']} ({trace.meta['rules']}){where}"
-        + (f" · {scenario}" if scenario else "")
-        + f"\n{verdict}",
-        fontsize=10,
-    )
+    where = "".join(f" · {v}" for v in (arena.get("name"), meta.get("scenario")) if v)
+    fig.suptitle(f"{meta['task']} ({meta['rules']}){where}\n{verdict}", fontsize=10)
     if handles:  # below a wide arena, beside a tall one
         wide = (extent[2] - extent[0]) >= 1.15 * (extent[3] - extent[1])
-        fig.legend(
-            handles=handles,
-            loc="outside lower center" if wide else "outside right upper",
-            ncols=min(len(handles), 5) if wide else 1,
-            fontsize=7,
-            frameon=False,
-        )
+        loc = "outside lower center" if wide else "outside right upper"
+        ncols = min(len(handles), 5) if wide else 1
+        fig.legend(handles=handles, loc=loc, ncols=ncols, fontsize=7, frameon=False)
 
 
 def topview_png(trace: Trace) -> bytes:

@@ -85,7 +85,8 @@ class StatusRecord:
 class Track:
     """Timed poses: ``t`` (N,) [s] and ``poses`` (N, 3) of x [m], y [m], theta [rad].
 
-    Rows of NaN mark samples where the tracked thing was absent (people only).
+    Rows with NaN x, y mark samples where the tracked thing was absent (people
+    only); theta is NaN where the trace had no heading.
     """
 
     t: np.ndarray
@@ -95,8 +96,8 @@ class Track:
         return int(self.t.shape[0])
 
     def present(self) -> Track:
-        """The samples without NaN rows."""
-        keep = ~np.isnan(self.poses).any(axis=1)
+        """The samples with a position (x, y not NaN)."""
+        keep = ~np.isnan(self.poses[:, :2]).any(axis=1)
         return Track(self.t[keep], self.poses[keep])
 
     def at(self, t: float) -> np.ndarray | None:
@@ -244,9 +245,9 @@ def describe_event(e: TraceEvent) -> str:
         return f"collision{what} at ({d['x_m']:.2f}, {d['y_m']:.2f})"
     if e.kind == ev.NAV_GOAL:
         kind = d.get("kind") or "navigate"
-        return (
-            f"{kind} goal ({d['x_m']:.2f}, {d['y_m']:.2f}) m, {math.degrees(d['theta_rad']):.0f}°"
-        )
+        theta = d["theta_rad"]
+        heading = "any heading" if theta is None else f"{math.degrees(theta):.0f}°"
+        return f"{kind} goal ({d['x_m']:.2f}, {d['y_m']:.2f}) m, {heading}"
     if e.kind == ev.NAV_RESULT:
         msg = d.get("message")
         return f"navigation {d['status']}" + (f": {msg}" if msg else "")
@@ -276,8 +277,12 @@ def _failures(rec: StatusRecord) -> list[str]:
 
 
 def _track(times: list[float], rows: list[Any]) -> Track:
+    """Sorted by time (stable); a null theta becomes NaN."""
     t = np.asarray(times, dtype=np.float64).reshape(-1)
-    poses = np.asarray(rows, dtype=np.float64).reshape(-1, 3)
+    nan = math.nan
+    poses = np.asarray(
+        [(r[0], r[1], nan if r[2] is None else r[2]) for r in rows], dtype=np.float64
+    ).reshape(-1, 3)
     order = np.argsort(t, kind="stable")
     return Track(t[order], poses[order])
 
@@ -285,12 +290,15 @@ def _track(times: list[float], rows: list[Any]) -> Track:
 # --- validation helpers -------------------------------------------------------------------------
 
 
+_NUMBER_TYPES = (int, float)  # exact types: JSON gives no subclasses, and bool is excluded
+
+
 def _is_num(v: Any) -> bool:
-    return isinstance(v, (int, float)) and not isinstance(v, bool)
+    return type(v) in _NUMBER_TYPES
 
 
 def _is_int(v: Any) -> bool:
-    return isinstance(v, int) and not isinstance(v, bool)
+    return type(v) is int
 
 
 def _is_str(v: Any) -> bool:
@@ -302,7 +310,14 @@ def _is_bool(v: Any) -> bool:
 
 
 def _is_pose(v: Any) -> bool:
-    return isinstance(v, list) and len(v) == 3 and all(_is_num(x) for x in v)
+    """``[x, y, theta]``; theta may be null (the trace writer turns NaN into null)."""
+    return (
+        isinstance(v, list)
+        and len(v) == 3
+        and _is_num(v[0])
+        and _is_num(v[1])
+        and (v[2] is None or _is_num(v[2]))
+    )
 
 
 def _is_point(v: Any) -> bool:
@@ -331,7 +346,7 @@ _EVENT_FIELDS: dict[str, list[_Check]] = {
     ],
     ev.NAV_GOAL: [
         *_XY,
-        ("theta_rad", True, *_NUM),
+        ("theta_rad", True, _or_none(_is_num), "a number or null"),
         ("kind", False, _or_none(_is_str), "a string"),
     ],
     ev.NAV_RESULT: [
@@ -348,7 +363,7 @@ _EVENT_FIELDS: dict[str, list[_Check]] = {
     ],
     ev.COLLISION: [("with", False, _or_none(_is_str), "a string or null"), *_XY],
     ev.DOOR: [("door", True, _is_str, "a string"), ("open", True, _is_bool, "true or false")],
-    ev.ROBOT_POSE: [*_XY, ("theta_rad", True, *_NUM)],
+    ev.ROBOT_POSE: [*_XY, ("theta_rad", True, _or_none(_is_num), "a number or null")],
     ev.TRUTH: [
         ("robot", True, _is_pose, "[x, y, theta]"),
         ("people", False, lambda v: isinstance(v, dict), "an object"),
@@ -573,6 +588,7 @@ class _Builder:
                 isinstance(change, list)
                 and len(change) in (2, 3)
                 and _is_int(change[0])
+                and _is_str(change[1])
                 and change[1] in STATUS_CODES
                 and (len(change) == 2 or change[2] is None or _is_str(change[2]))
             ):
@@ -628,6 +644,7 @@ def load_trace(path: Path) -> Trace:
         raise TraceError(f"{file}: cannot read trace: {exc.strerror or exc}") from exc
     b = _Builder(file)
     bad: tuple[int, str] | None = None  # a broken line is only allowed as the last one
+    decode = json.JSONDecoder().decode
     with fh:
         for lineno, raw in enumerate(fh, start=1):
             if not raw.strip():
@@ -635,7 +652,7 @@ def load_trace(path: Path) -> Trace:
             if bad is not None:
                 raise TraceError(f"{file}:{bad[0]}: not valid JSON ({bad[1]})")
             try:
-                rec = json.loads(raw)
+                rec = decode(raw.decode("utf-8"))
             except ValueError as exc:  # JSONDecodeError, UnicodeDecodeError
                 bad = (lineno, str(exc))
                 continue
