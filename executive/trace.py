@@ -93,7 +93,7 @@ def _clean(value: Any, where: str) -> Any:
     tolist = getattr(value, "tolist", None)  # numpy arrays and scalars
     if callable(tolist):
         return _clean(tolist(), where)
-    raise TypeError(f"trace: {where} is a {t.__name__}, which is not JSON data")
+    raise TypeError(f"trace: {where} has type {t.__name__}, which is not JSON data")
 
 
 def _t(t: float) -> float:

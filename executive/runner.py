@@ -1,0 +1,586 @@
+"""The runner: one trial of a task on an adapter, ticked on the adapter's clock.
+
+:meth:`Runner.run` builds the world model and the tree, sets the tree up, ticks it at
+``tick_hz`` until the root finishes, the time limit passes or the no-progress rule fires, and
+then stops cleanly in every case: running skills are stopped (their handles cancelled), the
+base is stopped, the referee gives the final score and the trace gets its end record.
+
+Per-tick work is kept O(visited nodes): :class:`TreeTicker` finds status changes from the
+nodes py_trees visited this tick and the previous one, and nothing is formatted or encoded
+unless something changed and a trace is being recorded.
+"""
+
+from __future__ import annotations
+
+import enum
+import logging
+import math
+import threading
+import time
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import py_trees
+from py_trees.behaviour import Behaviour
+from py_trees.common import Duration, Status
+
+from executive.adapter import AdapterSession
+from executive.events import ROBOT_POSE, STEP, Event, EventSink, FanOut
+from executive.port import CapabilityMissing
+from executive.progress import ProgressMonitor
+from executive.scoring import ScoreSheet, ScoreSummary, summarise
+from executive.skill import SkillBehaviour
+from executive.task import TaskContext, TaskDefinition
+from executive.trace import StatusChange, TraceNode, TraceWriter, trace_path
+from world_model import WorldModel
+
+log = logging.getLogger(__name__)
+
+_RUNNING = Status.RUNNING
+_SUCCESS = Status.SUCCESS
+_FAILURE = Status.FAILURE
+_INVALID = Status.INVALID
+_CODE = {_RUNNING: "R", _SUCCESS: "S", _FAILURE: "F", _INVALID: "I"}
+_UNKNOWN = object()
+
+PROGRESS_REPORT_PERIOD_S = 0.2
+"""``on_tick`` is called at most once per this much simulated time [s]."""
+
+
+class Outcome(enum.Enum):
+    SUCCESS = "SUCCESS"
+    FAILURE = "FAILURE"
+    TIMEOUT = "TIMEOUT"
+
+
+@dataclass(frozen=True)
+class RunConfig:
+    """How to run a trial.
+
+    ``time_limit_s`` None takes the score sheet's; ``record_dir`` None records no trace;
+    ``setup_timeout_s`` bounds ``tree.setup()`` (py_trees enforces it with a signal, so only
+    when running in the main thread; None: no bound); ``overwrite`` allows replacing a trace.
+    """
+
+    tick_hz: float = 10.0
+    time_limit_s: float | None = None
+    no_progress_s: float = 30.0
+    record_dir: Path | None = None
+    pose_sample_hz: float = 2.0
+    setup_timeout_s: float | None = 30.0
+    overwrite: bool = False
+
+    def __post_init__(self) -> None:
+        for what in ("tick_hz", "no_progress_s", "pose_sample_hz"):
+            v = getattr(self, what)
+            if not v > 0:
+                raise ValueError(f"RunConfig.{what} must be > 0, got {v!r}")
+        for what in ("time_limit_s", "setup_timeout_s"):
+            v = getattr(self, what)
+            if v is not None and not v > 0:
+                raise ValueError(f"RunConfig.{what} must be > 0 or None, got {v!r}")
+
+
+@dataclass(frozen=True, slots=True)
+class Progress:
+    """What ``on_tick`` gets: trial time [s], tick number, current task step, score so far."""
+
+    t_s: float
+    tick: int
+    step: str
+    score: int
+    max_score: int
+
+
+@dataclass(frozen=True)
+class TrialResult:
+    task: str
+    rules: str
+    seed: int
+    scenario: str
+    outcome: Outcome
+    reason: str
+    summary: ScoreSummary
+    sim_time_s: float
+    wall_time_s: float
+    ticks: int
+    trace_path: Path | None
+
+    def as_json(self) -> dict[str, Any]:
+        """A JSON-ready summary (the CLI's ``--json`` line)."""
+        return {
+            "task": self.task,
+            "rules": self.rules,
+            "seed": self.seed,
+            "scenario": self.scenario,
+            "outcome": self.outcome.value,
+            "reason": self.reason,
+            "score": self.summary.score,
+            "max_score": self.summary.max_score,
+            "items": self.summary.as_json(),
+            "sim_time_s": round(self.sim_time_s, 3),
+            "wall_time_s": round(self.wall_time_s, 3),
+            "ticks": self.ticks,
+            "trace_path": None if self.trace_path is None else str(self.trace_path),
+        }
+
+
+class StepTracker:
+    """EventSink remembering the last task step (STEP events)."""
+
+    def __init__(self) -> None:
+        self.step = ""
+
+    def emit(self, event: Event) -> None:
+        if event.kind == STEP:
+            self.step = str(event.data.get("step", ""))
+
+
+class _Collector(py_trees.visitors.VisitorBase):
+    """Visitor appending each node py_trees ticks to a list (``run`` is rebound per tick)."""
+
+    def __init__(self) -> None:
+        super().__init__(full=False)
+        self.run = [].append  # type: ignore[method-assign]
+
+
+def _walk(
+    node: Behaviour, parent: Behaviour | None
+) -> Iterator[tuple[Behaviour, Behaviour | None]]:
+    yield node, parent
+    for child in node.children:
+        yield from _walk(child, node)
+
+
+class TreeTicker:
+    """Ticks a ``BehaviourTree`` and finds the nodes whose status changed.
+
+    A node changes status either when it is ticked (py_trees' visitors see it) or when a
+    composite stops it. :meth:`tick` compares the statuses of the nodes visited in this tick
+    and the previous one with the last known ones. A node stopped without being visited
+    lies below a composite that was just entered or stopped, so that composite's subtree is
+    re-checked then (rare: once per entry into a subtree). Per-tick cost is O(visited).
+
+    Nodes get small int ids in depth-first order, stable once given. A node never seen
+    before sets :attr:`structure_changed`; :meth:`snapshot` then gives the new structure.
+    """
+
+    def __init__(self, tree: py_trees.trees.BehaviourTree) -> None:
+        self.tree = tree
+        self.root = tree.root
+        self.ids: dict[Behaviour, int] = {}
+        self._last: dict[Behaviour, Status] = {}
+        self._next_id = 0
+        self._cur: list[Behaviour] = []
+        self._prev: list[Behaviour] = []
+        self._collector = _Collector()
+        tree.add_visitor(self._collector)
+        self.structure_changed = False
+        self.snapshot()
+
+    def snapshot(self) -> list[TraceNode]:
+        """The tree's nodes, ids assigned to new ones; forgets nodes no longer in the tree."""
+        ids, last = self.ids, self._last
+        nodes: list[TraceNode] = []
+        present: set[Behaviour] = set()
+        for node, parent in _walk(self.root, None):
+            present.add(node)
+            nid = ids.get(node)
+            if nid is None:
+                nid = ids[node] = self._next_id
+                self._next_id += 1
+                last.setdefault(node, _INVALID)
+            pid = None if parent is None else ids[parent]
+            nodes.append(TraceNode(nid, node.name, type(node).__name__, pid))
+        if len(present) != len(ids):
+            for gone in [n for n in ids if n not in present]:
+                del ids[gone]
+                last.pop(gone, None)
+        self.structure_changed = False
+        return nodes
+
+    def tick(self) -> list[Behaviour]:
+        """Tick the tree once; return the nodes whose status changed (each once)."""
+        cur, prev = self._prev, self._cur
+        cur.clear()
+        self._cur, self._prev = cur, prev
+        self._collector.run = cur.append  # type: ignore[method-assign]
+        self.tree.tick()
+        last = self._last
+        changed: list[Behaviour] = []
+        for node in cur:
+            st = node.status
+            old = last.get(node, _UNKNOWN)
+            if old is not st:
+                if old is _UNKNOWN:
+                    self.structure_changed = True
+                last[node] = st
+                changed.append(node)
+                if node.children and (old is not _RUNNING or st is _INVALID):
+                    self._sweep(node, changed)
+            elif old is not _RUNNING and node.children:  # entered and finished in one tick
+                self._sweep(node, changed)
+        for node in prev:
+            st = node.status
+            old = last.get(node, _UNKNOWN)
+            if old is not st and old is not _UNKNOWN:
+                last[node] = st
+                changed.append(node)
+                if st is _INVALID and node.children:
+                    self._sweep(node, changed)
+        return changed
+
+    def _sweep(self, top: Behaviour, changed: list[Behaviour]) -> None:
+        last = self._last
+        for node in top.iterate():
+            st = node.status
+            old = last.get(node, _UNKNOWN)
+            if old is not st:
+                if old is _UNKNOWN:
+                    self.structure_changed = True
+                last[node] = st
+                changed.append(node)
+
+    def stop(self) -> list[Behaviour]:
+        """Stop the tree (``root.stop(INVALID)``); return the nodes that were running.
+
+        Finished nodes keep their last recorded status, so the trace ends with the tree as
+        the trial left it plus what the runner stopped.
+        """
+        running = [n for n, st in self._last.items() if st is _RUNNING]
+        try:
+            self.root.stop(_INVALID)
+        finally:
+            self.tree.interrupt()
+            stopped = [n for n in running if n.status is not _RUNNING]
+            for n in stopped:
+                self._last[n] = n.status
+        return stopped
+
+    def changes(self, nodes: list[Behaviour]) -> list[StatusChange]:
+        """Trace form of ``nodes``' statuses: ``(id, code)`` or ``(id, "F", reason)``."""
+        ids = self.ids
+        out: list[StatusChange] = []
+        for n in nodes:
+            nid = ids.get(n)
+            if nid is None:  # removed from the tree
+                continue
+            st = n.status
+            out.append((nid, "F", n.feedback_message) if st is _FAILURE else (nid, _CODE[st]))
+        return out
+
+
+def failure_reason(root: Behaviour) -> str:
+    """The message of the deepest failed node under ``root`` (nearest non-empty one above
+    it if it has none), else "<name> failed"."""
+    node = root
+    reason = root.feedback_message
+    while True:
+        nxt = None
+        current = getattr(node, "current_child", None)
+        if current is not None and current.status is _FAILURE:
+            nxt = current
+        else:
+            nxt = next((c for c in node.children if c.status is _FAILURE), None)
+        if nxt is None:
+            break
+        node = nxt
+        if node.feedback_message:
+            reason = node.feedback_message
+    return reason or f"{node.name} failed"
+
+
+class Runner:
+    """Runs one trial of ``task`` on ``session`` (see the module docstring).
+
+    :meth:`run` is :meth:`start`, then :meth:`tick_once` and ``clock.sleep_until`` until an
+    outcome, then :meth:`finish`; the three are public so a benchmark can time the per-tick
+    path. ``on_tick`` gets a :class:`Progress` at most every 0.2 s of simulated time.
+    ``adapter`` names the adapter in the trace (default: the session's class).
+    """
+
+    def __init__(
+        self,
+        task: TaskDefinition,
+        session: AdapterSession,
+        *,
+        rules: str,
+        seed: int,
+        scenario: str,
+        config: RunConfig | None = None,
+        on_tick: Callable[[Progress], None] | None = None,
+        adapter: str | None = None,
+    ) -> None:
+        if rules not in task.rules:
+            raise ValueError(
+                f"task {task.name!r} supports rules {', '.join(task.rules)}, not {rules!r}"
+            )
+        self.task = task
+        self.session = session
+        self.rules = rules
+        self.seed = seed
+        self.scenario = scenario
+        self.config = config or RunConfig()
+        self.on_tick = on_tick
+        self.adapter = adapter or f"{type(session).__module__}.{type(session).__qualname__}"
+        self.ticks = 0
+        self.tree: py_trees.trees.BehaviourTree | None = None
+        self.ticker: TreeTicker | None = None
+        self.writer: TraceWriter | None = None
+        self.progress = ProgressMonitor(self.config.no_progress_s)
+        self.steps = StepTracker()
+        self.result: TrialResult | None = None
+        self._started = False
+        self._outcome: Outcome | None = None
+        self._reason = ""
+        self._waiters: set[Behaviour] = set()
+        self._step_name: str | None = None
+
+    # ------------------------------------------------------------------ the whole trial
+    def run(self) -> TrialResult:
+        """Run the trial to its end and return the result (exceptions re-raised after cleanup)."""
+        self.start()
+        clock = self.session.robot.clock
+        try:
+            while self.tick_once() is None:
+                clock.sleep_until(self.next_tick_s)
+        except BaseException as exc:
+            self._set_outcome(Outcome.FAILURE, f"aborted: {type(exc).__name__}: {exc}")
+            try:
+                self.finish()
+            except Exception:
+                log.exception("cleanup after %s failed", type(exc).__name__)
+            raise
+        return self.finish()
+
+    @property
+    def outcome(self) -> Outcome | None:
+        """The outcome once decided (None while the trial runs)."""
+        return self._outcome
+
+    # ------------------------------------------------------------------ phases
+    def start(self) -> None:
+        """Everything before the first tick: trace header, world model, tree and its setup.
+
+        A setup error (e.g. a missing capability) decides the outcome as FAILURE with that
+        reason; :meth:`finish` still has to be called. Errors before the trial exists (a
+        trace already in the record dir, no score sheet) are raised.
+        """
+        if self._started:
+            raise RuntimeError("a Runner runs one trial; make a new one")
+        self._started = True
+        cfg = self.config
+        self._wall0 = time.perf_counter()
+        self.sheet: ScoreSheet = self.task.score_sheet(self.rules)
+        limit = cfg.time_limit_s
+        self.time_limit_s = self.sheet.time_limit_s if limit is None else limit
+        robot = self.session.robot
+        self._clock = robot.clock
+        if cfg.record_dir is not None:
+            self.writer = TraceWriter(trace_path(cfg.record_dir), overwrite=cfg.overwrite)
+        sinks: list[EventSink] = [self.progress, self.steps]
+        if self.writer is not None:
+            sinks.insert(0, self.writer)
+        self.sink = FanOut(*sinks)
+        try:
+            t0 = self._t0 = self._clock.now_s()
+            if self.writer is not None:
+                self.writer.meta(
+                    t0_s=t0, task=self.task.name, rules=self.rules, seed=self.seed,
+                    scenario=self.scenario, adapter=self.adapter, tick_hz=cfg.tick_hz,
+                    time_limit_s=self.time_limit_s, no_progress_s=cfg.no_progress_s,
+                    score_sheet=self.sheet,
+                )  # fmt: skip
+                self.writer.arena(self.session.describe())
+            self.session.attach(self.sink)
+            world = WorldModel.create(self.session.semantic_map())
+            self.progress.reset(t0)
+            self._period_s = 1.0 / cfg.tick_hz
+            self._k = 0
+            self.next_tick_s = t0
+            self._next_pose_s = t0
+            self._pose_period_s = 1.0 / cfg.pose_sample_hz
+            self._next_report_s = t0
+            self._setup_tree(robot, world)
+        except BaseException:
+            if self.writer is not None:
+                self.writer.close()
+            raise
+
+    def _setup_tree(self, robot: Any, world: WorldModel) -> None:
+        ctx = TaskContext(self.task.name, self.rules)
+        try:
+            root = self.task.build_tree(ctx)
+            ctx.bind(robot, world, self.sink)
+            self.tree = py_trees.trees.BehaviourTree(root)
+            self.ticker = TreeTicker(self.tree)
+            if self.writer is not None:
+                self.writer.tree(0, self._t0, self.ticker.snapshot())
+            limit = self.config.setup_timeout_s
+            if limit is None or threading.current_thread() is not threading.main_thread():
+                self.tree.setup(timeout=Duration.INFINITE)
+            else:
+                self.tree.setup(timeout=limit)
+        except CapabilityMissing as exc:
+            self._set_outcome(Outcome.FAILURE, str(exc))
+        except Exception as exc:
+            log.exception("setting up the %s tree failed", self.task.name)
+            self._set_outcome(Outcome.FAILURE, f"setup failed: {exc}")
+
+    def tick_once(self) -> Outcome | None:
+        """One iteration at the clock's current time (does not sleep).
+
+        Returns the outcome once decided, else None; :attr:`next_tick_s` is then when the
+        next tick is due on the adapter's clock.
+        """
+        if self._outcome is not None:
+            return self._outcome
+        now = self._clock.now_s()
+        if now - self._t0 >= self.time_limit_s:
+            return self._set_outcome(
+                Outcome.TIMEOUT, f"time limit of {self.time_limit_s:g} s reached"
+            )
+        if self.progress.stalled(now):
+            return self._set_outcome(
+                Outcome.FAILURE, f"no progress for {self.config.no_progress_s:g} s"
+            )
+        ticker = self.ticker
+        assert ticker is not None  # no outcome, so the tree is set up
+        changed = ticker.tick()
+        self.ticks += 1
+        if changed:
+            self._on_changes(ticker, changed, now)
+        if self._waiters:
+            self.progress.waiting(now)
+        if now >= self._next_pose_s:
+            self._sample_pose(now)
+        if self.on_tick is not None and now >= self._next_report_s:
+            self._report(now)
+        st = ticker.root.status
+        if st is _SUCCESS:
+            return self._set_outcome(Outcome.SUCCESS, "")
+        if st is _FAILURE:
+            return self._set_outcome(Outcome.FAILURE, failure_reason(ticker.root))
+        self._k += 1
+        nxt = self._t0 + self._k * self._period_s
+        if nxt <= now:  # the tick overran (on a robot): skip the missed ticks
+            self._k = math.floor((now - self._t0) / self._period_s) + 1
+            nxt = self._t0 + self._k * self._period_s
+        self.next_tick_s = nxt
+        return None
+
+    def _on_changes(self, ticker: TreeTicker, changed: list[Behaviour], now: float) -> None:
+        for n in changed:
+            if isinstance(n, SkillBehaviour):
+                st = n.status
+                if st is _SUCCESS:
+                    self.progress.observe_completion(now)
+                if n.waits_for_people:
+                    if st is _RUNNING:
+                        self._waiters.add(n)
+                    else:
+                        self._waiters.discard(n)
+        writer = self.writer
+        if ticker.structure_changed:
+            nodes = ticker.snapshot()
+            if writer is not None:
+                writer.tree(self.ticks, now, nodes)
+        if writer is not None:
+            writer.status(self.ticks, now, ticker.changes(changed))
+        tip = ticker.root.tip()
+        if tip is not None and tip.name != self._step_name:
+            self._step_name = tip.name
+            self.sink.emit(Event(STEP, now, {"step": tip.name}))
+
+    def _sample_pose(self, now: float) -> None:
+        base = self.session.robot.base
+        if base is None:
+            self._next_pose_s = math.inf
+            return
+        p = base.pose()
+        pose = {"x_m": p.x_m, "y_m": p.y_m, "theta_rad": p.theta_rad}
+        self.sink.emit(Event(ROBOT_POSE, now, pose))
+        self.progress.observe_pose(p, now)
+        self._next_pose_s += self._pose_period_s
+        if self._next_pose_s <= now:
+            self._next_pose_s = now + self._pose_period_s
+
+    def _report(self, now: float) -> None:
+        referee = self.session.referee
+        score = referee.summary().score if referee is not None else 0
+        assert self.on_tick is not None
+        t = now - self._t0
+        self.on_tick(Progress(t, self.ticks, self.steps.step, score, self.sheet.max_score))
+        self._next_report_s = now + PROGRESS_REPORT_PERIOD_S
+
+    def _set_outcome(self, outcome: Outcome, reason: str) -> Outcome:
+        if self._outcome is None:
+            self._outcome, self._reason = outcome, reason
+        return self._outcome
+
+    def finish(self) -> TrialResult:
+        """Stop cleanly and return the result: stop the tree (running skills cancel their
+        handles), stop the base, get the final score, write the end record, close the trace.
+
+        Every step runs even if an earlier one raised; the first error is raised at the end.
+        """
+        if self.result is not None:
+            return self.result
+        if not self._started:
+            raise RuntimeError("finish() before start()")
+        if self._outcome is None:
+            self._set_outcome(Outcome.FAILURE, "stopped before the trial ended")
+        outcome = self._outcome
+        assert outcome is not None
+        errors: list[BaseException] = []
+        clock = self.session.robot.clock
+        now = clock.now_s()
+        if self.ticker is not None:
+            try:
+                stopped = self.ticker.stop()
+                if self.writer is not None:
+                    self.writer.status(self.ticks, now, self.ticker.changes(stopped))
+            except Exception as exc:
+                errors.append(exc)
+            self._waiters.clear()
+        base = self.session.robot.base
+        if base is not None:
+            try:
+                base.stop()
+            except Exception as exc:
+                errors.append(exc)
+        summary = summarise(self.sheet, {})
+        referee = self.session.referee
+        if referee is not None:
+            try:
+                summary = referee.finish(now, outcome.value)
+            except Exception as exc:
+                errors.append(exc)
+        if self.tree is not None:
+            try:
+                self.tree.shutdown()
+            except Exception as exc:
+                errors.append(exc)
+        wall_s = time.perf_counter() - self._wall0
+        path = None
+        if self.writer is not None:
+            path = self.writer.path
+            try:
+                self.writer.end(
+                    t_s=now, outcome=outcome.value, reason=self._reason or None, summary=summary,
+                    sim_time_s=now - self._t0, wall_time_s=wall_s, ticks=self.ticks,
+                )  # fmt: skip
+            except Exception as exc:
+                errors.append(exc)
+            finally:
+                self.writer.close()
+        self.result = TrialResult(
+            task=self.task.name, rules=self.rules, seed=self.seed, scenario=self.scenario,
+            outcome=outcome, reason=self._reason, summary=summary, sim_time_s=now - self._t0,
+            wall_time_s=wall_s, ticks=self.ticks, trace_path=path,
+        )  # fmt: skip
+        if errors:
+            raise errors[0]
+        return self.result
