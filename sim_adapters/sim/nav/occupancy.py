@@ -199,10 +199,11 @@ class OccupancyGrid:
         return self._distance_m
 
     def inflated(self, radius_m: float) -> OccupancyGrid:
-        """A new grid where every cell within ``radius_m`` of an occupied cell is occupied."""
+        """A new grid where every cell whose centre lies within ``radius_m`` of an occupied
+        cell's centre is occupied."""
         if not radius_m >= 0.0:
             raise ValueError(f"inflation radius_m must be >= 0, got {radius_m}")
-        grown = self.distance_field_m() <= radius_m
+        grown = self.distance_field_m() <= radius_m + _TOUCH_M  # ties count as inside
         return OccupancyGrid(self.resolution_m, self.origin_xy_m, grown)
 
 
