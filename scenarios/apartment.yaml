@@ -227,7 +227,7 @@ people:
     hair_colour: grey
     glasses: true
     gender: male
-    start: [6.5, 3.85, -1.570796]
+    start: [6.5, 3.35, -1.570796]   # just in front of the sofa's middle seat
     script:
       - {do: sit, seat: sofa_middle}
 

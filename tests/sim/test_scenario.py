@@ -240,6 +240,24 @@ def test_yaml_booleans_are_only_true_and_false() -> None:
     assert parse_scenario(text, "x.yaml").arena.drinks[0].on == "chair"
 
 
+def test_trial_overrides() -> None:
+    s = parse_scenario(MINIMAL + "trial: {rules: 2025, time_limit_s: 300}\n", "x.yaml")
+    assert s.trial is not None and (s.trial.rules, s.trial.time_limit_s) == ("2025", 300.0)
+    assert "trial.time_limit_s: input should be greater than 0" in _error(
+        MINIMAL + "trial: {time_limit_s: 0}\n"
+    )
+
+
+def test_the_documented_minimal_example_loads() -> None:
+    doc = (Path(__file__).parents[2] / "docs" / "scenarios.md").read_text(encoding="utf-8")
+    section = doc.split("## A minimal scenario", 1)[1]
+    example = section.split("```yaml\n", 1)[1].split("```", 1)[0]
+    s = parse_scenario(example, "docs/scenarios.md")
+    assert s.name == "one_room"
+    m = s.semantic_map()
+    assert m.location("entrance").room == "outside" and m.location("middle").room == "room"
+
+
 # --------------------------------------------------------------------------- errors
 
 

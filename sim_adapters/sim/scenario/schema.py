@@ -365,10 +365,15 @@ class PersonSpec(Spec):
 # --------------------------------------------------------------------------- top level
 
 
+def _year_as_text(value: Any) -> Any:
+    return str(value) if isinstance(value, int) and not isinstance(value, bool) else value
+
+
 class TrialSpec(Spec):
     """Overrides of the task defaults for trials run on this scenario."""
 
-    rules: Text | None = None
+    rules: Annotated[Text | None, BeforeValidator(_year_as_text)] = None
+    """Rulebook version, e.g. ``"2025"`` (a bare number is read as text)."""
     time_limit_s: float | None = Field(default=None, gt=0)
 
 

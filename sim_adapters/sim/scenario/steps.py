@@ -55,7 +55,9 @@ class WaitUntilStep(StepModel):
 
 
 class ArriveStep(StepModel):
-    """Appear in the arena at location ``at`` (at time ``t_s`` if given, else now)."""
+    """Appear in the arena at location ``at``: at time ``t_s`` [s] if given (now if
+    already past), else at once. Only for a person not in the arena (``start: null``,
+    or after ``leave``)."""
 
     do: Literal["arrive"]
     at: Name
@@ -83,14 +85,14 @@ class GoToStep(StepModel):
 
 
 class OpenDoorStep(StepModel):
-    """Open a door (the person must be within reach of it, the simulator decides)."""
+    """Open a door, first walking within reach of it if needed."""
 
     do: Literal["open_door"]
     door: Name
 
 
 class CloseDoorStep(StepModel):
-    """Close a door."""
+    """Close a door, first walking within reach of it if needed."""
 
     do: Literal["close_door"]
     door: Name
@@ -107,8 +109,9 @@ class WaitForRobotStep(StepModel):
 
 
 class WaitForRobotToSayStep(StepModel):
-    """Wait until the robot says a sentence containing any of the words (case-insensitive),
-    heard by this person: within earshot, or within ``within_m`` if given."""
+    """Wait until this person hears the robot say a sentence containing any of ``any_of``
+    as whole words (case and punctuation ignored; an entry may be a phrase). Heard means
+    within earshot, or within ``within_m`` [m] if given."""
 
     do: Literal["wait_for_robot_to_say"]
     any_of: tuple[Name, ...] = Field(min_length=1)
@@ -132,14 +135,16 @@ class SayStep(StepModel):
 
 
 class FollowRobotStep(StepModel):
-    """Follow the robot (about 1 m behind) until it reaches ``until``, or for ever."""
+    """Follow the robot (keeping about 1 m behind) until the robot reaches location
+    ``until``, or for ever."""
 
     do: Literal["follow_robot"]
     until: Name | None = None
 
 
 class SitStep(StepModel):
-    """Walk to a seat and sit down: ``seat`` by id, or the seat the robot points at."""
+    """Walk in front of a seat and sit down: ``seat`` by id, or (no ``seat``) the seat
+    nearest to where the robot points."""
 
     do: Literal["sit"]
     seat: Name | None = None
@@ -163,7 +168,7 @@ class SwapSeatsStep(StepModel):
 
 
 class LeaveStep(StepModel):
-    """Walk out through a door and disappear from the arena."""
+    """Walk through a door (opening it if closed) and disappear from the arena."""
 
     do: Literal["leave"]
     via: Name
