@@ -467,7 +467,7 @@ def test_cross_reference_and_field_errors(old: str, new: str, expected: str) -> 
 def test_several_problems_are_counted_on_one_line() -> None:
     text = _replaced("    height_m: 1.8\n", "").replace("hair_colour: brown", "hair_colour: x")
     message = _error(text)
-    assert message.endswith("(and 1 more problems)"), message
+    assert message.endswith("(and 1 more problem)"), message
 
 
 def test_door_sides_must_match_its_rooms() -> None:
@@ -502,6 +502,7 @@ def test_missing_and_unreadable_files(tmp_path: Path) -> None:
 
 def test_resolve_by_name_and_path(tmp_path: Path) -> None:
     assert resolve_scenario("apartment_inspection") == SCENARIO_DIR / "apartment_inspection.yaml"
+    assert resolve_scenario(Path("apartment")) == SCENARIO_DIR / "apartment.yaml"
     own = tmp_path / "own.yaml"
     own.write_text(MINIMAL, encoding="utf-8")
     assert resolve_scenario(own) == own

@@ -40,12 +40,13 @@ def _is_bare_name(text: str) -> bool:
 
 
 def resolve_scenario(name_or_path: str | Path) -> Path:
-    """An existing path as is; a bare name as ``<repo>/scenarios/<name>.yaml``."""
+    """An existing path as is; else a bare name (no ``/``, no ``.yaml``, given as a string or
+    a one-part Path) as ``<repo>/scenarios/<name>.yaml``."""
     path = Path(name_or_path)
     if path.exists():
         return path
     text = str(name_or_path)
-    if isinstance(name_or_path, str) and _is_bare_name(text):
+    if _is_bare_name(text):
         candidate = SCENARIO_DIR / f"{text}.yaml"
         if candidate.is_file():
             return candidate
@@ -77,6 +78,8 @@ def _construct_mapping(loader: _StrictLoader, node: yaml.MappingNode) -> dict[An
     seen: set[Any] = set()
     for key_node, _ in node.value:
         key = loader.construct_object(key_node, deep=True)
+        if not isinstance(key, str | int | float | bool | None):
+            continue  # unhashable keys: construct_mapping reports them
         if key in seen:
             raise yaml.constructor.ConstructorError(
                 None, None, f"duplicate key {key!r}", key_node.start_mark
@@ -101,7 +104,7 @@ def _read_text(path: Path) -> str:
 
 def _parse_yaml(text: str, source: str) -> dict[str, Any]:
     try:
-        data = yaml.load(text, Loader=_StrictLoader)  # noqa: S506 - a SafeLoader subclass
+        data = yaml.load(text, Loader=_StrictLoader)  # a SafeLoader subclass
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         where = f"line {mark.line + 1}, column {mark.column + 1}" if mark else "YAML"
@@ -183,7 +186,8 @@ def _validate(data: dict[str, Any], source: str) -> Scenario:
         return Scenario.model_validate(data)
     except ValidationError as exc:
         errors = exc.errors(include_url=False)
-        more = f" (and {len(errors) - 1} more problems)" if len(errors) > 1 else ""
+        n = len(errors) - 1
+        more = f" (and {n} more problem{'s' if n > 1 else ''})" if n else ""
         raise ScenarioError(f"{source}: {format_error(errors[0])}{more}") from None
     except FieldProblem as exc:
         raise ScenarioError(f"{source}: {exc.path}: {exc.problem}") from None
@@ -233,6 +237,8 @@ def _path(loc: tuple[int | str, ...]) -> str:
             i >= 2 and loc[i - 2] == "script" and isinstance(loc[i - 1], int) and part in STEP_KINDS
         ):
             continue  # pydantic's tag of the discriminated union, not a YAML key
+        elif part == "[key]":
+            continue  # pydantic's marker for a bad mapping key: the key is the part before
         else:
             out += f".{part}" if out else str(part)
     return out or "(top level)"
