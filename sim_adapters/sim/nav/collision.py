@@ -13,13 +13,16 @@ from dataclasses import dataclass
 from typing import Literal, get_args
 
 import numpy as np
+from scipy import ndimage
 
 from sim_adapters.sim.nav.geometry import as_points, as_polygon, as_segments
+from sim_adapters.sim.nav.occupancy import OccupancyGrid
 
 ContactKind = Literal["wall", "furniture", "person", "door"]
 CONTACT_KINDS: frozenset[str] = frozenset(get_args(ContactKind))
 PENETRATION_TOLERANCE_M = 0.01
 """A shape counts as touched when the robot penetrates it by more than this [m]."""
+_CLEARANCE_RES_M = 0.05  # cell size of the conservative free-space shortcut [m]
 
 
 @dataclass(frozen=True, slots=True)
@@ -109,6 +112,9 @@ class CollisionWorld:
                 dy != 0.0, self._edge_ab[:, 0] / np.where(dy != 0, dy, 1), 0
             )
             self._poly_width = width
+        self._polys = polys
+        self._segs = segs
+        self._clearance: _ClearanceField | None = None  # built lazily, reset on door changes
 
     # ------------------------------------------------------------------ doors
 
@@ -117,6 +123,8 @@ class CollisionWorld:
         idx = self._seg_by_name.get(name)
         if idx is None:
             raise KeyError(f"no collision segment named {name!r}")
+        if np.any(self._seg_enabled[idx] != enabled):
+            self._clearance = None  # rebuilt from the enabled segments on the next query
         self._seg_enabled[idx] = enabled
 
     def segment_enabled(self, name: str) -> bool:
@@ -137,12 +145,31 @@ class CollisionWorld:
         people_r: np.ndarray | None = None,
         people_names: Sequence[str] = (),
     ) -> list[Contact]:
-        """Every shape the robot circle penetrates by more than 1 cm."""
+        """Every shape the robot circle penetrates by more than 1 cm.
+
+        Away from the static shapes a precomputed clearance bound skips the exact test,
+        so a step in free space costs a few microseconds.
+        """
         if not radius_m > 0.0:
             raise ValueError(f"robot radius_m must be positive, got {radius_m}")
+        if not (math.isfinite(x_m) and math.isfinite(y_m)):
+            raise ValueError(f"robot position must be finite, got ({x_m}, {y_m})")
         out: list[Contact] = []
+        if self._clearance is None:
+            self._clearance = _ClearanceField(
+                self._segs[self._seg_enabled],
+                2.0 * self._seg_half_t[self._seg_enabled],
+                self._polys,
+            )
+        if self._clearance.lower_bound_m(x_m, y_m) <= radius_m:
+            self._static_contacts(x_m, y_m, radius_m - PENETRATION_TOLERANCE_M, out)
+        if people_xy is not None:
+            self._people_contacts(x_m, y_m, radius_m, people_xy, people_r, people_names, out)
+        return out
+
+    def _static_contacts(self, x_m: float, y_m: float, reach: float, out: list[Contact]) -> None:
+        """Exact contacts with the enabled segments and the polygons, appended to ``out``."""
         p = np.array([x_m, y_m], dtype=np.float64)
-        reach = radius_m - PENETRATION_TOLERANCE_M
 
         if self._seg_a.shape[0]:
             ap = p - self._seg_a
@@ -188,27 +215,68 @@ class CollisionWorld:
                     )
                 )
 
-        if people_xy is not None:
-            c = as_points(people_xy, "people_xy")
-            r = np.asarray(people_r, dtype=np.float64).reshape(-1)
-            if r.shape[0] != c.shape[0] or len(people_names) != c.shape[0]:
-                raise ValueError(
-                    f"got {c.shape[0]} people but {r.shape[0]} radii and {len(people_names)} names"
-                )
-            if c.shape[0]:
-                diff = c - p
-                d = np.sqrt(np.einsum("ij,ij->i", diff, diff))
-                for i in np.flatnonzero(d < reach + r).tolist():
-                    scale = 1.0 - r[i] / d[i] if d[i] > 0.0 else 0.0
-                    out.append(
-                        Contact(
-                            "person",
-                            people_names[i],
-                            float(p[0] + diff[i, 0] * scale),
-                            float(p[1] + diff[i, 1] * scale),
-                        )
-                    )
-        return out
+    @staticmethod
+    def _people_contacts(
+        x_m: float,
+        y_m: float,
+        radius_m: float,
+        people_xy: np.ndarray,
+        people_r: np.ndarray | None,
+        people_names: Sequence[str],
+        out: list[Contact],
+    ) -> None:
+        """Contacts with people (circles), appended to ``out``; contact point on their surface."""
+        c = as_points(people_xy, "people_xy")
+        r = np.asarray(people_r, dtype=np.float64).reshape(-1)
+        if r.shape[0] != c.shape[0] or len(people_names) != c.shape[0]:
+            raise ValueError(
+                f"got {c.shape[0]} people but {r.shape[0]} radii and {len(people_names)} names"
+            )
+        reach = radius_m - PENETRATION_TOLERANCE_M
+        for (px, py), pr, name in zip(c.tolist(), r.tolist(), people_names, strict=True):
+            dx, dy = px - x_m, py - y_m
+            d = math.hypot(dx, dy)
+            if d < reach + pr:
+                scale = 1.0 - pr / d if d > 0.0 else 0.0
+                out.append(Contact("person", name, x_m + dx * scale, y_m + dy * scale))
+
+
+class _ClearanceField:
+    """A conservative lower bound on the distance to the static shapes, on a coarse grid.
+
+    Shapes are rasterised so that every shape point lies in an occupied cell; then for
+    a point p in cell A, any shape point q in occupied cell B satisfies
+    ``|p - q| >= |cA - cB| - sqrt(2) * res``. Outside the grid the bound is 0 (unknown).
+    """
+
+    __slots__ = ("_x0", "_y0", "_inv_res", "_rows", "_cols", "_bound")
+
+    def __init__(
+        self, segs: np.ndarray, thickness_m: np.ndarray, polys: Sequence[np.ndarray]
+    ) -> None:
+        res = _CLEARANCE_RES_M
+        pts = [segs[:, :2], segs[:, 2:]] + list(polys)
+        allp = np.vstack(pts) if sum(len(q) for q in pts) else np.zeros((1, 2))
+        x0, y0 = allp.min(axis=0) - 1.0
+        x1, y1 = allp.max(axis=0) + 1.0
+        seg5 = np.column_stack([segs, thickness_m]) if segs.shape[0] else np.zeros((0, 5))
+        grid = OccupancyGrid.from_geometry((x0, y0, x1, y1), seg5, polys, None, res)
+        if grid.occupied.any():
+            dist = ndimage.distance_transform_edt(~grid.occupied) * res
+        else:
+            dist = np.full(grid.shape, np.inf)
+        self._bound = (dist - math.sqrt(2.0) * res).tolist()
+        self._x0, self._y0 = float(x0), float(y0)
+        self._inv_res = 1.0 / res
+        self._rows, self._cols = grid.shape
+
+    def lower_bound_m(self, x_m: float, y_m: float) -> float:
+        """A distance [m] no larger than the true distance from (x, y) to any shape."""
+        col = int((x_m - self._x0) * self._inv_res)
+        row = int((y_m - self._y0) * self._inv_res)
+        if 0 <= row < self._rows and 0 <= col < self._cols and x_m >= self._x0 and y_m >= self._y0:
+            return self._bound[row][col]
+        return 0.0
 
 
 def robot_contacts(
