@@ -29,7 +29,7 @@ from matplotlib.path import Path as MplPath
 
 from executive import events as ev
 from executive.trace_reader import TimelineEntry, Trace, TraceEvent, Track
-from world_model.places import polygon_centroid
+from world_model.places import point_in_polygon, polygon_centroid
 
 FORMATS = ("md", "html", "png")
 FILE_NAMES = {"md": "report.md", "html": "report.html", "png": "topview.png"}
@@ -56,6 +56,7 @@ class _Summary:
     facts: list[tuple[str, str]]  # task, rules, scenario, seed, adapter, started
     outcome: str  # SUCCESS | FAILURE | TIMEOUT | INCOMPLETE
     outcome_text: str  # the outcome with its reason
+    reason: str  # the reason alone ("" if none)
     score_text: str
     items: list[_ItemRow]
     total: int | None
@@ -100,7 +101,8 @@ def _summarise(trace: Trace) -> _Summary:
     scored = sum(int(e.data["points"]) for e in trace.events_of(ev.SCORE))
     if end is not None:
         outcome = str(end["outcome"])
-        outcome_text = outcome + (f" — {end['reason']}" if end.get("reason") else "")
+        reason = str(end["reason"] or "")
+        outcome_text = outcome + (f" — {reason}" if reason else "")
         score_text = f"{end['score']} / {end['max_score']}"
         items = [
             _ItemRow(i["id"], i["kind"], i["count"], i["points"], i["what"]) for i in end["items"]
@@ -108,7 +110,7 @@ def _summarise(trace: Trace) -> _Summary:
         total: int | None = int(end["score"])
     else:
         outcome = "INCOMPLETE"
-        outcome_text = INCOMPLETE
+        outcome_text = reason = INCOMPLETE
         score_text = (
             f"unknown / {trace.score_sheet.max_score} ({INCOMPLETE}; score events in the trace "
             f"add up to {scored:+d})"
@@ -164,6 +166,7 @@ def _summarise(trace: Trace) -> _Summary:
         facts=facts,
         outcome=outcome,
         outcome_text=outcome_text,
+        reason=reason,
         score_text=score_text,
         items=items,
         total=total,
@@ -288,8 +291,7 @@ def report_html(trace: Trace, *, png: bytes | None = None) -> str:
         f"<style>{_CSS}</style></head><body>",
         f"<h1>{_esc(s.title)}</h1>",
         f'<p class="facts">{facts}</p>',
-        f'<p><span class="outcome {_esc(s.outcome)}">{_esc(s.outcome)}</span> '
-        f"{_esc(s.outcome_text)}</p>",
+        f'<p><span class="outcome {_esc(s.outcome)}">{_esc(s.outcome)}</span> {_esc(s.reason)}</p>',
         f"<p><b>Score:</b> {_esc(s.score_text)}</p>",
     ]
     if s.warnings:
@@ -380,8 +382,65 @@ def _extent(points: Sequence[np.ndarray], bounds: Sequence[float] | None) -> tup
     return (x0 - pad, y0 - pad, x1 + pad, y1 + pad)
 
 
+def _poly(polygon: list[list[float]]) -> tuple[tuple[float, float], ...]:
+    return tuple((float(x), float(y)) for x, y in polygon)
+
+
 def _centre(polygon: list[list[float]]) -> tuple[float, float]:
-    return polygon_centroid(tuple((float(x), float(y)) for x, y in polygon))
+    return polygon_centroid(_poly(polygon))
+
+
+def _room_label_at(
+    room: dict[str, Any], rooms: list[dict[str, Any]]
+) -> tuple[float, float, str, str]:
+    """Where to write a room's name: its centroid, or its top-left corner when the centroid
+    lies in another room (an "outside" room around the flat)."""
+    cx, cy = _centre(room["polygon"])
+    inside_other = any(
+        r is not room and point_in_polygon(cx, cy, _poly(r["polygon"])) for r in rooms
+    )
+    if not inside_other:
+        return cx, cy, "center", "center"
+    pts = np.asarray(room["polygon"], dtype=float)
+    (x0, y0), (x1, y1) = pts.min(axis=0), pts.max(axis=0)
+    return x0 + 0.02 * (x1 - x0), y1 - 0.02 * (y1 - y0), "left", "top"
+
+
+# Labels placed first win; a later name overlapping a placed label is dropped.
+_LABEL_PRIORITY = ("label:score", "label:room", "label:door", "label:location", "label:furniture")
+
+
+def _declutter(fig: Figure, ax: Any, furniture: list[dict[str, Any]]) -> None:
+    """Drop name labels that overlap a more important one, and furniture names much wider
+    than their piece (measured after layout, in display coordinates)."""
+    fig.draw_without_rendering()
+    renderer = fig.canvas.get_renderer()  # type: ignore[attr-defined]
+    by_gid: dict[str, list[Any]] = {g: [] for g in _LABEL_PRIORITY}
+    for text in ax.texts:
+        if text.get_gid() in by_gid:
+            by_gid[text.get_gid()].append(text)
+    piece_width = {
+        id(text): float(np.ptp(ax.transData.transform(np.asarray(f["polygon"], float))[:, 0]))
+        for text, f in zip(by_gid["label:furniture"], furniture, strict=True)
+    }
+    kept: list[Any] = []
+    for text in by_gid["label:score"]:  # never dropped: stacked upwards when they collide
+        box = text.get_window_extent(renderer)
+        for _ in range(8):
+            if not any(box.overlaps(k) for k in kept):
+                break
+            dx, dy = text.xyann
+            text.xyann = (dx, dy + 10.0)  # [points]
+            box = text.get_window_extent(renderer)
+        kept.append(box.expanded(1.04, 1.1))
+    for gid in _LABEL_PRIORITY[1:]:
+        for text in by_gid[gid]:
+            box = text.get_window_extent(renderer)
+            too_wide = gid == "label:furniture" and box.width > 1.15 * piece_width[id(text)]
+            if too_wide or any(box.overlaps(k) for k in kept):
+                text.remove()
+            else:
+                kept.append(box.expanded(1.04, 1.1))
 
 
 def _draw_arena(ax: Any, arena: dict[str, Any], doors_open: dict[str, bool]) -> list[Any]:
@@ -393,8 +452,9 @@ def _draw_arena(ax: Any, arena: dict[str, Any], doors_open: dict[str, bool]) -> 
         polys = [np.asarray(r["polygon"], dtype=float) for r in rooms]
         ax.add_collection(PolyCollection(polys, facecolors=colours, edgecolors="none", zorder=0))
         for r in rooms:
-            ax.text(*_centre(r["polygon"]), r["name"], ha="center", va="center", fontsize=9,
-                    color="#555555", style="italic", zorder=1)  # fmt: skip
+            x, y, ha, va = _room_label_at(r, rooms)
+            ax.text(x, y, r["name"], ha=ha, va=va, fontsize=9, color="#555555", style="italic",
+                    zorder=8, alpha=0.85, gid="label:room")  # fmt: skip
     furniture = arena.get("furniture", [])
     if furniture:
         polys = [np.asarray(f["polygon"], dtype=float) for f in furniture]
@@ -402,7 +462,7 @@ def _draw_arena(ax: Any, arena: dict[str, Any], doors_open: dict[str, bool]) -> 
                                          linewidths=0.8, zorder=2))  # fmt: skip
         for f in furniture:
             ax.text(*_centre(f["polygon"]), f["name"], ha="center", va="center", fontsize=6,
-                    color=_LABEL, zorder=3)  # fmt: skip
+                    color=_LABEL, zorder=3, gid="label:furniture")  # fmt: skip
         handles.append(Patch(facecolor=_FURNITURE, edgecolor=_FURNITURE_EDGE, label="furniture"))
     walls = arena.get("walls", [])
     if walls:
@@ -416,11 +476,11 @@ def _draw_arena(ax: Any, arena: dict[str, Any], doors_open: dict[str, bool]) -> 
         segs = [(tuple(d["a"]), tuple(d["b"])) for d in doors]
         colours = [_DOOR_OPEN if o else _DOOR_CLOSED for o in is_open]
         ax.add_collection(LineCollection(segs, colors=colours, linewidths=4.5, capstyle="butt",
-                                         zorder=5))  # fmt: skip
+                                         zorder=5, gid="doors"))  # fmt: skip
         for d in doors:
             mid = ((d["a"][0] + d["b"][0]) / 2, (d["a"][1] + d["b"][1]) / 2)
             ax.annotate(d["name"], mid, xytext=(4, -9), textcoords="offset points", fontsize=6,
-                        color=_LABEL, zorder=6)  # fmt: skip
+                        color=_LABEL, zorder=6, gid="label:door")  # fmt: skip
         if any(is_open):
             handles.append(_proxy("door (open at end)", color=_DOOR_OPEN, linewidth=4.5,
                                   linestyle="-"))  # fmt: skip
@@ -434,7 +494,7 @@ def _draw_arena(ax: Any, arena: dict[str, Any], doors_open: dict[str, bool]) -> 
                 zorder=6, **style)  # fmt: skip
         for p in locations:
             ax.annotate(p["name"], (p["x"], p["y"]), xytext=(3, -8), textcoords="offset points",
-                        fontsize=6, color=_LOCATION, zorder=6)  # fmt: skip
+                        fontsize=6, color=_LOCATION, zorder=6, gid="label:location")  # fmt: skip
         handles.append(_proxy("named location", **style))
     return handles
 
@@ -535,7 +595,7 @@ def _draw_events(ax: Any, trace: Trace, robot: Track) -> list[Any]:
     if collisions:
         style = {"marker": "x", "markersize": 9, "markeredgewidth": 2.2, "color": _COLLISION}
         c = np.array([[e.data["x_m"], e.data["y_m"]] for e in collisions])
-        ax.plot(c[:, 0], c[:, 1], linestyle="none", zorder=13, **style)
+        ax.plot(c[:, 0], c[:, 1], linestyle="none", zorder=16, **style)
         handles.append(_proxy("collision", **style))
 
     scored = False
@@ -548,7 +608,7 @@ def _draw_events(ax: Any, trace: Trace, robot: Track) -> list[Any]:
                 markeredgewidth=0.7, color=_SCORE_PLUS if pts >= 0 else _SCORE_MINUS,
                 zorder=14)  # fmt: skip
         ax.annotate(_signed(pts), (p[0], p[1]), xytext=(7, 5), textcoords="offset points",
-                    fontsize=8, fontweight="bold", zorder=15,
+                    fontsize=8, fontweight="bold", zorder=15, gid="label:score",
                     bbox={"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none",
                           "alpha": 0.75})  # fmt: skip
         scored = True
@@ -564,8 +624,9 @@ def _draw_topview(fig: Figure, trace: Trace) -> None:
     robot = trace.robot_track().present()
     people = trace.people_tracks()
     goals = trace.events_of(ev.NAV_GOAL)
-    goal_xy = np.array([[g.data["x_m"], g.data["y_m"]] for g in goals]).reshape(-1, 2)
-    extent = _extent([robot.poses, goal_xy, *(p.poses for p in people.values())],
+    targets = goals + trace.events_of(ev.POINT_AT) + trace.events_of(ev.COLLISION)
+    target_xy = np.array([[e.data["x_m"], e.data["y_m"]] for e in targets]).reshape(-1, 2)
+    extent = _extent([robot.poses, target_xy, *(p.poses for p in people.values())],
                      arena.get("bounds_m"))  # fmt: skip
     span_m = max(extent[2] - extent[0], extent[3] - extent[1])
 
@@ -596,13 +657,20 @@ def _draw_topview(fig: Figure, trace: Trace) -> None:
         loc = "outside lower center" if wide else "outside right upper"
         ncols = min(len(handles), 5) if wide else 1
         fig.legend(handles=handles, loc=loc, ncols=ncols, fontsize=7, frameon=False)
+    _declutter(fig, ax, arena.get("furniture", []))
+
+
+def topview_figure(trace: Trace) -> Figure:
+    """The top view of the trial on its own Agg canvas (8 x 6 in at 110 dpi)."""
+    fig = Figure(figsize=FIG_SIZE_IN, dpi=FIG_DPI, layout="constrained")
+    FigureCanvasAgg(fig)
+    _draw_topview(fig, trace)
+    return fig
 
 
 def topview_png(trace: Trace) -> bytes:
     """The top view of the trial as PNG bytes (about 880 x 660 px)."""
-    fig = Figure(figsize=FIG_SIZE_IN, dpi=FIG_DPI, layout="constrained")
-    FigureCanvasAgg(fig)
-    _draw_topview(fig, trace)
+    fig = topview_figure(trace)
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=FIG_DPI)
     return buf.getvalue()

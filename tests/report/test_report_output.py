@@ -7,11 +7,17 @@ import re
 from pathlib import Path
 
 import matplotlib.image as mpimg
-import numpy as np
 import pytest
+from matplotlib.colors import to_rgba
 from report_trace_fixtures import ARENA, END, SAID_SCRIPT, SHEET, trial_records, write_lines
 
-from executive.report import md_escape, report_html, report_text, topview_png, write_report
+from executive.report import (
+    md_escape,
+    report_html,
+    report_text,
+    topview_figure,
+    write_report,
+)
 from executive.trace_reader import load_trace
 
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
@@ -82,7 +88,7 @@ def test_html_escapes_and_embeds_png(trial_dir: Path, tmp_path: Path) -> None:
     embedded = base64.b64decode(m.group(1))
     assert embedded.startswith(PNG_MAGIC)
     assert embedded == (tmp_path / "topview.png").read_bytes()
-    assert '<span class="outcome FAILURE">FAILURE</span>' in page
+    assert '<span class="outcome FAILURE">FAILURE</span> NavigateTo failed: exit blocked' in page
     for item in END["items"]:
         assert f"<td>{item['id']}</td>" in page
 
@@ -106,33 +112,57 @@ def test_png_is_valid_and_plausible(trial_dir: Path, tmp_path: Path) -> None:
     assert len({tuple(px) for px in img[::7, ::7, :3].reshape(-1, 3).round(2)}) > 50
 
 
-def test_png_draws_door_state_at_end(tmp_path: Path) -> None:
-    """The entrance ends closed (red) and the kitchen door stays open (green)."""
-    recs = [r for r in trial_records() if r.get("e") not in ("truth", "robot_pose")]
-    door = {"name": "d", "a": [0.0, 0.0], "b": [10.0, 0.0], "open": False}
-    empty = {key: [] for key in ("people", "rooms", "furniture", "locations", "walls")}
-    recs[1] = {**ARENA, **empty, "doors": [door]}
-    recs = [r for r in recs if r.get("e") != "door"]
-    recs.insert(-1, {"k": "event", "t": 39.0, "e": "door", "d": {"door": "d", "open": True}})
-    img_open = _rgb(topview_png(load_trace(write_lines(tmp_path / "a", recs))), tmp_path / "a.png")
-    recs[-2] = {"k": "event", "t": 39.0, "e": "door", "d": {"door": "d", "open": False}}
-    img_closed = _rgb(
-        topview_png(load_trace(write_lines(tmp_path / "b", recs))), tmp_path / "b.png"
-    )
-    green, red = (0x2C, 0xA0, 0x2C), (0xD6, 0x27, 0x28)
-    assert _count(img_open, green) > 200 and _count(img_closed, green) < _count(img_open, green)
-    assert _count(img_closed, red) > _count(img_open, red) + 200
+def test_topview_door_colours_follow_door_events(trial_dir: Path) -> None:
+    """The entrance opens at 3 s and closes at 35 s: red at the end; the kitchen door stays
+    open: green."""
+    fig = topview_figure(load_trace(trial_dir))
+    ax = fig.axes[0]
+    (doors,) = [c for c in ax.collections if c.get_gid() == "doors"]
+    colours = [tuple(c) for c in doors.get_colors()]
+    assert colours == [to_rgba("#d62728"), to_rgba("#2ca02c")]  # arena order: entrance, kitchen
 
 
-def _rgb(png: bytes, path: Path) -> np.ndarray:
-    """The PNG as an (H, W, 3) int array of 0..255."""
-    path.write_bytes(png)
-    return (mpimg.imread(path)[:, :, :3] * 255).round().astype(int)
+def test_topview_door_open_at_end_is_green(tmp_path: Path) -> None:
+    recs = [r for r in trial_records() if not (r.get("e") == "door" and r["t"] == 35.0)]
+    fig = topview_figure(load_trace(write_lines(tmp_path, recs)))
+    (doors,) = [c for c in fig.axes[0].collections if c.get_gid() == "doors"]
+    assert [tuple(c) for c in doors.get_colors()] == [to_rgba("#2ca02c")] * 2
 
 
-def _count(img: np.ndarray, colour: tuple[int, int, int]) -> int:
-    """Pixels within 6 levels of ``colour``."""
-    return int(((abs(img - colour) <= 6).all(axis=2)).sum())
+def test_topview_legend_and_labels(trial_dir: Path) -> None:
+    fig = topview_figure(load_trace(trial_dir))
+    (legend,) = fig.legends
+    labels = [t.get_text() for t in legend.get_texts()]
+    for expected in ("wall", "furniture", "named location", "person: Alice", "person: Bob",
+                     "robot path", "robot start", "robot end", "navigation goal", "said",
+                     "pointed at", "collision", "score (points)"):  # fmt: skip
+        assert expected in labels
+    ax = fig.axes[0]
+    texts = {t.get_text() for t in ax.texts}
+    assert {"living room", "kitchen", "bedroom", "couch", "table", "+100", "-30"} <= texts
+    assert ax.get_aspect() == 1.0
+    assert "FAILURE — score 170 / 300" in fig.get_suptitle()
+
+
+def test_topview_declutters_names(tmp_path: Path) -> None:
+    """A long name on a small chair is dropped; score labels never overlap each other."""
+    recs = trial_records()
+    chair = {"name": "kitchen_chair_number_4", "kind": "chair",
+             "polygon": [[8.0, 3.0], [8.3, 3.0], [8.3, 3.3], [8.0, 3.3]]}  # fmt: skip
+    recs[1] = {**ARENA, "furniture": [*ARENA["furniture"], chair]}
+    for t in (39.9, 40.0):  # two more scores at the same spot
+        recs.insert(-1, {"k": "event", "t": t, "e": "score",
+                         "d": {"item": "enter_arena", "points": 100, "note": None}})  # fmt: skip
+    fig = topview_figure(load_trace(write_lines(tmp_path, recs)))
+    ax = fig.axes[0]
+    texts = [t.get_text() for t in ax.texts]
+    assert "kitchen_chair_number_4" not in texts
+    assert "table" in texts
+    renderer = fig.canvas.get_renderer()
+    scores = [t.get_window_extent(renderer) for t in ax.texts if t.get_gid() == "label:score"]
+    assert len(scores) == 5
+    for i, a in enumerate(scores):
+        assert not any(a.overlaps(b) for b in scores[i + 1 :])
 
 
 def test_incomplete_trace_is_reported(tmp_path: Path) -> None:
