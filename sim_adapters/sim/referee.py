@@ -83,6 +83,10 @@ class Judge:
         """Called at the onset of each contact."""
         return None
 
+    def on_robot_pointed(self, truth: TruthView, x_m: float, y_m: float, z_m: float) -> str | None:
+        """Called when the robot finishes a pointing gesture at a map point."""
+        return None
+
     def on_finish(self, truth: TruthView | None, outcome: str) -> list[str]:
         """Called once when the trial ends; items decided at the end award here."""
         return []
@@ -358,6 +362,14 @@ class SimReferee:
             return
         for slot in self._slots:
             note = slot.judge.on_collision(truth, with_what)
+            if note is not None:
+                self._award(slot, truth.t_s, note)
+
+    def on_robot_pointed(self, truth: TruthView, x_m: float, y_m: float, z_m: float) -> None:
+        if self._finished is not None:
+            return
+        for slot in self._slots:
+            note = slot.judge.on_robot_pointed(truth, x_m, y_m, z_m)
             if note is not None:
                 self._award(slot, truth.t_s, note)
 

@@ -1,0 +1,65 @@
+"""The ``sim`` adapter: an embedded, deterministic 2D home simulator.
+
+Registered as the ``athome.adapters`` entry point ``sim``. :func:`create_session` resolves and
+loads the scenario, builds the world with the trial's seed, and a referee that scores the
+task's score sheet from ground truth.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from executive.adapter import AdapterOptions
+from executive.events import EventSink
+from sim_adapters.sim.referee import SimReferee
+from sim_adapters.sim.robot import SimRobot
+from sim_adapters.sim.scenario.loader import load_scenario, resolve_scenario
+from sim_adapters.sim.scenario.schema import Scenario
+from sim_adapters.sim.world import SimWorld, WorldConfig
+from world_model.places import SemanticMap
+
+
+class SimSession:
+    """One trial in the simulator: the robot port, the referee and the world behind them."""
+
+    def __init__(
+        self,
+        scenario: Scenario,
+        options: AdapterOptions,
+        *,
+        source: str = "",
+        config: WorldConfig | None = None,
+    ) -> None:
+        self.scenario = scenario
+        self.source = source
+        self.world = SimWorld(scenario, options.seed, config=config)
+        self.referee = SimReferee(options.score_sheet, scenario.semantic_map())
+        self.world.referee = self.referee
+        self.robot = SimRobot(self.world)
+        self._closed = False
+
+    def semantic_map(self) -> SemanticMap:
+        """A fresh copy of the arena as prior knowledge (the robot may add learned places)."""
+        return self.scenario.semantic_map()
+
+    def attach(self, sink: EventSink) -> None:
+        self.world.attach(sink)
+        self.referee.attach(sink)
+
+    def describe(self) -> dict[str, Any]:
+        out = self.world.describe()
+        out["scenario_file"] = self.source
+        if self.scenario.trial is not None:
+            out["trial"] = self.scenario.trial.model_dump(exclude_none=True)
+        return out
+
+    def close(self) -> None:
+        self._closed = True
+
+
+def create_session(options: AdapterOptions) -> SimSession:
+    """Build a simulator session (ScenarioError for a bad scenario, JudgeError for a bad sheet)."""
+    name = options.scenario if options.scenario is not None else options.default_scenario
+    path = resolve_scenario(str(name))
+    scenario = load_scenario(path)
+    return SimSession(scenario, options, source=str(path))

@@ -1,0 +1,288 @@
+"""The simulated base's controller: velocity commands, navigation goals and given paths.
+
+Like Nav2 in miniature: ``navigate`` plans on the inflated occupancy grid and follows the path
+with pure pursuit, planning again when a door opens or closes or when a person has blocked the
+path for a while; ``follow`` drives along given waypoints without planning. One goal at a time:
+a new goal or a velocity command pre-empts the old goal (it fails, saying so).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from typing import Literal, Protocol
+
+import numpy as np
+
+from executive.port import ActionHandle
+from sim_adapters.sim.nav.diff_drive import DiffDriveLimits, wrap_angle
+from sim_adapters.sim.nav.path_follower import PathFollower
+from sim_adapters.sim.nav.planner import PlanResult
+from world_model.geometry import Pose2D
+
+BLOCKED_REPLAN_S = 2.0
+"""After the path has been blocked by a person this long, plan around people [s]."""
+BLOCKED_TIMEOUT_S = 20.0
+"""A goal whose path stays blocked this long fails [s]."""
+STUCK_S = 10.0
+"""A goal during which the robot has not moved for this long is re-planned, then fails [s]."""
+CHECK_AHEAD_M = 1.0
+"""How far along the path ahead people are looked for [m]."""
+AHEAD_SAMPLES = 11
+MOVED_M = 0.05
+TURNED_RAD = 0.1
+
+Mode = Literal["idle", "velocity", "navigate", "path"]
+
+
+class NavHost(Protocol):
+    """What the controller needs from the world."""
+
+    @property
+    def t_s(self) -> float: ...
+
+    def robot_xyth(self) -> tuple[float, float, float]: ...
+
+    def plan_robot(
+        self, start_xy: tuple[float, float], goal_xy: tuple[float, float], tolerance_m: float,
+        around_people: bool,
+    ) -> PlanResult: ...  # fmt: skip
+
+    def closed_doors(self) -> list[str]: ...
+
+    def person_blocking(self, points_xy: np.ndarray) -> str | None:
+        """Id of a person whose body (grown by the robot's radius) covers any of the points."""
+        ...
+
+    def grid_blocked(self, points_xy: np.ndarray) -> bool:
+        """Whether any point lies in an occupied cell of the robot's inflated grid."""
+        ...
+
+
+class BaseController:
+    """Turns the current goal into a velocity command each physics step."""
+
+    def __init__(self, limits: DiffDriveLimits) -> None:
+        self.limits = limits
+        self.mode: Mode = "idle"
+        self.handle: ActionHandle[None] | None = None
+        self._cmd = (0.0, 0.0)
+        self._follower: PathFollower | None = None
+        self._path: np.ndarray | None = None
+        self._cum: np.ndarray | None = None
+        self._goal: Pose2D | None = None
+        self._tol = (0.15, 0.3)
+        self._replan = False
+        self._blocked_since: float | None = None
+        self._blocked_by = ""
+        self._planned_around_people = False
+        self._still_since = 0.0
+        self._anchor = (0.0, 0.0, 0.0)
+        self._stuck_replans = 0
+
+    # ------------------------------------------------------------------ commands
+    def _preempt(self, why: str) -> None:
+        if self.handle is not None:
+            self.handle.fail(why)
+        self.handle = None
+        self._follower = None
+        self._path = None
+
+    def _new_handle(self, kind: str) -> ActionHandle[None]:
+        box: list[ActionHandle[None]] = []
+        handle: ActionHandle[None] = ActionHandle(kind, on_cancel=lambda: self._cancelled(box[0]))
+        box.append(handle)
+        return handle
+
+    def _cancelled(self, handle: ActionHandle[None]) -> None:
+        if handle is self.handle:
+            self.handle = None
+            self._follower = None
+            self._path = None
+            self.mode = "idle"
+            self._cmd = (0.0, 0.0)
+
+    def navigate(
+        self, host: NavHost, goal: Pose2D, tolerance_m: float, tolerance_rad: float
+    ) -> ActionHandle[None]:
+        self._preempt("preempted by a new navigation goal")
+        handle = self._new_handle("navigate_to")
+        if not (
+            math.isfinite(goal.x_m) and math.isfinite(goal.y_m) and math.isfinite(goal.theta_rad)
+        ):
+            handle.fail(f"goal must be finite, got {goal}")
+            return handle
+        if not (tolerance_m > 0 and tolerance_rad > 0):
+            handle.fail(f"tolerances must be positive, got {tolerance_m} m, {tolerance_rad} rad")
+            return handle
+        self.handle, self.mode, self._goal = handle, "navigate", goal
+        self._tol = (tolerance_m, tolerance_rad)
+        self._reset_watchdogs(host)
+        self._plan(host, around_people=False)
+        return handle
+
+    def follow(self, host: NavHost, path: Sequence[Pose2D]) -> ActionHandle[None]:
+        self._preempt("preempted by a new path")
+        handle = self._new_handle("follow_path")
+        if len(path) == 0:
+            handle.fail("empty path")
+            return handle
+        pts = np.array([[p.x_m, p.y_m] for p in path], dtype=np.float64)
+        if not np.all(np.isfinite(pts)):
+            handle.fail("path has non-finite waypoints")
+            return handle
+        x, y, _ = host.robot_xyth()
+        self.handle, self.mode, self._goal = handle, "path", path[-1]
+        self._tol = (0.15, 0.3)
+        self._reset_watchdogs(host)
+        self._start_following(np.vstack([[x, y], pts]))
+        return handle
+
+    def set_velocity(self, v_mps: float, w_radps: float) -> None:
+        if not (math.isfinite(v_mps) and math.isfinite(w_radps)):
+            raise ValueError(f"velocity command must be finite, got ({v_mps}, {w_radps})")
+        self._preempt("preempted by a velocity command")
+        self.mode = "velocity"
+        self._cmd = (v_mps, w_radps)
+
+    def stop(self) -> None:
+        if self.handle is not None:
+            self.handle.cancel()
+        self.handle = None
+        self._follower = None
+        self._path = None
+        self.mode = "idle"
+        self._cmd = (0.0, 0.0)
+
+    def doors_changed(self) -> None:
+        """A door opened or closed: a navigation goal plans again next step."""
+        if self.mode == "navigate":
+            self._replan = True
+
+    # ------------------------------------------------------------------ per step
+    def command(self, host: NavHost) -> tuple[float, float]:
+        """The velocity command [m/s, rad/s] for this step."""
+        if self.mode == "velocity":
+            return self._cmd
+        if self.mode == "idle" or self.handle is None:
+            self.mode = "idle"
+            return (0.0, 0.0)
+        if self._replan:
+            self._replan = False
+            if not self._plan(host, around_people=self._planned_around_people):
+                return (0.0, 0.0)
+        follower = self._follower
+        if follower is None:
+            return (0.0, 0.0)
+        x, y, th = host.robot_xyth()
+        t = host.t_s
+        # Watchdog: the robot has not moved for a long time (pushing into something).
+        ax, ay, ath = self._anchor
+        if math.hypot(x - ax, y - ay) > MOVED_M or abs(wrap_angle(th - ath)) > TURNED_RAD:
+            self._anchor, self._still_since = (x, y, th), t
+        elif t - self._still_since > STUCK_S and self._blocked_since is None:
+            if self.mode == "navigate" and self._stuck_replans < 1:
+                self._stuck_replans += 1
+                self._still_since = t
+                if not self._plan(host, around_people=True):
+                    return (0.0, 0.0)
+            else:
+                self._finish_failed(f"the robot is stuck: it has not moved for {STUCK_S:.0f} s")
+                return (0.0, 0.0)
+        # People (or, on a given path, closed doors) in the way: wait, then plan around them.
+        blocker = self._blocked(host)
+        if blocker is not None:
+            if self._blocked_since is None:
+                self._blocked_since, self._blocked_by = t, blocker
+                self.handle.feedback(f"waiting: path blocked by {blocker}")
+            waited = t - self._blocked_since
+            if waited >= BLOCKED_TIMEOUT_S:
+                self._finish_failed(f"path blocked by {self._blocked_by} for {waited:.0f} s")
+                return (0.0, 0.0)
+            if (
+                self.mode == "navigate"
+                and waited >= BLOCKED_REPLAN_S
+                and not self._planned_around_people
+            ):
+                self._plan(host, around_people=True)
+            return (0.0, 0.0)
+        if self._blocked_since is not None:
+            self._blocked_since = None
+            self.handle.feedback("driving")
+        v, w, done = follower.command(x, y, th)
+        if done:
+            handle, self.handle = self.handle, None
+            self._follower = None
+            self.mode = "idle"
+            handle.succeed(message="goal reached")
+            return (0.0, 0.0)
+        return (v, w)
+
+    # ------------------------------------------------------------------ internals
+    def _reset_watchdogs(self, host: NavHost) -> None:
+        self._replan = False
+        self._blocked_since = None
+        self._planned_around_people = False
+        self._still_since = host.t_s
+        self._anchor = host.robot_xyth()
+        self._stuck_replans = 0
+
+    def _finish_failed(self, reason: str) -> None:
+        handle, self.handle = self.handle, None
+        self._follower = None
+        self._path = None
+        self.mode = "idle"
+        if handle is not None:
+            handle.fail(reason)
+
+    def _plan(self, host: NavHost, around_people: bool) -> bool:
+        goal = self._goal
+        assert goal is not None
+        x, y, _ = host.robot_xyth()
+        tol_m = self._tol[0]
+        result = host.plan_robot((x, y), (goal.x_m, goal.y_m), tol_m + 0.1, around_people)
+        if not result.ok and around_people:
+            return False  # people may move; keep waiting on the old path
+        if not result.ok:
+            closed = host.closed_doors()
+            doors = f" (closed doors: {', '.join(closed)})" if closed else ""
+            self._finish_failed(f"no path: {result.reason}{doors}")
+            return False
+        self._planned_around_people = around_people
+        self._blocked_since = None
+        self._start_following(result.path_m)
+        if self.handle is not None:
+            self.handle.feedback(f"following a {result.length_m:.1f} m path")
+        return True
+
+    def _start_following(self, path: np.ndarray) -> None:
+        goal = self._goal
+        assert goal is not None
+        lim = self.limits
+        self._follower = PathFollower(
+            path,
+            goal.theta_rad,
+            tolerance_m=self._tol[0],
+            tolerance_rad=self._tol[1],
+            max_linear_mps=lim.max_linear_mps,
+            max_angular_radps=lim.max_angular_radps,
+        )
+        self._path = path
+        seg = np.hypot(*np.diff(path, axis=0).T) if path.shape[0] > 1 else np.zeros(0)
+        self._cum = np.concatenate([[0.0], np.cumsum(seg)])
+
+    def _blocked(self, host: NavHost) -> str | None:
+        follower, path, cum = self._follower, self._path, self._cum
+        if follower is None or path is None or cum is None or path.shape[0] < 2:
+            return None
+        s0 = follower.progress_m
+        if s0 >= cum[-1]:
+            return None
+        s = np.linspace(s0, min(cum[-1], s0 + CHECK_AHEAD_M), AHEAD_SAMPLES)
+        pts = np.column_stack([np.interp(s, cum, path[:, 0]), np.interp(s, cum, path[:, 1])])
+        who = host.person_blocking(pts[1:])
+        if who is not None:
+            return who
+        if self.mode == "path" and host.grid_blocked(pts[1:]):
+            return "an obstacle"
+        return None

@@ -1,0 +1,625 @@
+"""Scripted people: each person runs its scenario script, one step after the other.
+
+Every step kind is a small runner class with ``update(person, host, dt_s) -> bool`` (True when
+the step is finished). Runners only talk to the world through :class:`PeopleHost`, so they
+can be tested with a fake world. Poses are in the map frame [m, rad]; times in simulated
+seconds.
+
+Simplifications (documented, deliberate): people walk along paths planned on the occupancy
+grid and stop while the robot blocks their way; they pass through each other; opening or
+closing a door is instantaneous once they are within :data:`DOOR_REACH_M` of it.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from typing import Any, Protocol
+
+import numpy as np
+
+from sim_adapters.sim.doors import DoorState
+from sim_adapters.sim.scenario.schema import PersonSpec
+from sim_adapters.sim.scenario.steps import (
+    ArriveStep,
+    CloseDoorStep,
+    FollowRobotStep,
+    GoToStep,
+    KnockStep,
+    LeaveStep,
+    OpenDoorStep,
+    PaceStep,
+    RingBellStep,
+    SayStep,
+    SitStep,
+    StepModel,
+    SwapSeatsStep,
+    WaitForRobotStep,
+    WaitForRobotToSayStep,
+    WaitStep,
+    WaitUntilStep,
+)
+from sim_adapters.sim.speech import contains_phrase
+
+PERSON_RADIUS_M = 0.25
+"""A person's footprint as a circle [m] (for planning, collisions, door clearance)."""
+DOOR_REACH_M = 1.5
+"""A person opens or closes a door only from within this distance of it [m]."""
+DOOR_APPROACH_M = 0.7
+"""Where a person stands to operate a door: this far from its centre, on their side [m]."""
+FOLLOW_GAP_M = 1.0
+"""How far behind the robot a following person keeps [m]."""
+SEAT_APPROACH_M = 0.5
+"""A person walks to this far in front of a seat before sitting down [m]."""
+POINT_MEMORY_S = 5.0
+"""A ``sit`` without a seat accepts a robot pointing gesture made up to this long before it."""
+REPLAN_PERIOD_S = 1.0
+"""How often a walk that could not be planned, or a follower, plans again [s]."""
+TURN_RATE_RADPS = 3.0
+"""How fast people turn to face the robot [rad/s]."""
+STILL_LINEAR_MPS = 0.02
+STILL_ANGULAR_RADPS = 0.05
+ARRIVED_M = 0.05
+"""A walk is over when the person is this close to its end [m]."""
+LEAVE_BEYOND_M = 1.0
+"""A leaving person walks this far past the door before disappearing [m]."""
+
+
+class ScriptError(RuntimeError):
+    """A script cannot go on (e.g. swapping seats with someone who is not seated)."""
+
+
+class PeopleHost(Protocol):
+    """What scripts may read and change in the world."""
+
+    @property
+    def t_s(self) -> float: ...
+
+    @property
+    def earshot_m(self) -> float: ...
+
+    def place_xyth(self, name: str) -> tuple[float, float, float]:
+        """Pose of a named location [m, m, rad]."""
+        ...
+
+    def seat_xyth(self, seat_id: str) -> tuple[float, float, float]: ...
+
+    def seat_ids(self) -> Sequence[str]: ...
+
+    def door(self, name: str) -> DoorState: ...
+
+    def set_door(self, name: str, is_open: bool, by: str) -> None: ...
+
+    def door_obstructed(self, name: str) -> bool:
+        """Whether the robot or a person stands in the doorway (it cannot close)."""
+        ...
+
+    def plan_walk(
+        self, start_xy: tuple[float, float], goal_xy: tuple[float, float]
+    ) -> np.ndarray | None:
+        """A ``(P, 2)`` walkable path for a person [m], or None if there is none."""
+        ...
+
+    def robot_xyth(self) -> tuple[float, float, float]: ...
+
+    def robot_speed(self) -> tuple[float, float]: ...
+
+    def robot_blocks(self, x_m: float, y_m: float) -> bool:
+        """Whether a person centred at (x, y) would touch the robot."""
+        ...
+
+    def person_say(self, person_id: str, text: str) -> float:
+        """Start saying ``text`` now; returns when the sentence ends [s]."""
+        ...
+
+    def emit(self, kind: str, data: dict[str, Any]) -> None: ...
+
+    def last_point_at(self) -> tuple[float, float, float] | None:
+        """``(t_s, x_m, y_m)`` of the robot's last finished pointing gesture, if any."""
+        ...
+
+    def person(self, person_id: str) -> Person: ...
+
+
+@dataclass(slots=True)
+class HeardSentence:
+    """A sentence of the robot as one person heard it."""
+
+    t_s: float
+    text: str
+    distance_m: float
+
+
+@dataclass(slots=True)
+class Person:
+    """Ground-truth state of one scripted person."""
+
+    spec: PersonSpec
+    present: bool
+    x_m: float = 0.0
+    y_m: float = 0.0
+    theta_rad: float = 0.0
+    speed_mps: float = 0.0
+    seat: str | None = None
+    heard: list[HeardSentence] = field(default_factory=list)
+    step_index: int = 0
+    runner: StepRunner | None = None
+    held: bool = False
+    """True while another person's step moves this one (a seat swap); its own script waits."""
+    finished: bool = False
+
+    @property
+    def id(self) -> str:
+        return self.spec.id
+
+    @property
+    def sitting(self) -> bool:
+        return self.seat is not None
+
+    def stand_up(self) -> None:
+        self.seat = None
+
+    def face(self, x_m: float, y_m: float, dt_s: float) -> None:
+        """Turn toward a point at :data:`TURN_RATE_RADPS`."""
+        want = math.atan2(y_m - self.y_m, x_m - self.x_m)
+        err = _wrap(want - self.theta_rad)
+        limit = TURN_RATE_RADPS * dt_s
+        self.theta_rad = _wrap(self.theta_rad + max(-limit, min(limit, err)))
+
+
+def _wrap(a: float) -> float:
+    return math.pi - (math.pi - a) % (2.0 * math.pi)
+
+
+# --------------------------------------------------------------------------- walking
+
+
+class Walk:
+    """Walks a person along a planned path at a speed, pausing while the robot is in the way."""
+
+    __slots__ = ("goal", "speed_mps", "path", "index", "tolerance_m", "_next_plan_s")
+
+    def __init__(
+        self, goal_xy: tuple[float, float], speed_mps: float, tolerance_m: float = ARRIVED_M
+    ) -> None:
+        self.goal = goal_xy
+        self.speed_mps = speed_mps
+        self.tolerance_m = tolerance_m
+        self.path: np.ndarray | None = None
+        self.index = 1
+        self._next_plan_s = -math.inf
+
+    def replan(self) -> None:
+        """Forget the path (a door changed); the next update plans again."""
+        self.path = None
+        self._next_plan_s = -math.inf
+
+    def update(self, p: Person, host: PeopleHost, dt_s: float) -> bool:
+        """Move one step; True once the goal is reached."""
+        p.speed_mps = 0.0
+        gx, gy = self.goal
+        if math.hypot(gx - p.x_m, gy - p.y_m) <= self.tolerance_m:
+            return True
+        if self.path is None:
+            if host.t_s < self._next_plan_s:
+                return False
+            self._next_plan_s = host.t_s + REPLAN_PERIOD_S
+            self.path = host.plan_walk((p.x_m, p.y_m), self.goal)
+            self.index = 1
+            if self.path is None:
+                return False
+            p.stand_up()
+        path = self.path
+        budget = self.speed_mps * dt_s
+        x, y = p.x_m, p.y_m
+        while budget > 1e-12 and self.index < path.shape[0]:
+            tx, ty = float(path[self.index, 0]), float(path[self.index, 1])
+            d = math.hypot(tx - x, ty - y)
+            if d <= budget:
+                x, y, budget = tx, ty, budget - d
+                self.index += 1
+            else:
+                f = budget / d
+                x, y, budget = x + f * (tx - x), y + f * (ty - y), 0.0
+        if host.robot_blocks(x, y):
+            return False
+        moved = math.hypot(x - p.x_m, y - p.y_m)
+        if moved > 1e-9:
+            p.theta_rad = math.atan2(y - p.y_m, x - p.x_m)
+            p.speed_mps = moved / dt_s
+        p.x_m, p.y_m = x, y
+        if self.index >= path.shape[0]:
+            return True  # at the end of the path (the goal, or the free point nearest to it)
+        return math.hypot(gx - x, gy - y) <= self.tolerance_m
+
+
+# --------------------------------------------------------------------------- step runners
+
+
+class StepRunner:
+    """One script step in progress."""
+
+    def update(self, p: Person, host: PeopleHost, dt_s: float) -> bool:
+        raise NotImplementedError
+
+    def doors_changed(self) -> None:
+        """A door opened or closed: walking steps plan again."""
+
+
+class _Wait(StepRunner):
+    def __init__(self, step: WaitStep, host: PeopleHost) -> None:
+        self.until_s = host.t_s + step.duration_s
+
+    def update(self, p: Person, host: PeopleHost, dt_s: float) -> bool:
+        return host.t_s >= self.until_s - 1e-9
+
+
+class _WaitUntil(StepRunner):
+    def __init__(self, step: WaitUntilStep, host: PeopleHost) -> None:
+        self.until_s = step.t_s
+
+    def update(self, p: Person, host: PeopleHost, dt_s: float) -> bool:
+        return host.t_s >= self.until_s - 1e-9
+
+
+class _Arrive(StepRunner):
+    def __init__(self, step: ArriveStep, host: PeopleHost) -> None:
+        self.step = step
+
+    def update(self, p: Person, host: PeopleHost, dt_s: float) -> bool:
+        if self.step.t_s is not None and host.t_s < self.step.t_s - 1e-9:
+            return False
+        x, y, th = host.place_xyth(self.step.at)
+        if host.robot_blocks(x, y):
+            return False
+        p.x_m, p.y_m, p.theta_rad, p.present, p.seat = x, y, th, True, None
+        host.emit("person_arrived", {"person": p.id, "at": self.step.at})
+        return True
+
+
+class _RingBell(StepRunner):
+    def __init__(self, step: RingBellStep, host: PeopleHost) -> None:
+        pass
+
+    def update(self, p: Person, host: PeopleHost, dt_s: float) -> bool:
+        host.emit("doorbell", {"person": p.id})
+        return True
+
+
+class _Knock(StepRunner):
+    def __init__(self, step: KnockStep, host: PeopleHost, doors: Sequence[str]) -> None:
+        self.doors = doors
+
+    def update(self, p: Person, host: PeopleHost, dt_s: float) -> bool:
+        door = min(self.doors, key=lambda d: host.door(d).distance_m(p.x_m, p.y_m), default=None)
+        host.emit("knock", {"person": p.id, "door": door})
+        return True
+
+
+class _GoTo(StepRunner):
+    def __init__(self, step: GoToStep, host: PeopleHost) -> None:
+        if isinstance(step.target, str):
+            x, y, _ = host.place_xyth(step.target)
+        else:
+            x, y = step.target
+        self.walk = Walk((x, y), step.speed_mps)
+
+    def update(self, p: Person, host: PeopleHost, dt_s: float) -> bool:
+        return self.walk.update(p, host, dt_s)
+
+    def doors_changed(self) -> None:
+        self.walk.replan()
+
+
+class _Door(StepRunner):
+    """Walk within reach of a door (if needed), then open or close it."""
+
+    def __init__(self, door: str, is_open: bool, walk_speed_mps: float = 1.0) -> None:
+        self.door = door
+        self.is_open = is_open
+        self.speed = walk_speed_mps
+        self.walk: Walk | None = None
+
+    def update(self, p: Person, host: PeopleHost, dt_s: float) -> bool:
+        door = host.door(self.door)
+        if door.distance_m(p.x_m, p.y_m) > DOOR_REACH_M:
+            if self.walk is None:
+                side = door.side_of(p.x_m, p.y_m) or 1.0
+                self.walk = Walk(door.approach_point(side, DOOR_APPROACH_M), self.speed, 0.1)
+            self.walk.update(p, host, dt_s)
+            return False
+        p.speed_mps = 0.0
+        if door.is_open == self.is_open:
+            return True
+        if not self.is_open and host.door_obstructed(self.door):
+            return False
+        cx, cy = door.centre
+        p.face(cx, cy, 1.0)
+        host.set_door(self.door, self.is_open, p.id)
+        return True
+
+    def doors_changed(self) -> None:
+        if self.walk is not None:
+            self.walk.replan()
+
+
+class _WaitForRobot(StepRunner):
+    def __init__(self, step: WaitForRobotStep, host: PeopleHost) -> None:
+        self.step = step
+        self.still_since: float | None = None
+
+    def update(self, p: Person, host: PeopleHost, dt_s: float) -> bool:
+        rx, ry, _ = host.robot_xyth()
+        if p.present:
+            p.face(rx, ry, dt_s)
+        if self.step.near == "me":
+            cx, cy = p.x_m, p.y_m
+        else:
+            cx, cy, _ = host.place_xyth(self.step.near)
+        v, w = host.robot_speed()
+        near = math.hypot(rx - cx, ry - cy) <= self.step.within_m
+        still = abs(v) <= STILL_LINEAR_MPS and abs(w) <= STILL_ANGULAR_RADPS
+        if not (near and still):
+            self.still_since = None
+            return False
+        if self.still_since is None:
+            self.still_since = host.t_s
+        return host.t_s - self.still_since >= self.step.still_for_s - 1e-9
+
+
+class _WaitForRobotToSay(StepRunner):
+    def __init__(self, step: WaitForRobotToSayStep, p: Person, host: PeopleHost) -> None:
+        self.step = step
+        self.seen = len(p.heard)
+
+    def update(self, p: Person, host: PeopleHost, dt_s: float) -> bool:
+        if p.present:
+            rx, ry, _ = host.robot_xyth()
+            p.face(rx, ry, dt_s)
+        reach = self.step.within_m if self.step.within_m is not None else host.earshot_m
+        heard = p.heard
+        while self.seen < len(heard):
+            s = heard[self.seen]
+            self.seen += 1
+            if s.distance_m <= reach and any(contains_phrase(s.text, w) for w in self.step.any_of):
+                return True
+        return False
+
+
+class _Say(StepRunner):
+    def __init__(self, step: SayStep, host: PeopleHost) -> None:
+        self.step = step
+        self.said = 0
+        self.next_s = host.t_s
+        self.last_end_s = -math.inf
+
+    def update(self, p: Person, host: PeopleHost, dt_s: float) -> bool:
+        if p.present:
+            rx, ry, _ = host.robot_xyth()
+            p.face(rx, ry, dt_s)
+        t = host.t_s
+        if self.said < self.step.max_times and t >= self.next_s - 1e-9:
+            self.last_end_s = host.person_say(p.id, self.step.text)
+            self.said += 1
+            if self.step.repeat_every_s is not None:
+                self.next_s += self.step.repeat_every_s
+        return self.said >= self.step.max_times and t >= self.last_end_s - 1e-9
+
+
+class _FollowRobot(StepRunner):
+    def __init__(self, step: FollowRobotStep, host: PeopleHost) -> None:
+        self.until = None if step.until is None else host.place_xyth(step.until)[:2]
+        self.walk: Walk | None = None
+        self.next_plan_s = -math.inf
+
+    def update(self, p: Person, host: PeopleHost, dt_s: float) -> bool:
+        rx, ry, _ = host.robot_xyth()
+        if self.until is not None and math.hypot(rx - self.until[0], ry - self.until[1]) <= 0.5:
+            p.speed_mps = 0.0
+            return True
+        gap = math.hypot(rx - p.x_m, ry - p.y_m)
+        if gap <= FOLLOW_GAP_M:
+            p.speed_mps = 0.0
+            p.face(rx, ry, dt_s)
+            self.walk = None
+            return False
+        if self.walk is None or host.t_s >= self.next_plan_s:
+            self.walk = Walk((rx, ry), 1.0, FOLLOW_GAP_M)
+            self.next_plan_s = host.t_s + REPLAN_PERIOD_S
+        self.walk.update(p, host, dt_s)
+        return False
+
+    def doors_changed(self) -> None:
+        self.walk = None
+
+
+class _Sit(StepRunner):
+    def __init__(self, step: SitStep, host: PeopleHost) -> None:
+        self.seat = step.seat
+        self.started_s = host.t_s
+        self.walk: Walk | None = None
+
+    def _choose_seat(self, p: Person, host: PeopleHost) -> str | None:
+        pointed = host.last_point_at()
+        if pointed is None or pointed[0] < self.started_s - POINT_MEMORY_S:
+            return None
+        _, px, py = pointed
+        ids = list(host.seat_ids())
+        if not ids:
+            raise ScriptError(f"person {p.id!r}: 'sit' but the arena has no seats")
+        return min(
+            ids, key=lambda s: math.hypot(host.seat_xyth(s)[0] - px, host.seat_xyth(s)[1] - py)
+        )
+
+    def update(self, p: Person, host: PeopleHost, dt_s: float) -> bool:
+        if self.seat is None:
+            self.seat = self._choose_seat(p, host)
+            if self.seat is None:
+                return False
+        if p.seat == self.seat:
+            return True
+        return sit_down(p, host, self.seat, self, dt_s)
+
+    def doors_changed(self) -> None:
+        if self.walk is not None:
+            self.walk.replan()
+
+
+class _HasWalk(Protocol):
+    walk: Walk | None
+
+
+def sit_down(p: Person, host: PeopleHost, seat: str, holder: _HasWalk, dt_s: float) -> bool:
+    """Walk in front of ``seat`` (the walk kept in ``holder``) and sit; True once seated."""
+    sx, sy, facing = host.seat_xyth(seat)
+    if holder.walk is None:
+        front = (sx + SEAT_APPROACH_M * math.cos(facing), sy + SEAT_APPROACH_M * math.sin(facing))
+        holder.walk = Walk(front, 1.0, 0.1)
+    if not holder.walk.update(p, host, dt_s):
+        return False
+    p.x_m, p.y_m, p.theta_rad, p.seat, p.speed_mps = sx, sy, facing, seat, 0.0
+    return True
+
+
+class _Pace(StepRunner):
+    def __init__(self, step: PaceStep, p: Person, host: PeopleHost) -> None:
+        self.step = step
+        self.t0 = host.t_s
+        self.cx, self.cy = p.x_m, p.y_m
+        self.ax, self.ay = -math.sin(p.theta_rad), math.cos(p.theta_rad)
+
+    def update(self, p: Person, host: PeopleHost, dt_s: float) -> bool:
+        t = host.t_s - self.t0
+        if t >= self.step.duration_s - 1e-9:
+            p.speed_mps = 0.0
+            return True
+        p.stand_up()
+        off = self.step.amplitude_m * math.sin(2.0 * math.pi * t / self.step.period_s)
+        x, y = self.cx + off * self.ax, self.cy + off * self.ay
+        if host.robot_blocks(x, y):
+            p.speed_mps = 0.0
+            return False
+        p.speed_mps = math.hypot(x - p.x_m, y - p.y_m) / dt_s
+        p.x_m, p.y_m = x, y
+        return False
+
+
+class _SwapSeats(StepRunner):
+    """Both people stand up and walk to each other's seat; the other's script waits."""
+
+    def __init__(self, step: SwapSeatsStep, host: PeopleHost) -> None:
+        self.other = step.with_
+        self.targets: tuple[str, str] | None = None
+        self.mine = _SeatWalk()
+        self.theirs = _SeatWalk()
+
+    def update(self, p: Person, host: PeopleHost, dt_s: float) -> bool:
+        q = host.person(self.other)
+        if self.targets is None:
+            if p.seat is None or q.seat is None or q.held:
+                return False  # wait until both are seated
+            self.targets = (q.seat, p.seat)
+            q.held = True
+            p.stand_up()
+            q.stand_up()
+        mine = p.seat == self.targets[0] or sit_down(p, host, self.targets[0], self.mine, dt_s)
+        theirs = q.seat == self.targets[1] or sit_down(q, host, self.targets[1], self.theirs, dt_s)
+        if mine and theirs:
+            q.held = False
+            return True
+        return False
+
+    def doors_changed(self) -> None:
+        for w in (self.mine, self.theirs):
+            if w.walk is not None:
+                w.walk.replan()
+
+
+@dataclass(slots=True)
+class _SeatWalk:
+    walk: Walk | None = None
+
+
+class _Leave(StepRunner):
+    """Walk to the door (opening it if closed), through it, and disappear."""
+
+    def __init__(self, step: LeaveStep, p: Person, host: PeopleHost) -> None:
+        self.door = step.via
+        door = host.door(step.via)
+        self.side = door.side_of(p.x_m, p.y_m) or 1.0
+        self.opener: _Door | None = None
+        self.walk: Walk | None = None
+
+    def update(self, p: Person, host: PeopleHost, dt_s: float) -> bool:
+        door = host.door(self.door)
+        if not door.is_open:
+            if self.opener is None:
+                self.opener = _Door(self.door, True)
+            self.opener.update(p, host, dt_s)
+            return False
+        if self.walk is None:
+            self.walk = Walk(door.approach_point(-self.side, LEAVE_BEYOND_M), 1.0, 0.1)
+        if not self.walk.update(p, host, dt_s):
+            return False
+        p.present, p.seat, p.speed_mps = False, None, 0.0
+        host.emit("person_left", {"person": p.id, "via": self.door})
+        return True
+
+    def doors_changed(self) -> None:
+        if self.walk is not None:
+            self.walk.replan()
+        if self.opener is not None:
+            self.opener.doors_changed()
+
+
+# --------------------------------------------------------------------------- dispatch
+
+RunnerFactory = Callable[[StepModel, Person, PeopleHost, Sequence[str]], StepRunner]
+
+RUNNERS: dict[type[StepModel], RunnerFactory] = {
+    WaitStep: lambda s, p, h, d: _Wait(s, h),  # type: ignore[arg-type]
+    WaitUntilStep: lambda s, p, h, d: _WaitUntil(s, h),  # type: ignore[arg-type]
+    ArriveStep: lambda s, p, h, d: _Arrive(s, h),  # type: ignore[arg-type]
+    RingBellStep: lambda s, p, h, d: _RingBell(s, h),  # type: ignore[arg-type]
+    KnockStep: lambda s, p, h, d: _Knock(s, h, d),  # type: ignore[arg-type]
+    GoToStep: lambda s, p, h, d: _GoTo(s, h),  # type: ignore[arg-type]
+    OpenDoorStep: lambda s, p, h, d: _Door(s.door, True),  # type: ignore[attr-defined]
+    CloseDoorStep: lambda s, p, h, d: _Door(s.door, False),  # type: ignore[attr-defined]
+    WaitForRobotStep: lambda s, p, h, d: _WaitForRobot(s, h),  # type: ignore[arg-type]
+    WaitForRobotToSayStep: lambda s, p, h, d: _WaitForRobotToSay(s, p, h),  # type: ignore[arg-type]
+    SayStep: lambda s, p, h, d: _Say(s, h),  # type: ignore[arg-type]
+    FollowRobotStep: lambda s, p, h, d: _FollowRobot(s, h),  # type: ignore[arg-type]
+    SitStep: lambda s, p, h, d: _Sit(s, h),  # type: ignore[arg-type]
+    PaceStep: lambda s, p, h, d: _Pace(s, p, h),  # type: ignore[arg-type]
+    SwapSeatsStep: lambda s, p, h, d: _SwapSeats(s, h),  # type: ignore[arg-type]
+    LeaveStep: lambda s, p, h, d: _Leave(s, p, h),  # type: ignore[arg-type]
+}
+"""Step model class -> runner factory ``(step, person, host, door names)``."""
+
+
+def new_person(spec: PersonSpec) -> Person:
+    """A person at its scenario start (absent if it has none)."""
+    if spec.start is None:
+        return Person(spec, present=False)
+    x, y, th = spec.start
+    return Person(spec, present=True, x_m=x, y_m=y, theta_rad=th)
+
+
+def run_script(p: Person, host: PeopleHost, dt_s: float, doors: Sequence[str]) -> None:
+    """Advance one person's script by one physics step (several instant steps may finish)."""
+    if p.held or p.finished:
+        return
+    script = p.spec.script
+    for _ in range(len(script) + 1):  # instant steps chain within one physics step
+        if p.runner is None:
+            if p.step_index >= len(script):
+                p.finished = True
+                p.speed_mps = 0.0
+                return
+            step = script[p.step_index]
+            p.runner = RUNNERS[type(step)](step, p, host, doors)
+        if not p.runner.update(p, host, dt_s):
+            return
+        p.runner = None
+        p.step_index += 1
