@@ -101,3 +101,10 @@ def test_bad_input_errors():
         OccupancyGrid(0.05, (0.0, 0.0), np.zeros((3, 3)))
     with pytest.raises(ValueError, match=r"polygons\[0\]"):
         OccupancyGrid.from_geometry(BOUNDS, WALL, [np.zeros((2, 2))])
+
+
+def test_bounds_not_a_whole_number_of_cells():
+    g = OccupancyGrid.from_geometry((0.0, 0.0, 1.02, 0.5), np.zeros((0, 5)), resolution_m=0.1)
+    assert g.shape == (5, 11)
+    assert g.is_free(0.95, 0.25)
+    assert not g.is_free(1.01, 0.25)  # inside the bounds but in a cell mostly outside them

@@ -121,9 +121,18 @@ def test_blocked_start_escapes_to_free_space(two_rooms):
     assert np.hypot(*(result.path_m[1] - start)) < 0.25
 
 
+def test_goal_in_the_start_cell(two_rooms):
+    result = plan_path(two_rooms, (2.0, 2.0), (2.01, 2.02))
+    assert result.ok
+    np.testing.assert_allclose(result.path_m, [[2.0, 2.0], [2.01, 2.02]])
+    assert result.length_m == pytest.approx(np.hypot(0.01, 0.02))
+
+
 def test_bad_cost_field_is_rejected(two_rooms):
     with pytest.raises(ValueError, match="cost_field shape"):
         plan_path(two_rooms, START, GOAL, cost_field=np.zeros((3, 3)))
+    with pytest.raises(ValueError, match="finite"):
+        plan_path(two_rooms, (math.nan, 1.0), GOAL)
 
 
 def test_planning_a_house_sized_map_is_fast(two_rooms):

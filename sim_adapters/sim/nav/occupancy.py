@@ -63,10 +63,12 @@ class OccupancyGrid:
 
         ``segments_with_thickness`` is ``(N, 5)``: ``[x1, y1, x2, y2, thickness_m]``;
         ``polygons`` are filled ``(K, 2)`` vertex arrays; ``circles`` is ``(C, 3)``:
-        ``[x, y, radius_m]``. A cell is occupied when its square overlaps a shape, so every
-        point of every shape lies in an occupied cell and thin or diagonal walls leave no
-        gaps. A zero-thickness segment occupies every cell it touches (both cells when it
-        runs along a cell border); area shapes must overlap a cell by more than 1 nm.
+        ``[x, y, radius_m]``. The grid is rounded up to whole cells; cells whose centre
+        lies outside the bounds are occupied. A cell is occupied when its square overlaps
+        a shape, so every point of every shape lies in an occupied cell and thin or
+        diagonal walls leave no gaps. A zero-thickness segment occupies every cell it
+        touches (both cells when it runs along a cell border); area shapes must overlap
+        a cell by more than 1 nm.
         """
         x_min, y_min, x_max, y_max = (float(v) for v in bounds_m)
         if not (x_max > x_min and y_max > y_min):
@@ -78,6 +80,9 @@ class OccupancyGrid:
         n_rows = max(1, math.ceil((y_max - y_min) / res - 1e-9))
         occ = np.zeros((n_rows, n_cols), dtype=bool)
         half = 0.5 * res
+        # Bounds that are not whole cells: the last cells' centres may lie outside them.
+        occ[:, x_min + (np.arange(n_cols) + 0.5) * res > x_max] = True
+        occ[y_min + (np.arange(n_rows) + 0.5) * res > y_max, :] = True
 
         segs = np.asarray(segments_with_thickness, dtype=np.float64)
         if segs.size == 0:
@@ -134,7 +139,8 @@ class OccupancyGrid:
     @property
     def shape(self) -> tuple[int, int]:
         """``(n_rows, n_cols)``."""
-        return self.occupied.shape  # type: ignore[return-value]
+        rows, cols = self.occupied.shape
+        return int(rows), int(cols)
 
     @property
     def bounds_m(self) -> tuple[float, float, float, float]:

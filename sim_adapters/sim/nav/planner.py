@@ -3,6 +3,8 @@
 The planner works on an *inflated* occupancy grid (obstacles grown by the robot
 radius), so the robot centre may go anywhere the grid is free. An optional
 per-cell cost field makes paths keep away from walls.
+
+Demo: ``python -m sim_adapters.sim.nav.planner`` plans across a toy two-room map.
 """
 
 from __future__ import annotations
@@ -70,6 +72,8 @@ def plan_path(
     """
     sx, sy = (float(v) for v in np.asarray(start_xy, dtype=np.float64).reshape(2))
     gx, gy = (float(v) for v in np.asarray(goal_xy, dtype=np.float64).reshape(2))
+    if not all(math.isfinite(v) for v in (sx, sy, gx, gy)):
+        raise ValueError(f"start {(sx, sy)} and goal {(gx, gy)} must be finite")
     if not goal_tolerance_m >= 0.0:
         raise ValueError(f"goal_tolerance_m must be >= 0, got {goal_tolerance_m}")
     occ = grid_inflated.occupied
@@ -115,10 +119,10 @@ def plan_path(
     rows = np.array([c[0] for c in cells], dtype=np.float64)
     cols = np.array([c[1] for c in cells], dtype=np.float64)
     xs, ys = grid_inflated.cell_to_world(rows, cols)
-    pts = np.column_stack([np.atleast_1d(xs), np.atleast_1d(ys)])
-    pts[-1] = end_xy
-    if not start_blocked:
-        pts[0] = (sx, sy)
+    centres = np.column_stack([np.atleast_1d(xs), np.atleast_1d(ys)])
+    # Exact start (or the escape cell's centre) and exact end replace the end cells.
+    first = centres[0] if start_blocked else np.array([sx, sy])
+    pts = np.vstack([first, centres[1:-1], end_xy])
     path = _shortcut(grid_inflated, penalty, pts)
     if start_blocked:
         path = np.vstack([[sx, sy], path])
