@@ -159,9 +159,10 @@ class TreeTicker:
 
     A node changes status either when it is ticked (py_trees' visitors see it) or when a
     composite stops it. :meth:`tick` compares the statuses of the nodes visited in this tick
-    and the previous one with the last known ones. A node stopped without being visited
-    lies below a composite that was just entered or stopped, so that composite's subtree is
-    re-checked then (rare: once per entry into a subtree). Per-tick cost is O(visited).
+    and the previous one with the last known ones. A node stopped without being visited is
+    below a composite that was just (re-)entered or stopped, or a sibling of a node that
+    changed (a selector switching priority); only then are that subtree or those siblings
+    re-checked. Per-tick cost is O(visited) plus O(siblings) per change.
 
     Nodes get small int ids in depth-first order, stable once given. A node never seen
     before sets :attr:`structure_changed`; :meth:`snapshot` then gives the new structure.
@@ -230,7 +231,33 @@ class TreeTicker:
                 changed.append(node)
                 if st is _INVALID and node.children:
                     self._sweep(node, changed)
+        if changed:
+            self._check_siblings(changed)
         return changed
+
+    def _check_siblings(self, changed: list[Behaviour]) -> None:
+        """A composite that switches children may stop siblings it did not tick (a selector
+        dropping a lower priority that finished earlier): look at the siblings of every
+        changed node, once per parent."""
+        last = self._last
+        checked: set[Behaviour] = set()
+        i = 0
+        while i < len(changed):
+            parent = changed[i].parent
+            i += 1
+            if parent is None or parent in checked:
+                continue
+            checked.add(parent)
+            for node in parent.children:
+                st = node.status
+                old = last.get(node, _UNKNOWN)
+                if old is not st:
+                    if old is _UNKNOWN:
+                        self.structure_changed = True
+                    last[node] = st
+                    changed.append(node)
+                    if st is _INVALID and node.children:
+                        self._sweep(node, changed)
 
     def _sweep(self, top: Behaviour, changed: list[Behaviour]) -> None:
         last = self._last
