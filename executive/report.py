@@ -575,7 +575,7 @@ def _draw_events(ax: Any, trace: Trace, robot: Track) -> list[Any]:
         style = {"marker": _speech_marker(), "markerfacecolor": "white",
                  "markeredgecolor": _SPEECH, "markeredgewidth": 1.0}  # fmt: skip
         s = np.array(said)
-        ax.plot(s[:, 0], s[:, 1], linestyle="none", markersize=13, zorder=12, **style)
+        ax.plot(s[:, 0], s[:, 1], linestyle="none", markersize=13, zorder=14.5, **style)
         handles.append(_proxy("said", markersize=11, **style))
 
     pointed = False
@@ -595,7 +595,7 @@ def _draw_events(ax: Any, trace: Trace, robot: Track) -> list[Any]:
     if collisions:
         style = {"marker": "x", "markersize": 9, "markeredgewidth": 2.2, "color": _COLLISION}
         c = np.array([[e.data["x_m"], e.data["y_m"]] for e in collisions])
-        ax.plot(c[:, 0], c[:, 1], linestyle="none", zorder=16, **style)
+        ax.plot(c[:, 0], c[:, 1], linestyle="none", zorder=17, **style)
         handles.append(_proxy("collision", **style))
 
     scored = False
@@ -608,7 +608,7 @@ def _draw_events(ax: Any, trace: Trace, robot: Track) -> list[Any]:
                 markeredgewidth=0.7, color=_SCORE_PLUS if pts >= 0 else _SCORE_MINUS,
                 zorder=14)  # fmt: skip
         ax.annotate(_signed(pts), (p[0], p[1]), xytext=(7, 5), textcoords="offset points",
-                    fontsize=8, fontweight="bold", zorder=15, gid="label:score",
+                    fontsize=8, fontweight="bold", zorder=16, gid="label:score",
                     bbox={"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none",
                           "alpha": 0.75})  # fmt: skip
         scored = True
@@ -650,7 +650,8 @@ def _draw_topview(fig: Figure, trace: Trace) -> None:
         verdict = f"{end['outcome']} — score {end['score']} / {end['max_score']}"
     else:
         verdict = f"INCOMPLETE (no end record) — max score {trace.score_sheet.max_score}"
-    where = "".join(f" · {v}" for v in (arena.get("name"), meta.get("scenario")) if v)
+    names = dict.fromkeys(str(v) for v in (arena.get("name"), meta.get("scenario")) if v)
+    where = "".join(f" · {v}" for v in names)
     fig.suptitle(f"{meta['task']} ({meta['rules']}){where}\n{verdict}", fontsize=10)
     if handles:  # below a wide arena, beside a tall one
         wide = (extent[2] - extent[0]) >= 1.15 * (extent[3] - extent[1])

@@ -212,6 +212,7 @@ class Trace:
         for rec in self.statuses:
             raw.extend((rec.t, "failure", text) for text in _failures(rec))
         raw.sort(key=lambda r: r[0])  # stable: ties keep file order
+        raw = _steps_first_actions(raw)
 
         step_starts = [i for i, r in enumerate(raw) if r[1] == ev.STEP]
         ends: dict[int, float] = {}
@@ -254,24 +255,56 @@ def describe_event(e: TraceEvent) -> str:
     return f"{e.kind} {dict(d)}"
 
 
+_STEP_ACTIONS = frozenset({ev.SAID, ev.NAV_GOAL})
+
+
+def _steps_first_actions(raw: list[tuple[float, str, str]]) -> list[tuple[float, str, str]]:
+    """Reorder entries sharing the time of a step start: results first, then the step, then
+    speech and navigation goals.
+
+    The runner writes a step event after the tick in which the step began, so in file order
+    the new step's first actions (said, nav_goal) come before it, next to the results that
+    ended the previous step (nav_result, heard, score, failures).
+    """
+    out: list[tuple[float, str, str]] = []
+    i = 0
+    while i < len(raw):
+        j = i
+        while j < len(raw) and raw[j][0] == raw[i][0]:
+            j += 1
+        group = raw[i:j]
+        if any(r[1] == ev.STEP for r in group):
+            out += [r for r in group if r[1] != ev.STEP and r[1] not in _STEP_ACTIONS]
+            out += [r for r in group if r[1] == ev.STEP]
+            out += [r for r in group if r[1] in _STEP_ACTIONS]
+        else:
+            out += group
+        i = j
+    return out
+
+
 def _failures(rec: StatusRecord) -> list[str]:
     """One text per distinct failure reason of a status record, naming the deepest node.
 
-    A failing leaf usually makes its ancestors fail in the same tick with the
-    same reason; they are listed after it rather than as separate lines.
+    A failing leaf usually makes its ancestors fail in the same tick, with the same reason
+    or none; they are listed after it ("also failed: ...") rather than as separate lines.
     """
     by_reason: dict[str | None, list[StatusChange]] = {}
     for c in rec.changes:
         if c.status == "F":
-            by_reason.setdefault(c.reason, []).append(c)
+            by_reason.setdefault(c.reason or None, []).append(c)
+    if None in by_reason and len(by_reason) > 1:  # reasonless failures join the deepest group
+        silent = by_reason.pop(None)
+        deepest = max(by_reason.values(), key=lambda cs: max(c.depth for c in cs))
+        deepest.extend(silent)
     texts = []
     for reason, changes in by_reason.items():
-        changes = sorted(changes, key=lambda c: -c.depth)
+        changes = sorted(changes, key=lambda c: -c.depth)  # stable: file order among equals
         text = f"{changes[0].name} failed" + (f": {reason}" if reason else "")
         if len(changes) > 1:
-            others = [c.name for c in changes[1:4]]
-            more = len(changes) - 4
-            text += f" (also failed: {', '.join(others)}" + (f" +{more}" if more > 0 else "") + ")"
+            others = ", ".join(c.name for c in changes[1:4])
+            more = f" +{len(changes) - 4}" if len(changes) > 4 else ""
+            text += f" (also failed: {others}{more})"
         texts.append(text)
     return texts
 

@@ -269,3 +269,45 @@ def test_large_trace_loads_quickly(tmp_path: Path) -> None:
     elapsed = time.perf_counter() - start
     assert len(trace.events_of("robot_pose")) == 100_001
     assert elapsed < 5.0, f"loading 100k lines took {elapsed:.1f} s"
+
+
+def test_step_start_ties_put_results_before_and_actions_after(tmp_path: Path) -> None:
+    """The runner writes the step event after the tick that began the step: at the same time,
+    speech and goals belong to the new step, results to the old one."""
+    recs = trial_records()
+    i = next(k for k, r in enumerate(recs) if r.get("e") == "step" and r["t"] == 30.0)
+    recs[i:i] = [
+        {"k": "event", "t": 30.0, "e": "heard", "d": {"text": "go", "confidence": 0.8}},
+        {"k": "event", "t": 30.0, "e": "said", "d": {"text": "leaving now"}},
+        {"k": "event", "t": 30.0, "e": "nav_result", "d": {"status": "SUCCEEDED"}},
+    ]
+    at_30 = [e for e in load_trace(write_lines(tmp_path, recs)).timeline() if e.t == 30.0]
+    assert [(e.kind, e.step) for e in at_30] == [
+        ("heard", "inspection"),
+        ("nav_result", "inspection"),
+        ("step", "leave the arena"),
+        ("said", "leave the arena"),
+    ]
+
+
+def test_same_time_without_step_keeps_file_order(tmp_path: Path) -> None:
+    recs = trial_records()
+    i = next(k for k, r in enumerate(recs) if r["t"] > 20.0)
+    recs[i:i] = [
+        {"k": "event", "t": 20.0, "e": "said", "d": {"text": "first"}},
+        {"k": "event", "t": 20.0, "e": "heard", "d": {"text": "second"}},
+    ]
+    at_20 = [e for e in load_trace(write_lines(tmp_path, recs)).timeline() if e.t == 20.0]
+    assert [e.kind for e in at_20] == ["said", "heard"]
+
+
+def test_reasonless_ancestor_failures_join_the_leaf(tmp_path: Path) -> None:
+    recs = trial_records()
+    i = next(k for k, r in enumerate(recs) if r["k"] == "status" and r["t"] == 38.0)
+    recs[i] = {**recs[i], "c": [[3, "F", "exit blocked"], [2, "F"], [0, "F", None]]}
+    failures = [e.text for e in load_trace(write_lines(tmp_path, recs)).timeline()
+                if e.kind == "failure"]  # fmt: skip
+    assert (
+        failures[0] == "NavigateTo failed: exit blocked (also failed: GoToInspection, Inspection)"
+    )
+    assert len(failures) == 2  # and the later Recover failure
