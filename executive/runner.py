@@ -138,14 +138,6 @@ class StepTracker:
             self.step = str(event.data.get("step", ""))
 
 
-class _Collector(py_trees.visitors.VisitorBase):
-    """Visitor appending each node py_trees ticks to a list (``run`` is rebound per tick)."""
-
-    def __init__(self) -> None:
-        super().__init__(full=False)
-        self.run = [].append  # type: ignore[method-assign]
-
-
 def _walk(
     node: Behaviour, parent: Behaviour | None
 ) -> Iterator[tuple[Behaviour, Behaviour | None]]:
@@ -176,8 +168,6 @@ class TreeTicker:
         self._next_id = 0
         self._cur: list[Behaviour] = []
         self._prev: list[Behaviour] = []
-        self._collector = _Collector()
-        tree.add_visitor(self._collector)
         self.structure_changed = False
         self.snapshot()
 
@@ -207,8 +197,7 @@ class TreeTicker:
         cur, prev = self._prev, self._cur
         cur.clear()
         self._cur, self._prev = cur, prev
-        self._collector.run = cur.append  # type: ignore[method-assign]
-        self.tree.tick()
+        self._tick_tree(cur)
         last = self._last
         changed: list[Behaviour] = []
         for node in cur:
@@ -258,6 +247,42 @@ class TreeTicker:
                     changed.append(node)
                     if st is _INVALID and node.children:
                         self._sweep(node, changed)
+
+    def _tick_tree(self, visited: list[Behaviour]) -> None:
+        """What ``BehaviourTree.tick()`` does (tick handlers, visitors, ``count``), collecting
+        the ticked nodes in ``visited``.
+
+        ``BehaviourTree.tick()`` also walks the whole tree after every tick for "full"
+        visitors, even when there are none; skipping that walk keeps a tick O(visited).
+        """
+        tree = self.tree
+        root = tree.root
+        if root is not self.root:  # the tree's root was replaced
+            self.root = root
+            self.structure_changed = True
+        for handler in tree.pre_tick_handlers:
+            handler(tree)
+        visitors = tree.visitors
+        if not visitors:
+            visited.extend(root.tick())
+        else:
+            for visitor in visitors:
+                visitor.initialise()
+            partial = [v for v in visitors if not v.full]
+            full = [v for v in visitors if v.full]
+            for node in root.tick():
+                visited.append(node)
+                for visitor in partial:
+                    node.visit(visitor)
+            if full:
+                for node in root.iterate():
+                    for visitor in full:
+                        node.visit(visitor)
+            for visitor in visitors:
+                visitor.finalise()
+        for handler in tree.post_tick_handlers:
+            handler(tree)
+        tree.count += 1
 
     def _sweep(self, top: Behaviour, changed: list[Behaviour]) -> None:
         last = self._last
