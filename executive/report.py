@@ -575,8 +575,8 @@ def _draw_events(ax: Any, trace: Trace, robot: Track) -> list[Any]:
         style = {"marker": _speech_marker(), "markerfacecolor": "white",
                  "markeredgecolor": _SPEECH, "markeredgewidth": 1.0}  # fmt: skip
         s = np.array(said)
-        ax.plot(s[:, 0], s[:, 1], linestyle="none", markersize=13, zorder=14.5, **style)
-        handles.append(_proxy("said", markersize=11, **style))
+        ax.plot(s[:, 0], s[:, 1], linestyle="none", markersize=20, zorder=14.5, **style)
+        handles.append(_proxy("said", markersize=14, **style))
 
     pointed = False
     for e in trace.events_of(ev.POINT_AT):
@@ -607,8 +607,8 @@ def _draw_events(ax: Any, trace: Trace, robot: Track) -> list[Any]:
         ax.plot(p[0], p[1], marker="*", markersize=15, markeredgecolor="black",
                 markeredgewidth=0.7, color=_SCORE_PLUS if pts >= 0 else _SCORE_MINUS,
                 zorder=14)  # fmt: skip
-        ax.annotate(_signed(pts), (p[0], p[1]), xytext=(7, 5), textcoords="offset points",
-                    fontsize=8, fontweight="bold", zorder=16, gid="label:score",
+        ax.annotate(_signed(pts), (p[0], p[1]), xytext=(-7, 4), textcoords="offset points",
+                    ha="right", fontsize=8, fontweight="bold", zorder=16, gid="label:score",
                     bbox={"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none",
                           "alpha": 0.75})  # fmt: skip
         scored = True
