@@ -123,7 +123,8 @@ def _summarise(trace: Trace) -> _Summary:
     nav_results: dict[str, int] = {}
     for e in trace.events_of(ev.NAV_RESULT):
         nav_results[e.data["status"]] = nav_results.get(e.data["status"], 0) + 1
-    failures = sum(1 for e in trace.timeline() if e.kind == "failure")
+    timeline = trace.timeline()
+    failures = sum(1 for e in timeline if e.kind == "failure")
     counts = [
         ("Said", str(len(trace.events_of(ev.SAID)))),
         ("Heard", f"{len(heard)} ({nothing} with nothing heard)"),
@@ -170,7 +171,7 @@ def _summarise(trace: Trace) -> _Summary:
         score_text=score_text,
         items=items,
         total=total,
-        timeline=trace.timeline(),
+        timeline=timeline,
         counts=counts,
         timing=timing,
         warnings=list(trace.warnings),
