@@ -165,26 +165,37 @@ class ArenaGeometry:
         if people is None or people.shape[0] == 0:
             grid, cost = self.robot_grid, self.robot_cost
         else:
-            extra = OccupancyGrid.from_geometry(
-                self.bounds_m, np.zeros((0, 5)), (), people, self.resolution_m
-            ).occupied
-            raw = OccupancyGrid(self.resolution_m, self._origin, self._occupied | extra)
-            grid = raw.inflated(self.robot_inflation_m)
+            grid = self._with_circles(people).inflated(self.robot_inflation_m)
             cost = obstacle_cost_field(grid)
         return plan_path(grid, start_xy, goal_xy, cost_field=cost, goal_tolerance_m=tolerance_m)
 
     def plan_person(
-        self, start_xy: tuple[float, float], goal_xy: tuple[float, float], tolerance_m: float = 0.6
+        self,
+        start_xy: tuple[float, float],
+        goal_xy: tuple[float, float],
+        tolerance_m: float = 0.6,
+        obstacles: np.ndarray | None = None,
     ) -> np.ndarray | None:
-        """A walking path for a person, or None if the goal cannot be reached."""
-        result = plan_path(
-            self.people_grid,
-            start_xy,
-            goal_xy,
-            cost_field=self.people_cost,
-            goal_tolerance_m=tolerance_m,
-        )
+        """A walking path for a person, or None if the goal cannot be reached.
+
+        ``obstacles`` ``(K, 3)`` ``[x, y, r]`` are extra round obstacles (the robot).
+        """
+        if obstacles is None or obstacles.shape[0] == 0:
+            grid, cost = self.people_grid, self.people_cost
+        else:
+            grid = self._with_circles(obstacles).inflated(
+                self.person_radius_m + PERSON_PLAN_MARGIN_M
+            )
+            cost = obstacle_cost_field(grid)
+        result = plan_path(grid, start_xy, goal_xy, cost_field=cost, goal_tolerance_m=tolerance_m)
         return result.path_m if result.ok else None
+
+    def _with_circles(self, circles: np.ndarray) -> OccupancyGrid:
+        """The raw grid (static shapes, closed doors) plus round obstacles ``[x, y, r]``."""
+        extra = OccupancyGrid.from_geometry(
+            self.bounds_m, np.zeros((0, 5)), (), circles, self.resolution_m
+        ).occupied
+        return OccupancyGrid(self.resolution_m, self._origin, self._occupied | extra)
 
     def ray_range_m(
         self,

@@ -56,6 +56,8 @@ POINT_MEMORY_S = 5.0
 """A ``sit`` without a seat accepts a robot pointing gesture made up to this long before it."""
 REPLAN_PERIOD_S = 1.0
 """How often a walk that could not be planned, or a follower, plans again [s]."""
+DETOUR_AFTER_S = 2.0
+"""A walker the robot has blocked this long plans a way around the robot [s]."""
 TURN_RATE_RADPS = 3.0
 """How fast people turn to face the robot [rad/s]."""
 STILL_LINEAR_MPS = 0.02
@@ -176,9 +178,16 @@ def _wrap(a: float) -> float:
 
 
 class Walk:
-    """Walks a person along a planned path at a speed, pausing while the robot is in the way."""
+    """Walks a person along a planned path at a speed.
 
-    __slots__ = ("goal", "speed_mps", "path", "index", "tolerance_m", "_next_plan_s")
+    While the robot is in the way the person waits; if it stays there for
+    :data:`DETOUR_AFTER_S`, the person plans a way around it.
+    """
+
+    __slots__ = (
+        "goal", "speed_mps", "path", "index", "tolerance_m", "_next_plan_s", "_blocked_since",
+        "_around_robot",
+    )  # fmt: skip
 
     def __init__(
         self, goal_xy: tuple[float, float], speed_mps: float, tolerance_m: float = ARRIVED_M
@@ -189,6 +198,8 @@ class Walk:
         self.path: np.ndarray | None = None
         self.index = 1
         self._next_plan_s = -math.inf
+        self._blocked_since: float | None = None
+        self._around_robot = False
 
     def replan(self) -> None:
         """Forget the path (a door changed); the next update plans again."""
@@ -205,31 +216,39 @@ class Walk:
             if host.t_s < self._next_plan_s:
                 return False
             self._next_plan_s = host.t_s + REPLAN_PERIOD_S
-            self.path = host.plan_walk((p.x_m, p.y_m), self.goal)
+            self.path = host.plan_walk((p.x_m, p.y_m), self.goal, self._around_robot)
+            self._around_robot = False
             self.index = 1
             if self.path is None:
                 return False
             p.stand_up()
         path = self.path
         budget = self.speed_mps * dt_s
-        x, y = p.x_m, p.y_m
-        while budget > 1e-12 and self.index < path.shape[0]:
-            tx, ty = float(path[self.index, 0]), float(path[self.index, 1])
+        x, y, index = p.x_m, p.y_m, self.index
+        while budget > 1e-12 and index < path.shape[0]:
+            tx, ty = float(path[index, 0]), float(path[index, 1])
             d = math.hypot(tx - x, ty - y)
             if d <= budget:
                 x, y, budget = tx, ty, budget - d
-                self.index += 1
+                index += 1
             else:
                 f = budget / d
                 x, y, budget = x + f * (tx - x), y + f * (ty - y), 0.0
         if host.robot_blocks(x, y):
+            if self._blocked_since is None:
+                self._blocked_since = host.t_s
+            elif host.t_s - self._blocked_since >= DETOUR_AFTER_S:
+                self._blocked_since = None
+                self._around_robot = True
+                self.replan()
             return False
+        self._blocked_since = None
         moved = math.hypot(x - p.x_m, y - p.y_m)
         if moved > 1e-9:
             p.theta_rad = math.atan2(y - p.y_m, x - p.x_m)
             p.speed_mps = moved / dt_s
-        p.x_m, p.y_m = x, y
-        if self.index >= path.shape[0]:
+        p.x_m, p.y_m, self.index = x, y, index
+        if index >= path.shape[0]:
             return True  # at the end of the path (the goal, or the free point nearest to it)
         return math.hypot(gx - x, gy - y) <= self.tolerance_m
 

@@ -298,9 +298,13 @@ class SimWorld:
         )
 
     def plan_walk(
-        self, start_xy: tuple[float, float], goal_xy: tuple[float, float]
+        self, start_xy: tuple[float, float], goal_xy: tuple[float, float], around_robot: bool
     ) -> np.ndarray | None:
-        return self.geometry.plan_person(start_xy, goal_xy)
+        obstacles = None
+        if around_robot:
+            r = self.robot
+            obstacles = np.array([[r.x_m, r.y_m, self.robot_radius_m + 0.05]])
+        return self.geometry.plan_person(start_xy, goal_xy, obstacles=obstacles)
 
     def robot_blocks(self, x_m: float, y_m: float) -> bool:
         r = self.robot

@@ -1,0 +1,141 @@
+"""The simulated base: navigation through doorways, closed doors, cancelling, paths, velocity."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+from sim_world_helpers import run_until, scenario, wait
+
+from executive.port import GoalStatus, Twist2D
+from sim_adapters.sim.robot import SimRobot
+from sim_adapters.sim.world import SimWorld
+from world_model.geometry import Pose2D
+
+LIVING_ROOM = Pose2D(4.0, 2.6, 0.0)
+
+
+def empty_apartment(**overrides: object) -> SimWorld:
+    return SimWorld(scenario({"people": [], **overrides}), seed=0)
+
+
+def test_navigate_through_a_doorway() -> None:
+    world = empty_apartment()
+    robot = SimRobot(world)
+    assert robot.base is not None
+    handle = wait(world, robot.base.navigate_to(LIVING_ROOM, 0.15, 0.3), 60.0)
+    assert handle.status is GoalStatus.SUCCEEDED, handle.message
+    pose = robot.base.pose()
+    assert pose.distance_to(LIVING_ROOM) <= 0.15
+    assert abs(math.remainder(pose.theta_rad - LIVING_ROOM.theta_rad, 2 * math.pi)) <= 0.35
+    assert world.geometry.closed_doors() == []
+    assert not world.collisions
+    # It went through the hallway-living room door: at x = 3 its y was inside the door.
+    assert world.robot.x_m > 3.0
+
+
+def test_closed_door_makes_the_goal_unreachable_with_a_reason() -> None:
+    doors = scenario({"people": []}).arena.doors
+    closed = [
+        {"name": d.name, "from": list(d.from_), "to": list(d.to), "rooms": list(d.rooms),
+         "open": d.name not in ("entrance", "hallway_living_room")}
+        for d in doors
+    ]  # fmt: skip
+    world = empty_apartment(arena={"doors": closed})
+    handle = world.base.navigate(world, LIVING_ROOM, 0.15, 0.3)
+    assert handle.status is GoalStatus.FAILED
+    assert "no path" in handle.message
+    assert "entrance" in handle.message and "hallway_living_room" in handle.message
+
+
+def test_a_door_closing_on_the_way_makes_the_robot_replan_or_fail() -> None:
+    world = empty_apartment()
+    handle = world.base.navigate(world, LIVING_ROOM, 0.15, 0.3)
+    world.run_for(1.0)
+    world.set_door("entrance", False, by="test")
+    world.set_door("hallway_living_room", False, by="test")
+    world.run_for(0.1)
+    assert handle.status is GoalStatus.FAILED
+    assert "hallway_living_room" in handle.message
+
+
+def test_a_door_closing_leads_to_a_detour() -> None:
+    world = empty_apartment()
+    handle = world.base.navigate(world, LIVING_ROOM, 0.15, 0.3)
+    world.run_for(0.5)
+    world.set_door("hallway_living_room", False, by="test")
+    wait(world, handle, 120.0)
+    assert handle.status is GoalStatus.SUCCEEDED, handle.message
+    # The detour leads outside through the entrance and back in through the exit.
+    assert world.t_s > 25.0
+    assert not world.collisions
+
+
+def test_cancel_stops_the_robot() -> None:
+    world = empty_apartment()
+    robot = SimRobot(world)
+    assert robot.base is not None
+    handle = robot.base.navigate_to(LIVING_ROOM)
+    world.run_for(3.0)
+    assert robot.base.velocity().linear_mps > 0.1 or abs(robot.base.velocity().angular_radps) > 0.1
+    handle.cancel()
+    assert handle.status is GoalStatus.CANCELLED
+    world.run_for(1.5)
+    stopped = robot.base.pose()
+    assert robot.base.velocity() == Twist2D(0.0, 0.0)
+    world.run_for(3.0)
+    assert robot.base.pose() == stopped
+
+
+def test_stop_cancels_the_goal() -> None:
+    world = empty_apartment()
+    handle = world.base.navigate(world, LIVING_ROOM, 0.15, 0.3)
+    world.run_for(2.0)
+    SimRobot(world).base.stop()  # type: ignore[union-attr]
+    assert handle.status is GoalStatus.CANCELLED
+
+
+def test_new_goal_preempts_the_old_one() -> None:
+    world = empty_apartment()
+    first = world.base.navigate(world, LIVING_ROOM, 0.15, 0.3)
+    second = world.base.navigate(world, Pose2D(1.55, 2.5, 0.0), 0.15, 0.3)
+    assert first.status is GoalStatus.FAILED and "preempted" in first.message
+    wait(world, second, 30.0)
+    assert second.status is GoalStatus.SUCCEEDED
+
+
+def test_follow_path_drives_the_waypoints() -> None:
+    world = empty_apartment()
+    robot = SimRobot(world)
+    path = [Pose2D(1.55, 2.0, 0.0), Pose2D(2.2, 2.5, 0.0), Pose2D(2.2, 1.0, -math.pi / 2)]
+    handle = wait(world, robot.base.follow_path(path), 60.0)  # type: ignore[union-attr]
+    assert handle.status is GoalStatus.SUCCEEDED, handle.message
+    assert robot.base.pose().distance_to(path[-1]) <= 0.15  # type: ignore[union-attr]
+
+
+def test_velocity_command_holds_until_stopped() -> None:
+    world = empty_apartment(robot={"start": [1.55, 0.8, 1.570796]})
+    robot = SimRobot(world)
+    robot.base.set_velocity(Twist2D(0.3, 0.0))  # type: ignore[union-attr]
+    world.run_for(2.0)
+    assert robot.base.velocity().linear_mps == pytest.approx(0.3)  # type: ignore[union-attr]
+    assert world.robot.y_m == pytest.approx(0.8 + 0.3 * 2.0 - 0.3**2 / (2 * 0.8), abs=0.02)
+    robot.base.stop()  # type: ignore[union-attr]
+    assert run_until(world, lambda: world.robot.v_mps == 0.0, 1.0)
+
+
+def test_speed_limits_come_from_the_scenario() -> None:
+    world = empty_apartment(robot={"start": [1.55, 0.6, 1.570796], "max_linear_mps": 0.2})
+    world.base.set_velocity(1.0, 0.0)
+    world.run_for(2.0)
+    assert world.robot.v_mps == pytest.approx(0.2)
+
+
+def test_bad_goals_fail_at_once() -> None:
+    world = empty_apartment()
+    assert world.base.navigate(world, Pose2D(math.nan, 0.0), 0.1, 0.1).status is GoalStatus.FAILED
+    assert world.base.navigate(world, LIVING_ROOM, 0.0, 0.1).status is GoalStatus.FAILED
+    assert world.base.follow(world, []).status is GoalStatus.FAILED
+    inside_sofa = world.base.navigate(world, Pose2D(6.5, 3.95, 0.0), 0.15, 0.3)
+    assert inside_sofa.status is GoalStatus.FAILED
+    assert "inside an obstacle" in inside_sofa.message
