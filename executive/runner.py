@@ -399,7 +399,8 @@ class Runner:
             while self.tick_once() is None:
                 clock.sleep_until(self.next_tick_s)
         except BaseException as exc:
-            self._set_outcome(Outcome.FAILURE, f"aborted: {type(exc).__name__}: {exc}")
+            why = f"{type(exc).__name__}: {exc}" if str(exc) else type(exc).__name__
+            self._set_outcome(Outcome.FAILURE, f"aborted: {why}")
             try:
                 self.finish()
             except Exception:

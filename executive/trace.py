@@ -216,7 +216,10 @@ class TraceWriter:
             )
 
     def emit(self, event: Event) -> None:
-        """EventSink: one ``event`` record."""
+        """EventSink: one ``event`` record; dropped after :meth:`close` (the trial is over,
+        and nothing may follow the end record)."""
+        if self._fh is None:
+            return
         self._write(
             {
                 "k": K_EVENT,

@@ -173,3 +173,45 @@ def test_runner_writes_a_new_tree_record_when_the_structure_changes(tmp_path: Pa
     trace = load_trace(tmp_path)
     assert trace.complete and trace.end is not None and trace.end["outcome"] == "SUCCESS"
     assert trace.node_names() == {0: "Root", 1: "Grow", 2: "Added"}
+
+
+def test_ticker_keeps_behaviour_tree_tick_semantics() -> None:
+    """Handlers, visitors and ``count`` work as with ``BehaviourTree.tick()``."""
+
+    class Seen(py_trees.visitors.VisitorBase):
+        def __init__(self, full: bool) -> None:
+            super().__init__(full=full)
+            self.names: list[str] = []
+            self.rounds = 0
+
+        def initialise(self) -> None:
+            self.names = []
+
+        def run(self, behaviour: Behaviour) -> None:
+            self.names.append(behaviour.name)
+
+        def finalise(self) -> None:
+            self.rounds += 1
+
+    def make() -> tuple[py_trees.trees.BehaviourTree, Seen, Seen, list[str]]:
+        ctx = bound_ctx(FakeRobot())
+        root = sequence("Root", SucceedAfter(ctx, 0.0, "A"), Idle(ctx, "B"), Idle(ctx, "C"))
+        tree = py_trees.trees.BehaviourTree(root)
+        partial, full, calls = Seen(False), Seen(True), []
+        tree.add_visitor(partial)
+        tree.add_visitor(full)
+        tree.add_pre_tick_handler(lambda t: calls.append(f"pre {t.count}"))
+        tree.add_post_tick_handler(lambda t: calls.append(f"post {t.count}"))
+        return tree, partial, full, calls
+
+    ref_tree, ref_partial, ref_full, ref_calls = make()
+    tree, partial, full, calls = make()
+    ticker = TreeTicker(tree)
+    for expected in (["A", "B", "Root"], ["B", "Root"], ["B", "Root"]):
+        ref_tree.tick()
+        ticker.tick()
+        assert partial.names == ref_partial.names == expected
+        assert full.names == ref_full.names and len(full.names) == 4
+    assert calls == ref_calls == ["pre 0", "post 0", "pre 1", "post 1", "pre 2", "post 2"]
+    assert tree.count == ref_tree.count == 3
+    assert partial.rounds == full.rounds == 3

@@ -132,8 +132,10 @@ def test_buffers_then_flushes_by_line_count(tmp_path: Path) -> None:
     w.close()  # idempotent
     assert len(lines(path)) == FLUSH_EVERY_LINES + 1
     assert w.closed
+    w.emit(Event(SAID, 3.0, {"text": "too late"}))  # events after the end are dropped
+    assert len(lines(path)) == FLUSH_EVERY_LINES + 1
     with pytest.raises(ValueError, match="closed"):
-        w.emit(Event(SAID, 3.0, {"text": "too late"}))
+        w.status(9, 3.0, [(0, "R")])
 
 
 def test_flushes_by_wall_time(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
