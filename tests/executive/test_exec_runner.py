@@ -382,3 +382,11 @@ def test_events_reach_the_session_sink() -> None:
     (sink,) = trial.session.sinks
     sink.emit(Event(SAID, 0.0, {"text": "x"}))  # the fan-out stays usable after the trial
     assert trial.runner.steps.step == "Succeed later"
+
+
+def test_a_robot_without_a_base(tmp_path: Path) -> None:
+    trial = Trial(lambda ctx, t: SucceedAfter(ctx, 1.0), parts=("speech_out",),
+                  record_dir=tmp_path)  # fmt: skip
+    result = trial.run()
+    assert result.outcome is Outcome.SUCCESS
+    assert not [r for r in records(tmp_path) if r.get("e") == "robot_pose"]
