@@ -50,7 +50,9 @@ class WaitForDoorOpen(SkillBehaviour):
             if self._clear_since is None:
                 self._clear_since = now
             elif now - self._clear_since >= self.stable_s:
-                self.ctx.emit(PERCEPTION, {"what": "door_open", "clearance_m": min(clearance, 99.0)})
+                self.ctx.emit(
+                    PERCEPTION, {"what": "door_open", "clearance_m": min(clearance, 99.0)}
+                )
                 return ExecutionResult.success("door is open")
         else:
             self._clear_since = None

@@ -25,7 +25,9 @@ SHEET = Path(__file__).with_name("scoresheets") / "inspection.yaml"
 RULES = ("2019", "2023", "2024", "2025", "2026")
 ROBOT_NAME = "Athome"
 
-INTRODUCTION = f"Hello, my name is {ROBOT_NAME}. I am a service robot and I am ready for inspection."
+INTRODUCTION = (
+    f"Hello, my name is {ROBOT_NAME}. I am a service robot and I am ready for inspection."
+)
 GO_WORDS = ("continue", "leave", "exit", "go ahead", "you may go", "passed")
 PROMPT = "Please tell me when I may continue."
 

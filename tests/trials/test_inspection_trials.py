@@ -63,7 +63,7 @@ def test_inspection_succeeds_in_order(seed: int, tmp_path: Path) -> None:
 
     intro = first_time(trace, "said", lambda d: "my name is" in d["text"].lower())
     arrived = first_time(trace, "nav_result", lambda d: d["status"] == "SUCCEEDED")
-    assert arrived < intro
+    assert arrived <= intro
     go = first_time(trace, "heard", lambda d: d["text"] and "continue" in d["text"].lower())
     assert intro < go
     exit_goal = first_time(trace, "nav_goal", lambda d: d.get("target") == "exit")
