@@ -199,6 +199,9 @@ class NoiseConfig:
     similar_word: float = 1.0
     dropped_words: float = 0.0
     silence: float = 0.0
+    confidence_mean: float = 0.88
+    """Mean confidence of a correct utterance; corrupted ones average
+    :data:`CORRUPTED_CONFIDENCE_DROP` less."""
 
     def __post_init__(self) -> None:
         if not 0.0 <= self.error_rate <= 1.0:
@@ -206,6 +209,8 @@ class NoiseConfig:
         weights = (self.similar_word, self.dropped_words, self.silence)
         if min(weights) < 0 or (self.error_rate > 0 and sum(weights) <= 0):
             raise ValueError(f"error_mix weights must be >= 0 with a positive sum, got {weights}")
+        if not 0.0 <= self.confidence_mean <= 1.0:
+            raise ValueError(f"confidence_mean must be in [0, 1], got {self.confidence_mean}")
 
     def mix_probabilities(self) -> np.ndarray:
         w = np.array([self.similar_word, self.dropped_words, self.silence], dtype=np.float64)
@@ -214,6 +219,10 @@ class NoiseConfig:
 
 
 ErrorKind = Literal["none", "similar_word", "dropped_words", "silence"]
+CORRUPTED_CONFIDENCE_DROP = 0.28
+"""How much lower the mean confidence of a corrupted utterance is than a correct one's."""
+CLEAN_CONFIDENCE_SIGMA = 0.05
+CORRUPTED_CONFIDENCE_SIGMA = 0.12
 _KINDS: tuple[ErrorKind, ...] = ("similar_word", "dropped_words", "silence")
 
 
@@ -238,7 +247,9 @@ class SpeechNoise:
         """Pass one utterance through the noise model."""
         rng = self._rng
         if rng.random() >= self.config.error_rate:
-            return Recognised(text, self._confidence(0.88, 0.05), "none")
+            return Recognised(
+                text, self._confidence(self.config.confidence_mean, CLEAN_CONFIDENCE_SIGMA), "none"
+            )
         kind = _KINDS[int(rng.choice(3, p=self._mix))]
         if kind == "silence":
             return Recognised(None, 0.0, "silence")
@@ -248,7 +259,10 @@ class SpeechNoise:
         else:
             kind = "similar_word"
             tokens = self._swap_similar(tokens)
-        return Recognised(" ".join(tokens), self._confidence(0.6, 0.12), kind)
+        mean = self.config.confidence_mean - CORRUPTED_CONFIDENCE_DROP
+        return Recognised(
+            " ".join(tokens), self._confidence(mean, CORRUPTED_CONFIDENCE_SIGMA), kind
+        )
 
     # details -----------------------------------------------------------------
     def _confidence(self, mean: float, sigma: float) -> float:

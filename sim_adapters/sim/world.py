@@ -163,7 +163,9 @@ class SimWorld:
         sp = scenario.speech
         mix = sp.error_mix
         self.noise = SpeechNoise(
-            NoiseConfig(sp.error_rate, mix.similar_word, mix.dropped_words, mix.silence),
+            NoiseConfig(
+                sp.error_rate, mix.similar_word, mix.dropped_words, mix.silence, sp.confidence_mean
+            ),
             np.random.default_rng(noise_seed),
         )
         self._earshot_m = sp.earshot_m
