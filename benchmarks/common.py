@@ -1,0 +1,45 @@
+"""Shared helpers for the benchmarks: building a simulated Inspection trial."""
+
+from __future__ import annotations
+
+import statistics
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+from executive.adapter import AdapterOptions, AdapterSession
+from executive.task import TaskDefinition
+from sim_adapters.sim.adapter import create_session
+from tasks.inspection import TASK
+
+
+@dataclass
+class Figure:
+    """One benchmark figure: ``value`` is a ratio against ``baseline`` measured in the same run."""
+
+    name: str
+    value: float
+    goal: str
+    ok: bool
+    unit: str
+    detail: dict[str, Any] = field(default_factory=dict)
+
+    def as_json(self) -> dict[str, Any]:
+        return {"value": round(self.value, 3), "goal": self.goal, "ok": self.ok,
+                "unit": self.unit, **self.detail}  # fmt: skip
+
+
+def inspection_session(seed: int, task: TaskDefinition = TASK) -> AdapterSession:
+    rules = task.default_rules
+    return create_session(
+        AdapterOptions(
+            task=task.name, rules=rules, score_sheet=task.score_sheet(rules),
+            scenario=None, default_scenario=task.default_scenario, seed=seed,
+        )
+    )  # fmt: skip
+
+
+def median_of(repeats: int, measure: Callable[[int], float]) -> tuple[float, list[float]]:
+    """Run ``measure(i)`` ``repeats`` times; the median and all samples."""
+    samples = [measure(i) for i in range(repeats)]
+    return statistics.median(samples), samples
