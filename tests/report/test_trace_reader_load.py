@@ -253,10 +253,8 @@ def test_null_heading_becomes_nan(tmp_path: Path) -> None:
     assert texts[0] == "path goal (1.00, 2.00) m, any heading"
 
 
-def test_large_trace_loads_quickly(tmp_path: Path) -> None:
-    """~100k lines (a 10-minute trial) must load in well under a few seconds."""
-    import time
-
+def test_large_trace_loads(tmp_path: Path) -> None:
+    """~100k lines (a 10-minute trial) load completely (speed belongs to the benchmarks)."""
     recs = trial_records(with_end=False)
     extra = [
         {"k": "event", "t": 40.0 + i * 0.01, "e": "robot_pose",
@@ -264,11 +262,8 @@ def test_large_trace_loads_quickly(tmp_path: Path) -> None:
         for i in range(100_000)
     ]  # fmt: skip
     file = write_lines(tmp_path, recs + extra)
-    start = time.perf_counter()
     trace = load_trace(file)
-    elapsed = time.perf_counter() - start
     assert len(trace.events_of("robot_pose")) == 100_001
-    assert elapsed < 5.0, f"loading 100k lines took {elapsed:.1f} s"
 
 
 def test_step_start_ties_put_results_before_and_actions_after(tmp_path: Path) -> None:

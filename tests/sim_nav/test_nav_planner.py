@@ -1,7 +1,6 @@
 """A* planning on the inflated grid: doorways, optimality, free space and failure reasons."""
 
 import math
-import time
 
 import numpy as np
 import pytest
@@ -135,10 +134,8 @@ def test_bad_cost_field_is_rejected(two_rooms):
         plan_path(two_rooms, (math.nan, 1.0), GOAL)
 
 
-def test_planning_a_house_sized_map_is_fast(two_rooms):
+def test_planning_a_house_sized_map_with_costs(two_rooms):
+    # Speed is measured by the benchmark harness, not asserted here.
     cost = obstacle_cost_field(two_rooms)
-    t0 = time.perf_counter()
     result = plan_path(two_rooms, (1.0, 1.0), (11.0, 9.0), cost_field=cost)
-    elapsed_s = time.perf_counter() - t0
     assert result.ok
-    assert elapsed_s < 0.5  # typically ~0.05 s; generous for a shared machine
