@@ -13,7 +13,7 @@ closing a door is instantaneous once they are within :data:`DOOR_REACH_M` of it.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any, Protocol
 
@@ -88,6 +88,10 @@ class PeopleHost(Protocol):
     def seat_xyth(self, seat_id: str) -> tuple[float, float, float]: ...
 
     def seat_ids(self) -> Sequence[str]: ...
+
+    def taken_seats(self) -> set[str]:
+        """Seats someone is sitting on."""
+        ...
 
     def door(self, name: str) -> DoorState: ...
 
@@ -460,6 +464,7 @@ class _Sit(StepRunner):
         self.walk: Walk | None = None
 
     def _choose_seat(self, p: Person, host: PeopleHost) -> str | None:
+        """The free seat nearest to where the robot pointed (any seat if all are taken)."""
         pointed = host.last_point_at()
         if pointed is None or pointed[0] < self.started_s - POINT_MEMORY_S:
             return None
@@ -467,9 +472,14 @@ class _Sit(StepRunner):
         ids = list(host.seat_ids())
         if not ids:
             raise ScriptError(f"person {p.id!r}: 'sit' but the arena has no seats")
-        return min(
-            ids, key=lambda s: math.hypot(host.seat_xyth(s)[0] - px, host.seat_xyth(s)[1] - py)
-        )
+        taken = host.taken_seats()
+        free = [s for s in ids if s not in taken] or ids
+
+        def distance(seat: str) -> float:
+            x, y, _ = host.seat_xyth(seat)
+            return math.hypot(x - px, y - py)
+
+        return min(free, key=distance)
 
     def update(self, p: Person, host: PeopleHost, dt_s: float) -> bool:
         if self.seat is None:
@@ -594,27 +604,43 @@ class _Leave(StepRunner):
 
 # --------------------------------------------------------------------------- dispatch
 
-RunnerFactory = Callable[[StepModel, Person, PeopleHost, Sequence[str]], StepRunner]
 
-RUNNERS: dict[type[StepModel], RunnerFactory] = {
-    WaitStep: lambda s, p, h, d: _Wait(s, h),  # type: ignore[arg-type]
-    WaitUntilStep: lambda s, p, h, d: _WaitUntil(s, h),  # type: ignore[arg-type]
-    ArriveStep: lambda s, p, h, d: _Arrive(s, h),  # type: ignore[arg-type]
-    RingBellStep: lambda s, p, h, d: _RingBell(s, h),  # type: ignore[arg-type]
-    KnockStep: lambda s, p, h, d: _Knock(s, h, d),  # type: ignore[arg-type]
-    GoToStep: lambda s, p, h, d: _GoTo(s, h),  # type: ignore[arg-type]
-    OpenDoorStep: lambda s, p, h, d: _Door(s.door, True),  # type: ignore[attr-defined]
-    CloseDoorStep: lambda s, p, h, d: _Door(s.door, False),  # type: ignore[attr-defined]
-    WaitForRobotStep: lambda s, p, h, d: _WaitForRobot(s, h),  # type: ignore[arg-type]
-    WaitForRobotToSayStep: lambda s, p, h, d: _WaitForRobotToSay(s, p, h),  # type: ignore[arg-type]
-    SayStep: lambda s, p, h, d: _Say(s, h),  # type: ignore[arg-type]
-    FollowRobotStep: lambda s, p, h, d: _FollowRobot(s, h),  # type: ignore[arg-type]
-    SitStep: lambda s, p, h, d: _Sit(s, h),  # type: ignore[arg-type]
-    PaceStep: lambda s, p, h, d: _Pace(s, p, h),  # type: ignore[arg-type]
-    SwapSeatsStep: lambda s, p, h, d: _SwapSeats(s, h),  # type: ignore[arg-type]
-    LeaveStep: lambda s, p, h, d: _Leave(s, p, h),  # type: ignore[arg-type]
-}
-"""Step model class -> runner factory ``(step, person, host, door names)``."""
+def make_runner(step: StepModel, p: Person, host: PeopleHost, doors: Sequence[str]) -> StepRunner:
+    """The runner for one script step (the schema guarantees the kind is one of these)."""
+    match step:
+        case WaitStep():
+            return _Wait(step, host)
+        case WaitUntilStep():
+            return _WaitUntil(step, host)
+        case ArriveStep():
+            return _Arrive(step, host)
+        case RingBellStep():
+            return _RingBell(step, host)
+        case KnockStep():
+            return _Knock(step, host, doors)
+        case GoToStep():
+            return _GoTo(step, host)
+        case OpenDoorStep():
+            return _Door(step.door, True)
+        case CloseDoorStep():
+            return _Door(step.door, False)
+        case WaitForRobotStep():
+            return _WaitForRobot(step, host)
+        case WaitForRobotToSayStep():
+            return _WaitForRobotToSay(step, p, host)
+        case SayStep():
+            return _Say(step, host)
+        case FollowRobotStep():
+            return _FollowRobot(step, host)
+        case SitStep():
+            return _Sit(step, host)
+        case PaceStep():
+            return _Pace(step, p, host)
+        case SwapSeatsStep():
+            return _SwapSeats(step, host)
+        case LeaveStep():
+            return _Leave(step, p, host)
+    raise ScriptError(f"person {p.id!r}: no runner for step kind {type(step).__name__}")
 
 
 def new_person(spec: PersonSpec) -> Person:
@@ -637,7 +663,7 @@ def run_script(p: Person, host: PeopleHost, dt_s: float, doors: Sequence[str]) -
                 p.speed_mps = 0.0
                 return
             step = script[p.step_index]
-            p.runner = RUNNERS[type(step)](step, p, host, doors)
+            p.runner = make_runner(step, p, host, doors)
         if not p.runner.update(p, host, dt_s):
             return
         p.runner = None

@@ -271,6 +271,9 @@ class SimWorld:
     def seat_ids(self) -> Sequence[str]:
         return tuple(self._seats)
 
+    def taken_seats(self) -> set[str]:
+        return {p.seat for p in self.people if p.present and p.seat is not None}
+
     def door(self, name: str) -> DoorState:
         return self.doors[name]
 

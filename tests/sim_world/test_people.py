@@ -238,3 +238,15 @@ def test_follow_robot_keeps_a_metre_behind_until_the_place() -> None:
     assert max(gaps[40:]) < 2.5
     assert run_until(world, lambda: f.finished, 5.0)
     assert math.hypot(f.x_m - world.robot.x_m, f.y_m - world.robot.y_m) < 2.0
+
+
+def test_sit_prefers_a_free_seat_near_where_the_robot_points() -> None:
+    host = person("h", "Hal", [6.5, 3.3, 0.0], [{"do": "sit", "seat": "sofa_middle"}])
+    guest = person("g", "Gus", [4.5, 1.5, 0.0], [{"do": "wait", "duration_s": 5}, {"do": "sit"}])
+    world = world_with([host, guest], robot={"start": [4.0, 2.6, 0.0]})
+    world.run_for(5.0)
+    assert world.person("h").seat == "sofa_middle"
+    world.point_at(6.5, 3.9, 0.5)  # at the host
+    assert run_until(world, lambda: world.person("g").finished, 30.0)
+    assert world.person("g").seat in ("sofa_left", "sofa_right")
+    assert world.person("h").seat == "sofa_middle"
