@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from executive.adapter import AdapterOptions
+from executive.adapter import AdapterError, AdapterOptions
 from executive.events import EventSink
 from sim_adapters.sim.referee import SimReferee
 from sim_adapters.sim.robot import SimRobot
@@ -59,6 +59,8 @@ class SimSession:
 
 def create_session(options: AdapterOptions) -> SimSession:
     """Build a simulator session (ScenarioError for a bad scenario, JudgeError for a bad sheet)."""
+    if options.seed < 0:
+        raise AdapterError(f"sim: seed must be >= 0, got {options.seed}")
     name = options.scenario if options.scenario is not None else options.default_scenario
     path = resolve_scenario(str(name))
     scenario = load_scenario(path)

@@ -112,10 +112,12 @@ class SimWorld:
         self._truth_every = max(1, round(cfg.truth_period_s / cfg.dt_s))
         self.sink: EventSink = sink if sink is not None else NullSink()
         self.referee: SimReferee | None = None
-        noise_seed, answer_seed, people_seed = np.random.SeedSequence(seed).spawn(3)
+        if seed < 0:
+            raise ValueError(f"seed must be >= 0, got {seed}")
+        # One seed sequence, one child per subsystem (a new subsystem appends a child, so
+        # existing streams stay as they are).
+        noise_seed, answer_seed = np.random.SeedSequence(seed).spawn(2)
         self._answer_rng = np.random.default_rng(answer_seed)
-        self.people_rng = np.random.default_rng(people_seed)
-        """Reserved for randomised people behaviour (unused by the current step kinds)."""
 
         # Robot.
         spec = scenario.robot

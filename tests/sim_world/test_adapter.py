@@ -66,6 +66,12 @@ def test_bad_scenario_is_a_scenario_error() -> None:
         create_session(options(Path("no_such_scenario")))
 
 
+def test_negative_seed_is_refused() -> None:
+    opts = options()
+    with pytest.raises(AdapterError, match="seed must be >= 0"):
+        create_session(AdapterOptions(**{**opts.__dict__, "seed": -1}))
+
+
 def test_unknown_judge_fails_when_the_session_starts() -> None:
     sheet = TASK.score_sheet("2025")
     broken = sheet.model_copy(
