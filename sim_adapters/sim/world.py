@@ -37,6 +37,7 @@ from sim_adapters.sim.people import (
 )
 from sim_adapters.sim.referee import SimReferee
 from sim_adapters.sim.scenario.schema import Scenario
+from sim_adapters.sim.sensors import SensorSchedule
 from sim_adapters.sim.speech import (
     ROBOT,
     NoiseConfig,
@@ -177,6 +178,9 @@ class SimWorld:
         self.robot_sentences: list[tuple[float, str]] = []
         """Every sentence the robot finished, ``(t_s, text)``."""
 
+        # Sensors (laser, camera) register here; see sim_adapters.sim.sensors.
+        self.sensors = SensorSchedule()
+
         # Gestures.
         self._pointing: _Pointing | None = None
         self._last_point: tuple[float, float, float] | None = None
@@ -220,6 +224,8 @@ class SimWorld:
         self._step_speech()
         if self.referee is not None:
             self.referee.on_step(self)
+        if self.sensors.entries:
+            self.sensors.step(self, self.t_s)
         if self._step % self._truth_every == 0:
             self._sample_truth()
 

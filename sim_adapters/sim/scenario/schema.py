@@ -257,6 +257,33 @@ class HeadSpec(Spec):
     speed_radps: float = Field(default=1.5, gt=0)
 
 
+class LaserSpec(Spec):
+    """A planar laser scanner on the base (defaults: a typical 270 deg indoor scanner)."""
+
+    fov_deg: float = Field(default=270.0, gt=0, le=360)
+    resolution_deg: float = Field(default=0.35, gt=0, le=10)
+    rate_hz: float = Field(default=10.0, gt=0, le=100)
+    range_min_m: float = Field(default=0.05, ge=0)
+    range_max_m: float = Field(default=11.0, gt=0)
+    height_m: float = Field(default=0.30, gt=0, le=2.0)
+    """Mounting height of the scan plane above the floor [m]."""
+    mount_x_m: float = Field(default=0.15)
+    """Forward offset of the scanner from the base centre [m]."""
+
+
+class CameraSpec(Spec):
+    """An RGB-D camera on the pan/tilt head (defaults: a typical structured-light sensor)."""
+
+    width_px: int = Field(default=320, ge=16, le=1920)
+    height_px: int = Field(default=240, ge=12, le=1080)
+    hfov_deg: float = Field(default=58.0, gt=10, lt=170)
+    rate_hz: float = Field(default=10.0, gt=0, le=60)
+    height_m: float = Field(default=1.25, gt=0, le=2.5)
+    """Height of the optical centre above the floor at zero tilt [m]."""
+    depth_min_m: float = Field(default=0.4, ge=0)
+    depth_max_m: float = Field(default=6.0, gt=0)
+
+
 class RobotSpec(Spec):
     start: PoseXYT
     radius_m: float = Field(default=0.25, gt=0, le=1.0)
@@ -267,6 +294,8 @@ class RobotSpec(Spec):
         DEFAULT_CAPABILITIES
     )
     head: HeadSpec = HeadSpec()
+    laser: LaserSpec = LaserSpec()
+    camera: CameraSpec = CameraSpec()
     voice_wps: float = Field(default=2.5, gt=0)
     """Speaking speed [words/s]: how long the robot's sentences take."""
 
