@@ -16,8 +16,10 @@ import json
 import os
 import sys
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
+from importlib.metadata import entry_points
 from pathlib import Path
+from typing import Any
 
 from executive.adapter import AdapterError, AdapterOptions, ScenarioError
 from executive.registry import RegistryError, load_adapter, load_task, task_names
@@ -26,9 +28,12 @@ from executive.task import TaskContext, TaskDefinition
 
 EXIT_ERROR = 1
 EXIT_USAGE = 2
+COMMAND_GROUP = "athome.commands"
 
 
 class CliError(Exception):
+    """An error the CLI reports as one line; ``code`` is the exit status."""
+
     def __init__(self, message: str, code: int = EXIT_ERROR) -> None:
         super().__init__(message)
         self.code = code
@@ -61,7 +66,30 @@ def _parser() -> argparse.ArgumentParser:
 
     replay = sub.add_parser("replay", help="rebuild the report of a recorded trial")
     replay.add_argument("dir", type=Path)
+
+    for name, register in command_plugins():
+        try:
+            register(sub)
+        except Exception as exc:  # a broken plug-in must not take the CLI down
+            print(f"athome: warning: command plug-in {name!r} failed: {exc!r}", file=sys.stderr)
     return p
+
+
+def command_plugins() -> list[tuple[str, Callable[[Any], None]]]:
+    """Extra subcommands from the ``athome.commands`` entry point group.
+
+    Each entry point is a function ``register(subparsers)`` that adds one subparser and sets
+    ``handler`` (a function ``(argparse.Namespace) -> int``) with ``set_defaults``; it should
+    import little, doing its real work inside the handler. Handlers report errors by raising
+    :class:`CliError`.
+    """
+    out = []
+    for ep in sorted(entry_points(group=COMMAND_GROUP), key=lambda e: e.name):
+        try:
+            out.append((ep.name, ep.load()))
+        except Exception as exc:
+            print(f"athome: warning: command plug-in {ep.name!r} failed: {exc!r}", file=sys.stderr)
+    return out
 
 
 def _task(name: str) -> TaskDefinition:
@@ -233,7 +261,9 @@ def main(argv: Sequence[str] | None = None) -> int:
             return cmd_tree(args)
         if args.command == "run":
             return cmd_run(args)
-        return cmd_replay(args)
+        if args.command == "replay":
+            return cmd_replay(args)
+        return int(args.handler(args))
     except CliError as exc:
         print(f"athome: error: {exc}", file=sys.stderr)
         return exc.code

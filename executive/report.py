@@ -444,8 +444,9 @@ def _declutter(fig: Figure, ax: Any, furniture: list[dict[str, Any]]) -> None:
                 kept.append(box.expanded(1.04, 1.1))
 
 
-def _draw_arena(ax: Any, arena: dict[str, Any], doors_open: dict[str, bool]) -> list[Any]:
-    """Rooms, furniture, walls, doors and named locations; returns legend handles."""
+def draw_arena(ax: Any, arena: dict[str, Any], doors_open: dict[str, bool]) -> list[Any]:
+    """Draw rooms, furniture, walls, doors and named locations of an arena description (the
+    trace's ``arena`` record) on a matplotlib axis; returns legend handles."""
     handles: list[Any] = []
     rooms = arena.get("rooms", [])
     if rooms:
@@ -631,7 +632,7 @@ def _draw_topview(fig: Figure, trace: Trace) -> None:
                      arena.get("bounds_m"))  # fmt: skip
     span_m = max(extent[2] - extent[0], extent[3] - extent[1])
 
-    handles = _draw_arena(ax, arena, _door_states(trace))
+    handles = draw_arena(ax, arena, _door_states(trace))
     handles += _draw_people(ax, trace, people)
     handles += _draw_robot(fig, ax, robot)
     handles += _draw_goals(ax, goals, 0.05 * span_m)
