@@ -19,12 +19,15 @@ import time
 from collections.abc import Callable, Sequence
 from importlib.metadata import entry_points
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from executive.adapter import AdapterError, AdapterOptions, ScenarioError
 from executive.registry import RegistryError, load_adapter, load_task, task_names
 from executive.scoring import ScoreSheetError
 from executive.task import TaskContext, TaskDefinition
+
+if TYPE_CHECKING:
+    from executive.runner import Progress, TrialResult
 
 EXIT_ERROR = 1
 EXIT_USAGE = 2
@@ -142,7 +145,7 @@ def cmd_tree(args: argparse.Namespace) -> int:
 
 
 def cmd_run(args: argparse.Namespace) -> int:
-    from executive.runner import Progress, RunConfig, Runner
+    from executive.runner import RunConfig, Runner
 
     task = _task(args.task)
     rules = _rules(task, args.rules)
@@ -191,7 +194,6 @@ def cmd_run(args: argparse.Namespace) -> int:
     _print_summary(result, args.record)
     if args.json:
         sys.stdout.write(json.dumps(result.as_json(), separators=(",", ":")) + "\n")
-    _ = Progress  # the callback's type, imported with the runner
     return 0
 
 
@@ -205,31 +207,31 @@ class _LiveProgress:
         self._status = self.console.status("starting")
         self._status.start()
 
-    def update(self, p: object) -> None:
-        step, t, score, best = p.step, p.t_s, p.score, p.max_score  # type: ignore[attr-defined]
-        self._status.update(f"[bold]{step}[/bold]  t={t:6.1f} s  score {score}/{best}")
+    def update(self, p: Progress) -> None:
+        self._status.update(
+            f"[bold]{p.step}[/bold]  t={p.t_s:6.1f} s  score {p.score}/{p.max_score}"
+        )
 
     def close(self) -> None:
         self._status.stop()
 
 
-def _print_summary(result: object, record: Path | None) -> None:
+def _print_summary(r: TrialResult, record: Path | None) -> None:
     from rich.console import Console
     from rich.table import Table
 
-    r = result  # TrialResult
-    console = Console(stderr=False)
-    table = Table(title=f"{r.task} ({r.rules}), seed {r.seed}")  # type: ignore[attr-defined]
+    console = Console()
+    table = Table(title=f"{r.task} ({r.rules}), seed {r.seed}")
     for col in ("item", "kind", "count", "points"):
         table.add_column(col, justify="right" if col in ("count", "points") else "left")
-    for it in r.summary.items:  # type: ignore[attr-defined]
+    for it in r.summary.items:
         table.add_row(it.id, it.kind, str(it.count), str(it.points))
     console.print(table)
-    colour = {"SUCCESS": "green", "FAILURE": "red", "TIMEOUT": "yellow"}[r.outcome.value]  # type: ignore[attr-defined]
+    colour = {"SUCCESS": "green", "FAILURE": "red", "TIMEOUT": "yellow"}[r.outcome.value]
+    reason = f"  ({r.reason})" if r.reason else ""
     console.print(
-        f"[bold {colour}]{r.outcome.value}[/]  score {r.summary.score}/{r.summary.max_score}"  # type: ignore[attr-defined]
-        f"  sim {r.sim_time_s:.1f} s  wall {r.wall_time_s:.2f} s"  # type: ignore[attr-defined]
-        + (f"  ({r.reason})" if r.reason else "")  # type: ignore[attr-defined]
+        f"[bold {colour}]{r.outcome.value}[/]  score {r.summary.score}/{r.summary.max_score}"
+        f"  sim {r.sim_time_s:.1f} s  wall {r.wall_time_s:.2f} s{reason}"
     )
     if record is not None:
         console.print(f"report: {record / 'report.md'}  top view: {record / 'topview.png'}")
