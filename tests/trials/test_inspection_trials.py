@@ -21,21 +21,23 @@ from tasks.inspection import TASK
 ROOT = Path(__file__).resolve().parents[2]
 
 
-def run_trial(scenario: str, seed: int, record: Path) -> tuple[TrialResult, Trace]:
+def run_trial(scenario: str | Path, seed: int, record: Path) -> tuple[TrialResult, Trace]:
     rules = TASK.default_rules
     session = create_session(
         AdapterOptions(
             task=TASK.name,
             rules=rules,
             score_sheet=TASK.score_sheet(rules),
-            scenario=ROOT / "scenarios" / f"{scenario}.yaml",
+            scenario=scenario
+            if isinstance(scenario, Path)
+            else ROOT / "scenarios" / f"{scenario}.yaml",
             default_scenario=TASK.default_scenario,
             seed=seed,
         )
     )
     try:
         result = Runner(
-            TASK, session, rules=rules, seed=seed, scenario=scenario,
+            TASK, session, rules=rules, seed=seed, scenario=str(scenario),
             config=RunConfig(record_dir=record),
         ).run()  # fmt: skip
     finally:
@@ -99,3 +101,16 @@ def test_same_seed_same_trace_events(tmp_path: Path) -> None:
     _, b = run_trial("apartment_inspection", 5, tmp_path / "b")
     strip = lambda tr: [(e.t, e.kind, dict(e.data)) for e in tr.events]  # noqa: E731
     assert strip(a) == strip(b)
+
+
+def test_a_noisy_recogniser_makes_the_robot_listen_again(tmp_path: Path) -> None:
+    """With 70% of utterances corrupted the robot still leaves, after listening again."""
+    noisy = Path(__file__).with_name("data") / "noisy_inspection.yaml"
+    listens = []
+    for seed in range(1, 7):
+        result, trace = run_trial(noisy, seed, tmp_path / str(seed))
+        assert result.outcome is Outcome.SUCCESS, (seed, result.reason)
+        heard = trace.events_of("heard")
+        assert heard[-1].data["text"] is not None
+        listens.append(len(heard))
+    assert max(listens) > 1, "some trial must have needed a second listening window"
