@@ -27,7 +27,7 @@ from py_trees.behaviour import Behaviour
 from py_trees.common import Duration, Status
 
 from executive.adapter import AdapterSession
-from executive.events import ROBOT_POSE, STEP, Event, EventSink, FanOut
+from executive.events import PERCEPTION, ROBOT_POSE, STEP, Event, EventSink, FanOut
 from executive.port import CapabilityMissing
 from executive.progress import ProgressMonitor
 from executive.scoring import ScoreSheet, ScoreSummary, summarise
@@ -35,6 +35,7 @@ from executive.skill import SkillBehaviour
 from executive.task import TaskContext, TaskDefinition
 from executive.trace import StatusChange, TraceNode, TraceWriter, trace_path
 from world_model import WorldModel
+from world_model.people import PeopleEvent
 
 log = logging.getLogger(__name__)
 
@@ -449,6 +450,7 @@ class Runner:
                 self.writer.arena(self.session.describe())
             self.session.attach(self.sink)
             world = WorldModel.create(self.session.semantic_map())
+            world.people.subscribe(self._on_people_event)
             self.progress.reset(t0)
             self._period_s = 1.0 / cfg.tick_hz
             self._k = 0
@@ -546,6 +548,11 @@ class Runner:
         if tip is not None and tip.name != self._step_name:
             self._step_name = tip.name
             self.sink.emit(Event(STEP, now, {"step": tip.name}))
+
+    def _on_people_event(self, e: PeopleEvent) -> None:
+        """World-model changes become PERCEPTION events (recorded, and shown in the report)."""
+        data = {"what": f"person_{e.kind}", "track_id": e.track_id, "fields": list(e.fields)}
+        self.sink.emit(Event(PERCEPTION, e.t_s, data))
 
     def _sample_pose(self, now: float) -> None:
         base = self.session.robot.base

@@ -390,3 +390,21 @@ def test_a_robot_without_a_base(tmp_path: Path) -> None:
     result = trial.run()
     assert result.outcome is Outcome.SUCCESS
     assert not [r for r in records(tmp_path) if r.get("e") == "robot_pose"]
+
+
+def test_world_model_changes_are_recorded_as_perception_events(tmp_path: Path) -> None:
+    from world_model.people import PersonObservation
+
+    class SeePerson(Idle):
+        def step(self):  # type: ignore[no-untyped-def]
+            if self.elapsed_s >= 0.3 and not len(self.ctx.world.people):
+                obs = PersonObservation(pose=Pose2D(1.0, 2.0, 0.0), source="camera")
+                track = self.ctx.world.people.add(obs, self.ctx.now_s())
+                self.ctx.world.people.identify(track.id, name="Sophie", t_s=self.ctx.now_s())
+            return None
+
+    Trial(lambda ctx, t: SeePerson(ctx, "See"), record_dir=tmp_path, time_limit_s=1.0).run()
+    perception = [r for r in records(tmp_path) if r["k"] == "event" and r["e"] == "perception"]
+    assert [r["d"]["what"] for r in perception] == ["person_added", "person_identified"]
+    assert perception[1]["d"]["track_id"] == perception[0]["d"]["track_id"]
+    assert "name" in perception[1]["d"]["fields"]
