@@ -50,6 +50,16 @@ HAIR_COLOURS: dict[str, tuple[int, int, int]] = {
 }
 """Hair colours -> (r, g, b); ``bald`` is skin-coloured."""
 
+SKIN_COLOURS: dict[str, tuple[int, int, int]] = {
+    "pale": (255, 224, 204),
+    "light": (241, 194, 167),
+    "medium": (216, 163, 124),
+    "olive": (190, 140, 95),
+    "brown": (141, 85, 54),
+    "dark": (92, 58, 40),
+}
+"""Skin tones a person may have -> (r, g, b) (for rendering; not a described trait)."""
+
 
 def check_colour(name: str, table: dict[str, tuple[int, int, int]] = COLOURS) -> str:
     """``name`` lower-cased if it is in ``table``; else ValueError listing the known names."""

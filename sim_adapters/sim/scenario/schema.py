@@ -23,7 +23,7 @@ from pydantic import (
 
 from executive.port import Capability
 from sim_adapters.sim.scenario.checks import check_scenario
-from sim_adapters.sim.scenario.colours import HAIR_COLOURS, check_colour
+from sim_adapters.sim.scenario.colours import HAIR_COLOURS, SKIN_COLOURS, check_colour
 from sim_adapters.sim.scenario.shapes import box_polygon, cut_doors, polygon_area_m2
 from sim_adapters.sim.scenario.steps import Step
 from world_model.geometry import Pose2D
@@ -350,6 +350,7 @@ class SpeechSpec(Spec):
 
 ClothingColour = Annotated[str, AfterValidator(check_colour)]
 HairColour = Annotated[str, AfterValidator(lambda v: check_colour(v, HAIR_COLOURS))]
+SkinColour = Annotated[str, AfterValidator(lambda v: check_colour(v, SKIN_COLOURS))]
 
 
 class GarmentSpec(Spec):
@@ -377,6 +378,11 @@ class PersonSpec(Spec):
     glasses: bool = False
     walking_aid: WalkingAid = "none"
     gender: Gender | None = None
+    skin_colour: SkinColour = "medium"
+    shoulder_width_m: float | None = Field(default=None, ge=0.25, le=0.7)
+    """Shoulder (biacromial) width [m]; None: 0.25 x height."""
+    leg_radius_m: float | None = Field(default=None, ge=0.03, le=0.12)
+    """Shin radius [m] (what a laser sees of a leg); None: 0.06."""
     start: PoseXYT | None
     """Where the person stands at t = 0, or ``None``: not in the arena until ``arrive``."""
     answers: dict[Slug, Text] = {}

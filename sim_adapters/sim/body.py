@@ -1,0 +1,789 @@
+"""People's bodies: a skeleton from height, posture, arm pose and gait, as points and capsules.
+
+The simulator's sensors see people only through this module: the laser cuts legs and walking
+aids with a horizontal plane (:func:`leg_sections`, :func:`aid_sections`, :func:`laser_scene`),
+the camera renders :func:`body_capsules` and projects :func:`keypoints_3d`. Everything is in
+the map frame [m]; ``z`` is height above the floor.
+
+Proportions are Drillis & Contini's segment ratios of body height ``H`` (hip joint 0.530 H,
+knee 0.285 H, ankle 0.039 H, shoulder 0.818 H, elbow 0.630 H, wrist 0.485 H, eye 0.936 H,
+foot length 0.152 H); shoulder width defaults to 0.25 H and the hip joints sit 0.4 shoulder
+widths apart. "Right" is always the person's own right: facing ``+x``, it is at lower ``y``.
+
+Gait: the ankles move fore and aft in antiphase, ``+-stride_m * sin(gait_phase_rad)`` (right
+foot forward for ``sin > 0``); the knees follow by two-link inverse kinematics, bending
+forward as the pelvis drops at double support and the swinging foot lifts. While walking the
+feet close in toward the line of progression, so at mid-stance (``sin = 0``) the two shins
+overlap in a laser at 30 cm (one merged blob), and at the extremes they are far apart.
+Standing people sway as an inverted pendulum about the ankles (``sway_m`` is the shoulder
+offset). Wheelchair users are always seated in their wheelchair.
+
+API additions after the first version (all defaulted, so older callers keep working):
+``BodyState.gait_dir_rad`` and ``BodyState.support_m``.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+from enum import StrEnum
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from sim_adapters.sim.scenario.colours import COLOURS, HAIR_COLOURS, SKIN_COLOURS
+
+if TYPE_CHECKING:
+    from sim_adapters.sim.scenario.schema import PersonSpec
+
+RGB = tuple[int, int, int]
+
+# --------------------------------------------------------------------------- proportions
+
+HIP_Z = 0.530
+"""Hip joint height / body height (Drillis & Contini)."""
+KNEE_Z = 0.285
+ANKLE_Z = 0.039
+SHOULDER_Z = 0.818
+ELBOW_Z = 0.630
+WRIST_Z = 0.485
+EYE_Z = 0.936
+FOOT_LEN = 0.152
+HAND_LEN = 0.108
+HEAD_RADIUS = 0.052
+"""Head sphere radius / body height (top of the sphere at the top of the head)."""
+SHOULDER_WIDTH = 0.25
+"""Default shoulder (biacromial) width / body height."""
+HIP_HALF = 0.2
+"""Half the distance between the hip joints / shoulder width."""
+LEG_RADIUS_M = 0.06
+"""Default shin radius [m]; thighs are :data:`THIGH_SCALE` times thicker."""
+THIGH_SCALE = 1.3
+WALK_FOOT_HALF_M = 0.025
+"""Half the lateral distance between the ankles at full stride (feet near the line of walk)."""
+SWING_LIFT_M = 0.04
+"""How high the swinging foot lifts at mid-swing, at full stride [m]."""
+SEAT_HEIGHT_M = 0.45
+"""Hip height of a person sitting on a seat [m]."""
+WHEELCHAIR_SEAT_M = 0.48
+LYING_LIFT_M = 0.10
+"""Height of a lying person's body axis above what they lie on [m]."""
+WAVE_HZ = 2.0
+WAVE_AMPLITUDE_RAD = 0.5
+STEP_LENGTH = 0.4
+"""Step length at normal walking speed / body height."""
+NORMAL_SPEED_MPS = 1.2
+
+CRUTCH_RADIUS_M = 0.0125
+WALKER_WIDTH_M = 0.60
+WALKER_DEPTH_M = 0.50
+WALKER_TUBE_M = 0.0125
+WALKER_BRACE_Z_M = 0.30
+WHEELCHAIR_WIDTH_M = 0.65
+WHEELCHAIR_LENGTH_M = 1.00
+REAR_WHEEL_R_M = 0.30
+CASTER_R_M = 0.06
+TYRE_HALF_M = 0.015
+FRAME_TUBE_M = 0.012
+
+AID_RGB: dict[str, RGB] = {
+    "crutch": (175, 175, 185),
+    "walker": (185, 185, 195),
+    "wheelchair": (55, 55, 60),
+    "tyre": (20, 20, 20),
+}
+
+
+class Posture(StrEnum):
+    STANDING = "standing"
+    SITTING = "sitting"
+    LYING = "lying"
+
+
+class ArmPose(StrEnum):
+    DOWN = "down"
+    RAISED_HAND = "raised_hand"
+    WAVING = "waving"
+    POINTING = "pointing"
+
+
+class Aid(StrEnum):
+    NONE = "none"
+    CRUTCH = "crutch"
+    WALKER = "walker"
+    WHEELCHAIR = "wheelchair"
+
+
+@dataclass(frozen=True, slots=True)
+class BodyParams:
+    """What stays fixed for one person (from the scenario)."""
+
+    height_m: float
+    shoulder_width_m: float
+    leg_radius_m: float
+    aid: Aid
+    skin_rgb: RGB
+    hair_rgb: RGB
+    upper_rgb: RGB
+    lower_rgb: RGB
+    shoes_rgb: RGB
+    glasses: bool
+
+
+@dataclass(frozen=True, slots=True)
+class BodyState:
+    """Where a body is and what it does at one instant."""
+
+    x_m: float
+    y_m: float
+    theta_rad: float
+    """Facing [rad]; lying: the direction from the pelvis to the head."""
+    posture: Posture
+    arm: ArmPose
+    gait_phase_rad: float
+    stride_m: float
+    """Current fore-aft amplitude of each ankle about the pelvis [m] (0 standing still)."""
+    sway_m: tuple[float, float]
+    """Sway of the shoulders from upright, in the map frame [m]."""
+    t_s: float
+    gait_dir_rad: float = 0.0
+    """Direction of stepping relative to the facing [rad] (0 forward, +-pi/2 side-steps)."""
+    support_m: float | None = None
+    """Height of the seat or lying surface [m]; None: a chair (sitting), the floor (lying)."""
+
+
+@dataclass(frozen=True, slots=True)
+class Body:
+    id: str
+    """Ground truth only: sensors must never output it."""
+    params: BodyParams
+    state: BodyState
+
+
+@dataclass(frozen=True, slots=True)
+class Capsule:
+    """A body segment: all points within ``radius_m`` of the segment ``a_m``-``b_m``."""
+
+    a_m: tuple[float, float, float]
+    b_m: tuple[float, float, float]
+    radius_m: float
+    rgb: RGB
+    part: str
+
+
+@dataclass(frozen=True)
+class LaserScene:
+    """Everything of people a horizontal plane cuts: circles ``[x, y, r]`` and thin segments
+    ``[x1, y1, x2, y2]`` [m], each with the id of the person it belongs to (ground truth)."""
+
+    circles: np.ndarray
+    segments: np.ndarray
+    circle_owner: tuple[str, ...]
+    segment_owner: tuple[str, ...]
+
+
+def body_params(spec: PersonSpec) -> BodyParams:
+    """A person's fixed body from their scenario entry (colour names -> sRGB)."""
+    h = spec.height_m
+    sw = spec.shoulder_width_m if spec.shoulder_width_m is not None else SHOULDER_WIDTH * h
+    leg = spec.leg_radius_m if spec.leg_radius_m is not None else LEG_RADIUS_M
+    skin = SKIN_COLOURS[spec.skin_colour]
+    hair = skin if spec.hair_colour == "bald" else HAIR_COLOURS[spec.hair_colour]
+    c = spec.clothing
+    return BodyParams(
+        height_m=h,
+        shoulder_width_m=sw,
+        leg_radius_m=leg,
+        aid=Aid(spec.walking_aid),
+        skin_rgb=skin,
+        hair_rgb=hair,
+        upper_rgb=COLOURS[c.upper.colour],
+        lower_rgb=COLOURS[c.lower.colour],
+        shoes_rgb=COLOURS[c.shoes_colour],
+        glasses=spec.glasses,
+    )
+
+
+def effective_posture(body: Body) -> Posture:
+    """The posture the body is drawn in (a wheelchair user never stands)."""
+    p = body.state.posture
+    if body.params.aid is Aid.WHEELCHAIR and p is Posture.STANDING:
+        return Posture.SITTING
+    return p
+
+
+# --------------------------------------------------------------------------- skeleton
+
+# Joint rows: the 18 COCO keypoints first, then helper points.
+(NOSE, NECK, R_SH, R_EL, R_WR, L_SH, L_EL, L_WR, R_HIP, R_KNEE, R_ANK, L_HIP, L_KNEE, L_ANK,
+ R_EYE, L_EYE, R_EAR, L_EAR, HEAD_C, HAIR_C, NECK_TOP, R_HAND, L_HAND, R_HEEL, R_TOE, L_HEEL,
+ L_TOE, TORSO_R_LO, TORSO_R_HI, TORSO_L_LO, TORSO_L_HI, PELVIS) = range(32)  # fmt: skip
+_N_JOINTS = 32
+
+
+def _unit(v: np.ndarray) -> np.ndarray:
+    n = float(np.linalg.norm(v))
+    return v / n if n > 1e-12 else v
+
+
+def _ik(root: np.ndarray, end: np.ndarray, l1: float, l2: float, bend: np.ndarray) -> np.ndarray:
+    """Middle joint of a two-link chain from ``root`` toward ``end``, bending toward ``bend``.
+
+    If ``end`` is out of reach the chain is straight toward it (the end is not reached).
+    """
+    d_vec = end - root
+    d = float(np.linalg.norm(d_vec))
+    if d < 1e-9:
+        return root + l1 * _unit(bend)
+    u = d_vec / d
+    if d >= l1 + l2:
+        return root + l1 * u
+    d = max(d, abs(l1 - l2) + 1e-6)
+    a = (l1 * l1 - l2 * l2 + d * d) / (2.0 * d)
+    h = math.sqrt(max(0.0, l1 * l1 - a * a))
+    n = bend - float(np.dot(bend, u)) * u
+    return root + a * u + h * _unit(n)
+
+
+class _Local:
+    """Skeleton in the body frame: ``f`` forward, ``l`` left, ``z`` up, origin under the pelvis."""
+
+    def __init__(self, body: Body) -> None:
+        self.body = body
+        self.j = np.zeros((_N_JOINTS, 3))
+        self.posture = effective_posture(body)
+        self.wheelchair = body.params.aid is Aid.WHEELCHAIR
+        pr = body.params
+        h = pr.height_m
+        self.h = h
+        self.sw = pr.shoulder_width_m
+        self.hip_half = HIP_HALF * self.sw
+        self.thigh = (HIP_Z - KNEE_Z) * h
+        self.shin = (KNEE_Z - ANKLE_Z) * h
+        self.upper_arm = (SHOULDER_Z - ELBOW_Z) * h
+        self.forearm = (ELBOW_Z - WRIST_Z) * h
+        self.head_r = HEAD_RADIUS * h
+        # Hand targets set by a walking aid (None: the arm pose decides).
+        self.hand_target: list[np.ndarray | None] = [None, None]  # right, left
+
+
+_F = np.array([1.0, 0.0, 0.0])
+_L = np.array([0.0, 1.0, 0.0])
+_Z = np.array([0.0, 0.0, 1.0])
+
+
+def _gait_feet(sk: _Local) -> tuple[np.ndarray, np.ndarray, float]:
+    """Ankle positions (right, left) while standing/walking, and the pelvis drop [m]."""
+    st = sk.body.state
+    h = sk.h
+    leg = sk.thigh + sk.shin
+    full = 0.5 * STEP_LENGTH * h
+    walk = min(1.0, st.stride_m / full) if full > 0 else 0.0
+    df, dl = math.cos(st.gait_dir_rad), math.sin(st.gait_dir_rad)
+    s, c = math.sin(st.gait_phase_rad), math.cos(st.gait_phase_rad)
+    fwd = min(1.0, 2.0 * walk) * df * df  # how much walking narrows the feet (forward only)
+    half = sk.hip_half + (WALK_FOOT_HALF_M - sk.hip_half) * fwd
+    ankle_z = ANKLE_Z * h
+    amp = st.stride_m
+    feet = []
+    for side, sign in ((-1.0, 1.0), (1.0, -1.0)):  # right (l = -half), left (l = +half)
+        along = sign * amp * s
+        lat = side * half + along * dl
+        # Side-steps: the feet never cross.
+        lat = min(lat, -0.02) if side < 0 else max(lat, 0.02)
+        swing = max(0.0, sign * c)  # foot moving forward relative to the pelvis
+        lift = SWING_LIFT_M * walk * swing * swing
+        feet.append(np.array([along * df, lat, ankle_z + lift]))
+    drop = leg - math.sqrt(max(0.0, leg * leg - (amp * s) ** 2))
+    return feet[0], feet[1], drop
+
+
+def _build(body: Body) -> _Local:
+    sk = _Local(body)
+    j = sk.j
+    h, st = sk.h, body.state
+    hh = sk.hip_half
+    posture = sk.posture
+    sitting_like = posture is Posture.SITTING
+    # ---- legs and pelvis
+    if sitting_like:
+        seat = st.support_m
+        if seat is None:
+            seat = WHEELCHAIR_SEAT_M if sk.wheelchair else SEAT_HEIGHT_M
+        hip_z = seat
+        for hip_i, knee_i, ank_i, side in (
+            (R_HIP, R_KNEE, R_ANK, -1.0),
+            (L_HIP, L_KNEE, L_ANK, 1.0),
+        ):
+            j[hip_i] = (0.0, side * hh, hip_z)
+            j[knee_i] = (sk.thigh, side * hh, hip_z)
+            foot_z = 0.15 if sk.wheelchair else ANKLE_Z * h
+            dz = hip_z - foot_z
+            if dz >= sk.shin:  # feet hang above the floor
+                j[ank_i] = (sk.thigh, side * hh, hip_z - sk.shin)
+            else:
+                dx = math.sqrt(sk.shin * sk.shin - dz * dz)
+                j[ank_i] = (sk.thigh + dx, side * hh, foot_z)
+        pivot_z = hip_z
+    else:
+        r_ank, l_ank, drop = _gait_feet(sk)
+        hip_z = HIP_Z * h - drop
+        j[R_HIP] = (0.0, -hh, hip_z)
+        j[L_HIP] = (0.0, hh, hip_z)
+        j[R_ANK] = r_ank
+        j[L_ANK] = l_ank
+        j[R_KNEE] = _ik(j[R_HIP], r_ank, sk.thigh, sk.shin, _F)
+        j[L_KNEE] = _ik(j[L_HIP], l_ank, sk.thigh, sk.shin, _F)
+        pivot_z = ANKLE_Z * h
+    j[PELVIS] = (0.0, 0.0, hip_z)
+    # ---- feet
+    shoe_r = 0.025 * h
+    for ank_i, heel_i, toe_i in ((R_ANK, R_HEEL, R_TOE), (L_ANK, L_HEEL, L_TOE)):
+        a = j[ank_i]
+        base = a[2] - ANKLE_Z * h + shoe_r
+        j[heel_i] = (a[0] - 0.01 * h, a[1], base)
+        j[toe_i] = (a[0] + 0.6 * FOOT_LEN * h, a[1], base)
+    # ---- upper body, upright above the pelvis
+    up = hip_z - HIP_Z * h  # shift relative to standing proportions
+    sh_z = SHOULDER_Z * h + up
+    j[NECK] = (0.0, 0.0, sh_z)
+    j[R_SH] = (0.0, -0.5 * sk.sw, sh_z)
+    j[L_SH] = (0.0, 0.5 * sk.sw, sh_z)
+    hr = sk.head_r
+    cz = h - hr + up
+    j[HEAD_C] = (0.0, 0.0, cz)
+    j[HAIR_C] = (-0.25 * hr, 0.0, cz + 0.25 * hr)
+    j[NECK_TOP] = (0.0, 0.0, cz - 0.6 * hr)
+    eye_z = EYE_Z * h + up
+    j[NOSE] = (hr, 0.0, eye_z - 0.35 * hr)
+    j[R_EYE] = (0.85 * hr, -0.35 * hr, eye_z)
+    j[L_EYE] = (0.85 * hr, 0.35 * hr, eye_z)
+    j[R_EAR] = (-0.1 * hr, -0.97 * hr, eye_z)
+    j[L_EAR] = (-0.1 * hr, 0.97 * hr, eye_z)
+    tr = 0.2 * sk.sw
+    j[TORSO_R_LO] = (0.0, -tr, hip_z + 0.5 * tr)
+    j[TORSO_R_HI] = (0.0, -tr, sh_z - tr)
+    j[TORSO_L_LO] = (0.0, tr, hip_z + 0.5 * tr)
+    j[TORSO_L_HI] = (0.0, tr, sh_z - tr)
+    # ---- walking aid (may set hand targets), then arms
+    _aid_hands(sk)
+    _arms(sk)
+    # ---- sway: inverted pendulum about the ankles (standing) or the hips (sitting)
+    if posture is not Posture.LYING and (st.sway_m[0] != 0.0 or st.sway_m[1] != 0.0):
+        c, s = math.cos(st.theta_rad), math.sin(st.theta_rad)
+        sx, sy = st.sway_m
+        sf, sl = sx * c + sy * s, -sx * s + sy * c
+        span = max(1e-6, sh_z - pivot_z)
+        k = np.clip((j[:, 2] - pivot_z) / span, 0.0, None)
+        j[:, 0] += sf * k
+        j[:, 1] += sl * k
+    if posture is Posture.LYING:
+        _lie(sk)
+    return sk
+
+
+def _arms(sk: _Local) -> None:
+    j, st = sk.j, sk.body.state
+    ua, fa = sk.upper_arm, sk.forearm
+    h = sk.h
+    full = 0.5 * STEP_LENGTH * h
+    walk = min(1.0, st.stride_m / full) if full > 0 else 0.0
+    swing = 0.35 * walk * math.sin(st.gait_phase_rad)  # left arm forward with the right leg
+    for k, (sh_i, el_i, wr_i, hand_i, side) in enumerate(
+        ((R_SH, R_EL, R_WR, R_HAND, -1.0), (L_SH, L_EL, L_WR, L_HAND, 1.0))
+    ):
+        sh = j[sh_i]
+        out = side * _L
+        pose = st.arm if side < 0 else ArmPose.DOWN
+        target = sk.hand_target[k]
+        if pose is ArmPose.DOWN and target is not None:
+            el = _ik(sh, target, ua, fa, -_F + 0.5 * out)
+            wr = el + fa * _unit(target - el)
+            d2 = _unit(wr - el)
+        elif pose is ArmPose.RAISED_HAND:
+            el = sh + ua * _unit(0.3 * out + 0.95 * _Z)
+            d2 = _Z.copy()
+            wr = el + fa * d2
+        elif pose is ArmPose.WAVING:
+            el = sh + ua * _unit(0.8 * out + 0.35 * _Z + 0.2 * _F)
+            a = WAVE_AMPLITUDE_RAD * math.sin(2.0 * math.pi * WAVE_HZ * st.t_s)
+            d2 = math.sin(a) * out + math.cos(a) * _Z
+            wr = el + fa * d2
+        elif pose is ArmPose.POINTING:
+            el = sh + ua * _F
+            d2 = _F.copy()
+            wr = el + fa * d2
+        elif sk.posture is Posture.SITTING:
+            # Upper arm hanging, forearm forward resting on the thigh.
+            el = sh + ua * _unit(-_Z + 0.1 * out + 0.1 * _F)
+            d2 = _unit(_F - 0.2 * _Z)
+            wr = el + fa * d2
+        else:
+            a = -side * swing  # right arm (side -1) swings with +swing... i.e. with the left leg
+            d1 = _unit(math.sin(a) * _F - math.cos(a) * _Z + 0.08 * out)
+            el = sh + ua * d1
+            d2 = _unit(d1 + 0.15 * _F)
+            wr = el + fa * d2
+        j[el_i] = el
+        j[wr_i] = wr
+        j[hand_i] = wr + 0.6 * HAND_LEN * h * d2
+
+
+def _lie(sk: _Local) -> None:
+    """Turn the standing skeleton onto its back: head toward ``+f``, face up."""
+    j, st = sk.j, sk.body.state
+    support = st.support_m if st.support_m is not None else 0.0
+    rel = j - j[PELVIS]
+    out = np.empty_like(j)
+    out[:, 0] = rel[:, 2]
+    out[:, 1] = -rel[:, 1]
+    out[:, 2] = rel[:, 0] + support + LYING_LIFT_M
+    sk.j = out
+
+
+# --------------------------------------------------------------------------- walking aids
+
+
+@dataclass(slots=True)
+class _AidParts:
+    """Aid primitives in the body frame: tubes ``(N, 7)`` [a xyz, b xyz, r] and vertical
+    wheels ``(M, 5)`` [centre xyz, radius, half-thickness] rolling along ``f``."""
+
+    tubes: np.ndarray
+    wheels: np.ndarray
+    tube_rgb: RGB
+
+
+_NO_TUBES = np.zeros((0, 7))
+_NO_WHEELS = np.zeros((0, 5))
+
+
+def _aid_parts(sk: _Local) -> _AidParts | None:
+    aid = sk.body.params.aid
+    if aid is Aid.NONE or sk.posture is Posture.LYING:
+        return None
+    h, st = sk.h, sk.body.state
+    hh = sk.hip_half
+    if aid is Aid.CRUTCH:
+        if sk.posture is not Posture.STANDING:
+            return None
+        s = math.sin(st.gait_phase_rad)
+        tubes = []
+        for side, leg_sign in ((-1.0, -1.0), (1.0, 1.0)):
+            # Each crutch moves with the opposite leg (four-point gait).
+            opp = leg_sign * st.stride_m * s  # the opposite leg's fore-aft: -(own leg sign)
+            tip = (0.3 + 0.8 * opp, side * (hh + 0.22), 0.0)
+            grip = (0.12 + 0.3 * opp, side * (hh + 0.15), WRIST_Z * h)
+            cuff = (0.06 + 0.3 * opp, side * (hh + 0.13), (WRIST_Z + 0.6 * (ELBOW_Z - WRIST_Z)) * h)
+            tubes.append((*tip, *grip, CRUTCH_RADIUS_M))
+            tubes.append((*grip, *cuff, CRUTCH_RADIUS_M))
+            tubes.append(
+                (grip[0] - 0.04, grip[1], grip[2], grip[0] + 0.08, grip[1], grip[2], 0.015)
+            )
+        return _AidParts(np.array(tubes), _NO_WHEELS, AID_RGB["crutch"])
+    if aid is Aid.WALKER:
+        if sk.posture is not Posture.STANDING:
+            return None
+        rear, front = 0.05, 0.05 + WALKER_DEPTH_M
+        w = 0.5 * WALKER_WIDTH_M
+        grip = WRIST_Z * h
+        r = WALKER_TUBE_M
+        tubes = []
+        for side in (-1.0, 1.0):
+            tubes.append((rear, side * w, 0.0, rear, side * w, grip, r))  # rear leg
+            tubes.append((front, side * w, 0.13, front, side * w, grip, r))  # front leg (wheel)
+            tubes.append((rear, side * w, grip, front, side * w, grip, 0.02))  # hand grip
+            tubes.append((rear, side * w, WALKER_BRACE_Z_M, front, side * w, WALKER_BRACE_Z_M, r))
+        tubes.append((front, -w, 0.8 * grip, front, w, 0.8 * grip, r))  # front cross bar
+        wheels = [(front, side * w, 0.065, 0.065, 0.012) for side in (-1.0, 1.0)]
+        return _AidParts(np.array(tubes), np.array(wheels), AID_RGB["walker"])
+    # Wheelchair: the person's pelvis over the seat, 0.05 m ahead of the rear axle.
+    seat = WHEELCHAIR_SEAT_M - 0.02
+    wr = 0.5 * WHEELCHAIR_WIDTH_M - TYRE_HALF_M
+    back = REAR_WHEEL_R_M - 0.05  # rear of the wheels is 0.35 m behind the pelvis
+    foot_front = WHEELCHAIR_LENGTH_M - back - 0.1 - 0.02
+    r = FRAME_TUBE_M
+    tubes = []
+    for side in (-1.0, 1.0):
+        y = side * 0.23
+        tubes.append((-0.22, y, seat, 0.28, y, seat, r))  # seat rail
+        tubes.append((0.28, y, CASTER_R_M, 0.28, y, seat, r))  # front post to the caster
+        tubes.append((-0.22, y, seat, -0.26, y, 0.95, r))  # back cane / push handle
+        tubes.append((-0.26, y, 0.95, -0.36, y, 0.95, 0.018))  # handle grip
+        tubes.append((0.26, side * 0.19, seat, foot_front - 0.05, side * 0.17, 0.12, r))  # hanger
+        tubes.append(
+            (-0.05, side * 0.25, seat + 0.2, 0.2, side * 0.25, seat + 0.2, 0.02)
+        )  # armrest
+    tubes.append((0.28, -0.23, seat, 0.28, 0.23, seat, r))  # front seat bar
+    for z in (0.60, 0.72, 0.84):  # backrest sling
+        tubes.append((-0.24, -0.22, z, -0.24, 0.22, z, 0.03))
+    tubes.append((foot_front - 0.05, -0.2, 0.10, foot_front - 0.05, 0.2, 0.10, 0.05))  # footrest
+    wheels = [(-0.05, side * wr, REAR_WHEEL_R_M, REAR_WHEEL_R_M, TYRE_HALF_M) for side in (-1, 1)]
+    wheels += [(0.30, side * 0.23, CASTER_R_M, CASTER_R_M, 0.015) for side in (-1, 1)]
+    return _AidParts(np.array(tubes), np.array(wheels, dtype=float), AID_RGB["wheelchair"])
+
+
+def _aid_hands(sk: _Local) -> None:
+    aid = sk.body.params.aid
+    h, hh = sk.h, sk.hip_half
+    if aid is Aid.CRUTCH and sk.posture is Posture.STANDING:
+        st = sk.body.state
+        s = math.sin(st.gait_phase_rad)
+        for k, (side, leg_sign) in enumerate(((-1.0, -1.0), (1.0, 1.0))):
+            opp = leg_sign * st.stride_m * s
+            sk.hand_target[k] = np.array([0.12 + 0.3 * opp, side * (hh + 0.15), WRIST_Z * h])
+    elif aid is Aid.WALKER and sk.posture is Posture.STANDING:
+        w = 0.5 * WALKER_WIDTH_M
+        for k, side in enumerate((-1.0, 1.0)):
+            sk.hand_target[k] = np.array([0.2, side * w, WRIST_Z * h])
+    elif aid is Aid.WHEELCHAIR and sk.posture is Posture.SITTING:
+        for k, side in enumerate((-1.0, 1.0)):
+            sk.hand_target[k] = np.array([0.1, side * 0.25, WHEELCHAIR_SEAT_M + 0.22])
+
+
+# --------------------------------------------------------------------------- to the map frame
+
+
+def _to_map(state: BodyState, pts: np.ndarray) -> np.ndarray:
+    """Body-frame points ``(..., 3)`` to the map frame."""
+    c, s = math.cos(state.theta_rad), math.sin(state.theta_rad)
+    out = np.empty_like(pts)
+    out[..., 0] = state.x_m + c * pts[..., 0] - s * pts[..., 1]
+    out[..., 1] = state.y_m + s * pts[..., 0] + c * pts[..., 1]
+    out[..., 2] = pts[..., 2]
+    return out
+
+
+def _map_joints(body: Body) -> tuple[_Local, np.ndarray]:
+    sk = _build(body)
+    return sk, _to_map(body.state, sk.j)
+
+
+def keypoints_3d(body: Body) -> np.ndarray:
+    """``(18, 3)`` map-frame keypoints [m] in OpenPose COCO-18 order
+    (:data:`executive.port.COCO18_KEYPOINTS`)."""
+    _, j = _map_joints(body)
+    return j[:18].copy()
+
+
+# Capsule table: (part, joint a, joint b, radius key, colour key)
+_SEGMENTS: tuple[tuple[str, int, int, str, str], ...] = (
+    ("head", HEAD_C, HEAD_C, "head", "skin"),
+    ("hair", HAIR_C, HAIR_C, "hair", "hair"),
+    ("neck", NECK, NECK_TOP, "neck", "skin"),
+    ("torso", TORSO_R_LO, TORSO_R_HI, "torso", "upper"),
+    ("torso", TORSO_L_LO, TORSO_L_HI, "torso", "upper"),
+    ("pelvis", R_HIP, L_HIP, "torso", "lower"),
+    ("upper_arm_r", R_SH, R_EL, "upper_arm", "upper"),
+    ("upper_arm_l", L_SH, L_EL, "upper_arm", "upper"),
+    ("forearm_r", R_EL, R_WR, "forearm", "upper"),
+    ("forearm_l", L_EL, L_WR, "forearm", "upper"),
+    ("hand_r", R_WR, R_HAND, "hand", "skin"),
+    ("hand_l", L_WR, L_HAND, "hand", "skin"),
+    ("thigh_r", R_HIP, R_KNEE, "thigh", "lower"),
+    ("thigh_l", L_HIP, L_KNEE, "thigh", "lower"),
+    ("shin_r", R_KNEE, R_ANK, "shin", "lower"),
+    ("shin_l", L_KNEE, L_ANK, "shin", "lower"),
+    ("shoe_r", R_HEEL, R_TOE, "shoe", "shoes"),
+    ("shoe_l", L_HEEL, L_TOE, "shoe", "shoes"),
+)
+_LEG_ROWS = tuple(i for i, s in enumerate(_SEGMENTS) if s[0].startswith(("thigh", "shin", "shoe")))
+
+
+def _radii(sk: _Local) -> dict[str, float]:
+    h, leg = sk.h, sk.body.params.leg_radius_m
+    return {
+        "head": sk.head_r,
+        "hair": sk.head_r * 1.04,
+        "neck": 0.03 * h,
+        "torso": 0.2 * sk.sw,
+        "upper_arm": 0.026 * h,
+        "forearm": 0.021 * h,
+        "hand": 0.022 * h,
+        "thigh": THIGH_SCALE * leg,
+        "shin": leg,
+        "shoe": 0.025 * h,
+    }
+
+
+def _segment_arrays(body: Body) -> tuple[_Local, np.ndarray, np.ndarray, np.ndarray]:
+    """Map-frame capsule ends ``a``, ``b`` ``(N, 3)`` and radii ``(N,)`` of :data:`_SEGMENTS`."""
+    sk, j = _map_joints(body)
+    radii = _radii(sk)
+    ia = np.array([s[1] for s in _SEGMENTS])
+    ib = np.array([s[2] for s in _SEGMENTS])
+    r = np.array([radii[s[3]] for s in _SEGMENTS])
+    return sk, j[ia], j[ib], r
+
+
+def body_capsules(body: Body) -> list[Capsule]:
+    """The body (and its walking aid) as coloured capsules in the map frame."""
+    sk, a, b, r = _segment_arrays(body)
+    pr = body.params
+    colours = {
+        "skin": pr.skin_rgb,
+        "hair": pr.hair_rgb,
+        "upper": pr.upper_rgb,
+        "lower": pr.lower_rgb,
+        "shoes": pr.shoes_rgb,
+    }
+    out = [
+        Capsule(_t3(a[i]), _t3(b[i]), float(r[i]), colours[seg[4]], seg[0])
+        for i, seg in enumerate(_SEGMENTS)
+    ]
+    parts = _aid_parts(sk)
+    if parts is not None:
+        tubes = parts.tubes
+        ta = _to_map(body.state, tubes[:, 0:3])
+        tb = _to_map(body.state, tubes[:, 3:6])
+        out += [
+            Capsule(_t3(ta[i]), _t3(tb[i]), float(tubes[i, 6]), parts.tube_rgb, "aid")
+            for i in range(tubes.shape[0])
+        ]
+        for w in parts.wheels:
+            ring = _wheel_ring(w)
+            ra = _to_map(body.state, ring[:, 0:3])
+            rb = _to_map(body.state, ring[:, 3:6])
+            out += [
+                Capsule(_t3(ra[i]), _t3(rb[i]), float(w[4]), AID_RGB["tyre"], "aid")
+                for i in range(ring.shape[0])
+            ]
+    return out
+
+
+def _t3(v: np.ndarray) -> tuple[float, float, float]:
+    return (float(v[0]), float(v[1]), float(v[2]))
+
+
+_RING_N = 10
+
+
+def _wheel_ring(w: np.ndarray) -> np.ndarray:
+    """A vertical wheel as ``_RING_N`` chords ``(N, 6)`` [a xyz, b xyz] in the body frame."""
+    cf, cl, cz, rad = float(w[0]), float(w[1]), float(w[2]), float(w[3])
+    ang = np.linspace(0.0, 2.0 * math.pi, _RING_N + 1)
+    pf = cf + (rad - w[4]) * np.cos(ang)
+    pz = cz + (rad - w[4]) * np.sin(ang)
+    out = np.empty((_RING_N, 6))
+    out[:, 0], out[:, 1], out[:, 2] = pf[:-1], cl, pz[:-1]
+    out[:, 3], out[:, 4], out[:, 5] = pf[1:], cl, pz[1:]
+    return out
+
+
+# --------------------------------------------------------------------------- plane sections
+
+
+def _capsule_circles(a: np.ndarray, b: np.ndarray, r: np.ndarray, z: float) -> np.ndarray:
+    """Circles ``(K, 3)`` [x, y, r] where capsules cut the plane at height ``z``.
+
+    A steep capsule gives one circle of its radius where its axis crosses the plane; a
+    nearly horizontal one (rise below its radius) gives a row of overlapping circles along
+    its axis with the chord radius; a sphere (``a == b``) its circular cut.
+    """
+    if a.shape[0] == 0:
+        return np.zeros((0, 3))
+    dz = b[:, 2] - a[:, 2]
+    out: list[np.ndarray] = []
+    steep = np.abs(dz) >= r
+    if steep.any():
+        t = (z - a[steep, 2]) / dz[steep]
+        ok = (t >= 0.0) & (t <= 1.0)
+        if ok.any():
+            ts = t[ok][:, None]
+            p = a[steep][ok] + ts * (b[steep][ok] - a[steep][ok])
+            out.append(np.column_stack([p[:, 0], p[:, 1], r[steep][ok]]))
+    flat = ~steep
+    if flat.any():
+        for ai, bi, ri in zip(a[flat], b[flat], r[flat], strict=True):
+            zm = 0.5 * (ai[2] + bi[2])
+            dzp = z - zm
+            if abs(dzp) >= ri:
+                continue
+            rc = math.sqrt(ri * ri - dzp * dzp)
+            length = math.hypot(bi[0] - ai[0], bi[1] - ai[1])
+            n = max(1, math.ceil(length / max(rc, 1e-3))) + 1
+            ts = np.linspace(0.0, 1.0, n)[:, None]
+            p = ai[None, :2] + ts * (bi[None, :2] - ai[None, :2])
+            out.append(np.column_stack([p, np.full(n, rc)]))
+    if not out:
+        return np.zeros((0, 3))
+    return np.concatenate(out, axis=0)
+
+
+def leg_sections(body: Body, height_m: float) -> np.ndarray:
+    """Where the legs (thighs, shins, shoes) cut the plane at ``height_m``: ``(K, 3)``
+    [x, y, r] in the map frame [m]. Usually one circle per leg; none above the hips."""
+    _, a, b, r = _segment_arrays(body)
+    rows = np.array(_LEG_ROWS)
+    return _capsule_circles(a[rows], b[rows], r[rows], height_m)
+
+
+def body_sections(body: Body, height_m: float) -> np.ndarray:
+    """Like :func:`leg_sections` for the whole body (torso, arms, head at their heights)."""
+    _, a, b, r = _segment_arrays(body)
+    return _capsule_circles(a, b, r, height_m)
+
+
+def _aid_cut(parts: _AidParts, state: BodyState, z: float) -> tuple[np.ndarray, np.ndarray]:
+    tubes = parts.tubes
+    a = _to_map(state, tubes[:, 0:3])
+    b = _to_map(state, tubes[:, 3:6])
+    r = tubes[:, 6]
+    dz = b[:, 2] - a[:, 2]
+    flat = np.abs(dz) < r
+    circles = _capsule_circles(a[~flat], b[~flat], r[~flat], z)
+    segs: list[tuple[float, float, float, float]] = []
+    for i in np.flatnonzero(flat):
+        if abs(z - 0.5 * (a[i, 2] + b[i, 2])) < r[i]:
+            segs.append((a[i, 0], a[i, 1], b[i, 0], b[i, 1]))
+    c, s = math.cos(state.theta_rad), math.sin(state.theta_rad)
+    for w in parts.wheels:
+        cf, cl, cz, rad = (float(v) for v in w[:4])
+        dzw = z - cz
+        if abs(dzw) >= rad:
+            continue
+        half = math.sqrt(rad * rad - dzw * dzw)
+        x0 = state.x_m + c * cf - s * cl
+        y0 = state.y_m + s * cf + c * cl
+        segs.append((x0 - half * c, y0 - half * s, x0 + half * c, y0 + half * s))
+    seg = np.array(segs, dtype=float).reshape(-1, 4)
+    return circles, seg
+
+
+def aid_sections(body: Body, height_m: float) -> tuple[np.ndarray, np.ndarray]:
+    """The walking aid cut at ``height_m``: circles ``(K, 3)`` [x, y, r] (crutch tubes, walker
+    legs, wheelchair posts) and thin segments ``(S, 4)`` [x1, y1, x2, y2] (wheels as chords,
+    horizontal bars at that height), map frame [m]. Empty without an aid."""
+    sk = _build(body)
+    parts = _aid_parts(sk)
+    if parts is None:
+        return np.zeros((0, 3)), np.zeros((0, 4))
+    return _aid_cut(parts, body.state, height_m)
+
+
+def laser_scene(bodies: Sequence[Body], height_m: float) -> LaserScene:
+    """Everything of all ``bodies`` the plane at ``height_m`` cuts, with owners."""
+    circles: list[np.ndarray] = []
+    segments: list[np.ndarray] = []
+    c_owner: list[str] = []
+    s_owner: list[str] = []
+    for body in bodies:
+        sk, a, b, r = _segment_arrays(body)
+        cb = _capsule_circles(a, b, r, height_m)
+        parts = _aid_parts(sk)
+        if parts is not None:
+            ca, sa = _aid_cut(parts, body.state, height_m)
+            cb = np.concatenate([cb, ca], axis=0)
+            if sa.shape[0]:
+                segments.append(sa)
+                s_owner += [body.id] * sa.shape[0]
+        if cb.shape[0]:
+            circles.append(cb)
+            c_owner += [body.id] * cb.shape[0]
+    return LaserScene(
+        circles=np.concatenate(circles, axis=0) if circles else np.zeros((0, 3)),
+        segments=np.concatenate(segments, axis=0) if segments else np.zeros((0, 4)),
+        circle_owner=tuple(c_owner),
+        segment_owner=tuple(s_owner),
+    )
