@@ -5,9 +5,17 @@ the step is finished). Runners only talk to the world through :class:`PeopleHost
 can be tested with a fake world. Poses are in the map frame [m, rad]; times in simulated
 seconds.
 
-Simplifications (documented, deliberate): people walk along paths planned on the occupancy
-grid and stop while the robot blocks their way; they pass through each other; opening or
-closing a door is instantaneous once they are within :data:`DOOR_REACH_M` of it.
+Walking: people follow paths planned on the occupancy grid. While another standing or
+walking person, or the robot, is within the social-force range, the walk is a social-force
+model (:mod:`.social_force`: driven toward the next waypoint, repelled by the others and by
+walls), so people step aside and pass each other; with nobody near, and on the last
+:data:`FINAL_APPROACH_M` to the goal, they follow the path exactly at their speed. They never
+step into the robot: while it blocks their way they wait, and plan around it after
+:data:`DETOUR_AFTER_S`.
+
+Simplifications (documented, deliberate): seated and lying people are not obstacles to
+walkers (they are off the floor's walking area); opening or closing a door is instantaneous
+once a person is within :data:`DOOR_REACH_M` of it.
 """
 
 from __future__ import annotations
@@ -19,26 +27,38 @@ from typing import Any, Protocol
 
 import numpy as np
 
+from sim_adapters.sim.body import ArmPose, Posture
 from sim_adapters.sim.doors import DoorState
+from sim_adapters.sim.gait import Gait
 from sim_adapters.sim.scenario.schema import PersonSpec
 from sim_adapters.sim.scenario.steps import (
     ArriveStep,
     CloseDoorStep,
     FollowRobotStep,
+    GestureStep,
     GoToStep,
     KnockStep,
     LeaveStep,
+    LieDownStep,
     OpenDoorStep,
     PaceStep,
     RingBellStep,
     SayStep,
     SitStep,
+    StandUpStep,
     StepModel,
     SwapSeatsStep,
     WaitForRobotStep,
     WaitForRobotToSayStep,
     WaitStep,
     WaitUntilStep,
+)
+from sim_adapters.sim.social_force import (
+    Agent,
+    SocialForceParams,
+    agent_force,
+    step_velocity,
+    wall_force,
 )
 from sim_adapters.sim.speech import contains_phrase
 
@@ -66,6 +86,23 @@ ARRIVED_M = 0.05
 """A walk is over when the person is this close to its end [m]."""
 LEAVE_BEYOND_M = 1.0
 """A leaving person walks this far past the door before disappearing [m]."""
+SOCIAL = SocialForceParams()
+"""The social-force constants people walk with."""
+FINAL_APPROACH_M = 0.5
+"""On the last this many metres to a walk's goal people follow the path exactly [m]."""
+SOCIAL_MIN_MPS2 = 0.1
+"""A walker on its path switches to the social-force model once others push this hard
+[m/s^2]; below it the path is followed exactly."""
+STUCK_S = 2.0
+"""A social-force walker this long below :data:`STUCK_FRACTION` of its speed plans around
+the people near it [s]."""
+STUCK_FRACTION = 0.25
+SQUEEZE_S = 3.0
+"""With no way around the people in its way, a walker squeezes past them this long [s]."""
+WAYPOINT_REACHED_M = 0.3
+"""A social-force walker heads for the next waypoint once this close to the current one [m]."""
+LIE_BESIDE_M = 0.45
+"""A person about to lie down stands this far beyond the furniture's long side [m]."""
 
 
 class ScriptError(RuntimeError):
@@ -102,9 +139,14 @@ class PeopleHost(Protocol):
         ...
 
     def plan_walk(
-        self, start_xy: tuple[float, float], goal_xy: tuple[float, float]
+        self,
+        start_xy: tuple[float, float],
+        goal_xy: tuple[float, float],
+        around_robot: bool,
+        around_people: Sequence[tuple[float, float]] = (),
     ) -> np.ndarray | None:
-        """A ``(P, 2)`` walkable path for a person [m], or None if there is none."""
+        """A ``(P, 2)`` walkable path for a person [m], or None if there is none; optionally
+        around the robot and around people standing at ``around_people``."""
         ...
 
     def robot_xyth(self) -> tuple[float, float, float]: ...
@@ -126,6 +168,36 @@ class PeopleHost(Protocol):
         ...
 
     def person(self, person_id: str) -> Person: ...
+
+    def walk_agents(self, person_id: str, x_m: float, y_m: float) -> list[Agent]:
+        """Others a walker at (x, y) must avoid within the social-force range: standing or
+        walking people and the robot."""
+        ...
+
+    def wall_push(self, x_m: float, y_m: float) -> tuple[float, float, float]:
+        """``(clearance_m, away_x, away_y)``: distance to the nearest wall, furniture or closed
+        door [m] and the unit vector pointing away from it."""
+        ...
+
+    def walkable(self, x_m: float, y_m: float) -> bool:
+        """Whether a person may stand centred at (x, y) (walls, furniture, closed doors)."""
+        ...
+
+    def lying_place(self, furniture: str, near_xy: tuple[float, float]) -> LyingPlace:
+        """Where a person lies on a sofa or bed, and where they step up to it from."""
+        ...
+
+
+@dataclass(frozen=True, slots=True)
+class LyingPlace:
+    """Pelvis position and head direction on a piece of furniture, its surface height, and
+    the free spot beside it a person walks to first (map frame [m, rad])."""
+
+    x_m: float
+    y_m: float
+    theta_rad: float
+    surface_m: float
+    beside_xy: tuple[float, float]
 
 
 @dataclass(slots=True)
@@ -154,6 +226,18 @@ class Person:
     held: bool = False
     """True while another person's step moves this one (a seat swap); its own script waits."""
     finished: bool = False
+    vx_mps: float = 0.0
+    vy_mps: float = 0.0
+    """Walking velocity (the social-force state) [m/s]; 0 when not walking."""
+    lying: bool = False
+    support_m: float | None = None
+    """Height of what the person lies on [m] (None: the floor or an ordinary seat)."""
+    stand_xy: tuple[float, float] | None = None
+    """Where the person got onto their seat or bed from (they step back there to stand)."""
+    arm: ArmPose = ArmPose.DOWN
+    arm_until_s: float = math.inf
+    """The gesture ends (the arm drops) at this time [s]."""
+    gait: Gait = field(default_factory=Gait)
 
     @property
     def id(self) -> str:
@@ -163,11 +247,31 @@ class Person:
     def sitting(self) -> bool:
         return self.seat is not None
 
+    @property
+    def posture(self) -> Posture:
+        if self.lying:
+            return Posture.LYING
+        return Posture.SITTING if self.seat is not None else Posture.STANDING
+
+    @property
+    def on_floor(self) -> bool:
+        """Standing or walking (an obstacle to walkers), not seated or lying."""
+        return self.seat is None and not self.lying
+
     def stand_up(self) -> None:
         self.seat = None
+        self.lying = False
+        self.support_m = None
+        self.stand_xy = None
+
+    def arm_at(self, t_s: float) -> ArmPose:
+        """The arm pose at ``t_s`` (a timed gesture has ended after its duration)."""
+        return self.arm if t_s < self.arm_until_s - 1e-9 else ArmPose.DOWN
 
     def face(self, x_m: float, y_m: float, dt_s: float) -> None:
-        """Turn toward a point at :data:`TURN_RATE_RADPS`."""
+        """Turn toward a point at :data:`TURN_RATE_RADPS` (a lying person stays as they lie)."""
+        if self.lying:
+            return
         want = math.atan2(y_m - self.y_m, x_m - self.x_m)
         err = _wrap(want - self.theta_rad)
         limit = TURN_RATE_RADPS * dt_s
@@ -185,12 +289,14 @@ class Walk:
     """Walks a person along a planned path at a speed.
 
     While the robot is in the way the person waits; if it stays there for
-    :data:`DETOUR_AFTER_S`, the person plans a way around it.
+    :data:`DETOUR_AFTER_S`, the person plans a way around it. A social-force walker that makes
+    no headway for :data:`STUCK_S` (someone stands in the way) plans around the people near it;
+    if there is no such way, it squeezes past them for :data:`SQUEEZE_S`.
     """
 
     __slots__ = (
         "goal", "speed_mps", "path", "index", "tolerance_m", "_next_plan_s", "_blocked_since",
-        "_around_robot",
+        "_around_robot", "_off_path", "_slow_since", "_around_people", "_squeeze_until",
     )  # fmt: skip
 
     def __init__(
@@ -204,29 +310,115 @@ class Walk:
         self._next_plan_s = -math.inf
         self._blocked_since: float | None = None
         self._around_robot = False
+        self._off_path = False
+        self._slow_since: float | None = None
+        self._around_people: list[tuple[float, float]] = []
+        self._squeeze_until = -math.inf
 
     def replan(self) -> None:
         """Forget the path (a door changed); the next update plans again."""
         self.path = None
         self._next_plan_s = -math.inf
+        self._off_path = False
 
     def update(self, p: Person, host: PeopleHost, dt_s: float) -> bool:
         """Move one step; True once the goal is reached."""
         p.speed_mps = 0.0
         gx, gy = self.goal
         if math.hypot(gx - p.x_m, gy - p.y_m) <= self.tolerance_m:
+            p.vx_mps = p.vy_mps = 0.0
             return True
         if self.path is None:
+            p.vx_mps = p.vy_mps = 0.0
             if host.t_s < self._next_plan_s:
                 return False
             self._next_plan_s = host.t_s + REPLAN_PERIOD_S
-            self.path = host.plan_walk((p.x_m, p.y_m), self.goal, self._around_robot)
+            start = (p.x_m, p.y_m)
+            self.path = host.plan_walk(start, self.goal, self._around_robot, self._around_people)
+            if self.path is None and self._around_people:
+                self.path = host.plan_walk(start, self.goal, self._around_robot)
+                self._squeeze_until = host.t_s + SQUEEZE_S
             self._around_robot = False
+            self._around_people = []
             self.index = 1
             if self.path is None:
                 return False
             p.stand_up()
         path = self.path
+        step = None
+        end_x, end_y = float(path[-1, 0]), float(path[-1, 1])
+        if (
+            math.hypot(end_x - p.x_m, end_y - p.y_m) > FINAL_APPROACH_M
+            and host.t_s >= self._squeeze_until
+        ):
+            agents = host.walk_agents(p.id, p.x_m, p.y_m)
+            if agents:
+                step = self._social_step(p, host, dt_s, path, agents)
+                if step is not None and self._stuck(p, host, step, dt_s, agents):
+                    return False
+        if step is None:
+            x, y, index = self._path_step(p, dt_s, path)
+            if self._off_path:
+                if index > self.index:
+                    self._off_path = False  # back on the path at a waypoint
+                elif not host.walkable(x, y) and host.walkable(p.x_m, p.y_m):
+                    self.replan()  # pushed off the path: the straight way back is not free
+                    p.vx_mps = p.vy_mps = 0.0
+                    return False
+        else:
+            x, y, index = step
+            self._off_path = True
+        if host.robot_blocks(x, y):
+            p.vx_mps = p.vy_mps = 0.0
+            if self._blocked_since is None:
+                self._blocked_since = host.t_s
+            elif host.t_s - self._blocked_since >= DETOUR_AFTER_S:
+                self._blocked_since = None
+                self._around_robot = True
+                self.replan()
+            return False
+        self._blocked_since = None
+        dx, dy = x - p.x_m, y - p.y_m
+        moved = math.hypot(dx, dy)
+        p.vx_mps, p.vy_mps = dx / dt_s, dy / dt_s
+        if moved > 1e-9:
+            p.theta_rad = math.atan2(dy, dx)
+            p.speed_mps = moved / dt_s
+        p.x_m, p.y_m, self.index = x, y, index
+        if index >= path.shape[0]:
+            p.vx_mps = p.vy_mps = 0.0
+            return True  # at the end of the path (the goal, or the free point nearest to it)
+        if math.hypot(gx - x, gy - y) <= self.tolerance_m:
+            p.vx_mps = p.vy_mps = 0.0
+            return True
+        return False
+
+    def _stuck(
+        self,
+        p: Person,
+        host: PeopleHost,
+        step: tuple[float, float, int],
+        dt_s: float,
+        agents: list[Agent],
+    ) -> bool:
+        """Track headway; after :data:`STUCK_S` without it, plan around the people near."""
+        speed = math.hypot(step[0] - p.x_m, step[1] - p.y_m) / dt_s
+        if speed >= STUCK_FRACTION * self.speed_mps:
+            self._slow_since = None
+            return False
+        if self._slow_since is None:
+            self._slow_since = host.t_s
+            return False
+        if host.t_s - self._slow_since < STUCK_S:
+            return False
+        self._slow_since = None
+        self._around_people = [(a.x_m, a.y_m) for a in agents if a.person]
+        self.replan()
+        p.vx_mps = p.vy_mps = 0.0
+        return True
+
+    def _path_step(self, p: Person, dt_s: float, path: np.ndarray) -> tuple[float, float, int]:
+        """Exactly along the path at the walk's speed: ``(x, y, next waypoint index)``."""
         budget = self.speed_mps * dt_s
         x, y, index = p.x_m, p.y_m, self.index
         while budget > 1e-12 and index < path.shape[0]:
@@ -238,23 +430,45 @@ class Walk:
             else:
                 f = budget / d
                 x, y, budget = x + f * (tx - x), y + f * (ty - y), 0.0
-        if host.robot_blocks(x, y):
-            if self._blocked_since is None:
-                self._blocked_since = host.t_s
-            elif host.t_s - self._blocked_since >= DETOUR_AFTER_S:
-                self._blocked_since = None
-                self._around_robot = True
-                self.replan()
-            return False
-        self._blocked_since = None
-        moved = math.hypot(x - p.x_m, y - p.y_m)
-        if moved > 1e-9:
-            p.theta_rad = math.atan2(y - p.y_m, x - p.x_m)
-            p.speed_mps = moved / dt_s
-        p.x_m, p.y_m, self.index = x, y, index
-        if index >= path.shape[0]:
-            return True  # at the end of the path (the goal, or the free point nearest to it)
-        return math.hypot(gx - x, gy - y) <= self.tolerance_m
+        return x, y, index
+
+    def _social_step(
+        self, p: Person, host: PeopleHost, dt_s: float, path: np.ndarray, agents: list[Agent]
+    ) -> tuple[float, float, int] | None:
+        """One social-force step toward the next waypoint, or None if it would leave the
+        walkable area (the caller then follows the path exactly)."""
+        x, y, index = p.x_m, p.y_m, self.index
+        last = path.shape[0] - 1
+        if index > last:
+            return None
+        while (
+            index < last
+            and math.hypot(float(path[index, 0]) - x, float(path[index, 1]) - y)
+            < WAYPOINT_REACHED_M
+        ):
+            index += 1
+        tx, ty = float(path[index, 0]), float(path[index, 1])
+        d = math.hypot(tx - x, ty - y)
+        if d < 1e-9:
+            return None
+        ex, ey = (tx - x) / d, (ty - y) / d
+        v0 = self.speed_mps
+        vx, vy = p.vx_mps, p.vy_mps
+        if vx == 0.0 and vy == 0.0:
+            vx, vy = v0 * ex, v0 * ey  # setting off: at once at walking speed, like a path walk
+        fx, fy = agent_force(x, y, vx, vy, ex, ey, PERSON_RADIUS_M, agents, SOCIAL)
+        if not self._off_path and fx * fx + fy * fy < SOCIAL_MIN_MPS2 * SOCIAL_MIN_MPS2:
+            return None  # nobody close enough to matter: follow the path exactly
+        clearance, ax, ay = host.wall_push(x, y)
+        wx, wy = wall_force(clearance, ax, ay, PERSON_RADIUS_M, SOCIAL)
+        vx, vy = step_velocity(
+            vx, vy, v0 * ex, v0 * ey, fx + wx, fy + wy, dt_s,
+            SOCIAL.max_speed_factor * v0, SOCIAL,
+        )  # fmt: skip
+        nx, ny = x + vx * dt_s, y + vy * dt_s
+        if not host.walkable(nx, ny):
+            return None
+        return nx, ny, index
 
 
 # --------------------------------------------------------------------------- step runners
@@ -507,7 +721,9 @@ def sit_down(p: Person, host: PeopleHost, seat: str, holder: _HasWalk, dt_s: flo
         holder.walk = Walk(front, 1.0, 0.1)
     if not holder.walk.update(p, host, dt_s):
         return False
+    p.stand_xy = (p.x_m, p.y_m)
     p.x_m, p.y_m, p.theta_rad, p.seat, p.speed_mps = sx, sy, facing, seat, 0.0
+    p.vx_mps = p.vy_mps = 0.0
     return True
 
 
@@ -532,6 +748,70 @@ class _Pace(StepRunner):
         p.speed_mps = math.hypot(x - p.x_m, y - p.y_m) / dt_s
         p.x_m, p.y_m = x, y
         return False
+
+
+class _Gesture(StepRunner):
+    """Set the arm pose (for a while) and finish at once."""
+
+    def __init__(self, step: GestureStep, host: PeopleHost) -> None:
+        self.step = step
+
+    def update(self, p: Person, host: PeopleHost, dt_s: float) -> bool:
+        p.arm = ArmPose(self.step.arm)
+        d = self.step.duration_s
+        p.arm_until_s = math.inf if d is None else host.t_s + d
+        return True
+
+
+class _LieDown(StepRunner):
+    """Walk beside a sofa or bed and lie on it, or lie on the floor here."""
+
+    def __init__(self, step: LieDownStep, p: Person, host: PeopleHost) -> None:
+        self.place = None if step.on is None else host.lying_place(step.on, (p.x_m, p.y_m))
+        self.walk: Walk | None = None
+
+    def update(self, p: Person, host: PeopleHost, dt_s: float) -> bool:
+        p.speed_mps = 0.0
+        if self.place is None:
+            stand = (p.x_m, p.y_m)
+            p.stand_up()
+            p.lying, p.stand_xy = True, stand
+            return True
+        if self.walk is None:
+            self.walk = Walk(self.place.beside_xy, 1.0, 0.1)
+        if not self.walk.update(p, host, dt_s):
+            return False
+        pl = self.place
+        stand = (p.x_m, p.y_m)
+        p.stand_up()
+        p.x_m, p.y_m, p.theta_rad = pl.x_m, pl.y_m, pl.theta_rad
+        p.lying, p.support_m, p.stand_xy = True, pl.surface_m, stand
+        p.vx_mps = p.vy_mps = 0.0
+        return True
+
+    def doors_changed(self) -> None:
+        if self.walk is not None:
+            self.walk.replan()
+
+
+class _StandUp(StepRunner):
+    def __init__(self, step: StandUpStep, host: PeopleHost) -> None:
+        pass
+
+    def update(self, p: Person, host: PeopleHost, dt_s: float) -> bool:
+        if p.on_floor:
+            return True
+        back = p.stand_xy
+        was_lying, head = p.lying, p.theta_rad
+        p.stand_up()
+        if back is not None:
+            if was_lying:  # face away from the bed or sofa
+                p.theta_rad = math.atan2(back[1] - p.y_m, back[0] - p.x_m)
+            p.x_m, p.y_m = back
+        elif was_lying:
+            p.theta_rad = head
+        p.speed_mps = p.vx_mps = p.vy_mps = 0.0
+        return True
 
 
 class _SwapSeats(StepRunner):
@@ -638,6 +918,12 @@ def make_runner(step: StepModel, p: Person, host: PeopleHost, doors: Sequence[st
             return _Pace(step, p, host)
         case SwapSeatsStep():
             return _SwapSeats(step, host)
+        case GestureStep():
+            return _Gesture(step, host)
+        case LieDownStep():
+            return _LieDown(step, p, host)
+        case StandUpStep():
+            return _StandUp(step, host)
         case LeaveStep():
             return _Leave(step, p, host)
     raise ScriptError(f"person {p.id!r}: no runner for step kind {type(step).__name__}")

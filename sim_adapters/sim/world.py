@@ -22,15 +22,22 @@ from executive.events import COLLISION, DOOR, TRUTH, Event, EventSink, NullSink
 from executive.port import ActionHandle, Capability, Utterance
 from sim_adapters.sim.arena import ArenaGeometry
 from sim_adapters.sim.base_control import BaseController
+from sim_adapters.sim.body import Body, BodyParams, BodyState, body_params
 from sim_adapters.sim.doors import DoorState
+from sim_adapters.sim.gait import advance as advance_gait
+from sim_adapters.sim.gait import sway_m, sway_phases
 from sim_adapters.sim.head import HeadController
 from sim_adapters.sim.nav.collision import Contact
 from sim_adapters.sim.nav.diff_drive import DiffDriveLimits, DiffDriveState, wrap_angle
 from sim_adapters.sim.nav.diff_drive import step as drive_step
 from sim_adapters.sim.nav.planner import PlanResult
 from sim_adapters.sim.people import (
+    LIE_BESIDE_M,
     PERSON_RADIUS_M,
+    SOCIAL,
+    STILL_LINEAR_MPS,
     HeardSentence,
+    LyingPlace,
     Person,
     new_person,
     run_script,
@@ -38,6 +45,7 @@ from sim_adapters.sim.people import (
 from sim_adapters.sim.referee import SimReferee
 from sim_adapters.sim.scenario.schema import Scenario
 from sim_adapters.sim.sensors import SensorSchedule
+from sim_adapters.sim.social_force import Agent
 from sim_adapters.sim.speech import (
     ROBOT,
     NoiseConfig,
@@ -51,6 +59,8 @@ from sim_adapters.sim.speech import (
 
 NOT_SIMULATED = frozenset({Capability.LASER, Capability.CAMERA})
 """Parts this simulator does not provide yet; they are never declared."""
+LYING_SURFACE_M = {"sofa": 0.42, "bed": 0.50}
+"""Height of the lying surface of a sofa or bed [m] (at most the piece's height)."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -117,7 +127,7 @@ class SimWorld:
             raise ValueError(f"seed must be >= 0, got {seed}")
         # One seed sequence, one child per subsystem (a new subsystem appends a child, so
         # existing streams stay as they are).
-        noise_seed, answer_seed = np.random.SeedSequence(seed).spawn(2)
+        noise_seed, answer_seed, body_seed = np.random.SeedSequence(seed).spawn(3)
         self._answer_rng = np.random.default_rng(answer_seed)
 
         # Robot.
@@ -161,6 +171,10 @@ class SimWorld:
         # People.
         self.people = [new_person(p) for p in scenario.people]
         self._people_by_id = {p.id: p for p in self.people}
+        self._body_params: dict[str, BodyParams] = {p.id: body_params(p.spec) for p in self.people}
+        body_rng = np.random.default_rng(body_seed)
+        self._sway_phases = {p.id: sway_phases(body_rng) for p in self.people}
+        self._furniture = {f.name: f for f in arena.furniture}
 
         # Speech.
         sp = scenario.speech
@@ -216,6 +230,10 @@ class SimWorld:
         # People act at the start of the step (a script's ``wait_until 3`` acts at t = 3) ...
         for p in self.people:
             run_script(p, self, dt, self._door_names)
+        for p in self.people:
+            if p.present:
+                pr = self._body_params[p.id]
+                advance_gait(p.gait, p.x_m, p.y_m, p.theta_rad, dt, pr.height_m, pr.aid)
         # ... then time advances and the robot moves over the step.
         self._step += 1
         self._move_robot(dt)
@@ -260,6 +278,24 @@ class SimWorld:
 
     def present_people(self) -> list[Person]:
         return [p for p in self.people if p.present]
+
+    def bodies(self) -> list[Body]:
+        """The present people's bodies now (ground truth for the sensors)."""
+        t = self.t_s
+        out = []
+        for p in self.people:
+            if not p.present:
+                continue
+            pr = self._body_params[p.id]
+            posture = p.posture
+            g = p.gait
+            state = BodyState(
+                p.x_m, p.y_m, p.theta_rad, posture, p.arm_at(t), g.phase_rad, g.stride_m,
+                sway_m(t, self._sway_phases[p.id], posture, g.stride_m, pr.height_m), t,
+                g.dir_rad, p.support_m,
+            )  # fmt: skip
+            out.append(Body(p.id, pr, state))
+        return out
 
     @property
     def earshot_m(self) -> float:
@@ -311,12 +347,17 @@ class SimWorld:
         )
 
     def plan_walk(
-        self, start_xy: tuple[float, float], goal_xy: tuple[float, float], around_robot: bool
+        self,
+        start_xy: tuple[float, float],
+        goal_xy: tuple[float, float],
+        around_robot: bool,
+        around_people: Sequence[tuple[float, float]] = (),
     ) -> np.ndarray | None:
-        obstacles = None
+        rows = [[x, y, PERSON_RADIUS_M + 0.05] for x, y in around_people]
         if around_robot:
             r = self.robot
-            obstacles = np.array([[r.x_m, r.y_m, self.robot_radius_m + 0.05]])
+            rows.append([r.x_m, r.y_m, self.robot_radius_m + 0.05])
+        obstacles = np.array(rows, dtype=np.float64) if rows else None
         return self.geometry.plan_person(start_xy, goal_xy, obstacles=obstacles)
 
     def robot_blocks(self, x_m: float, y_m: float) -> bool:
@@ -327,6 +368,62 @@ class SimWorld:
 
     def last_point_at(self) -> tuple[float, float, float] | None:
         return self._last_point
+
+    def walk_agents(self, person_id: str, x_m: float, y_m: float) -> list[Agent]:
+        reach = SOCIAL.range_m
+        out = [
+            Agent(q.x_m, q.y_m, q.vx_mps, q.vy_mps, PERSON_RADIUS_M)
+            for q in self.people
+            if q.present
+            and q.on_floor
+            and q.id != person_id
+            and abs(q.x_m - x_m) <= reach
+            and abs(q.y_m - y_m) <= reach
+        ]
+        r = self.robot
+        moving = abs(r.v_mps) > STILL_LINEAR_MPS
+        if moving and abs(r.x_m - x_m) <= reach and abs(r.y_m - y_m) <= reach:
+            c, s = math.cos(r.theta_rad), math.sin(r.theta_rad)
+            out.append(
+                Agent(r.x_m, r.y_m, r.v_mps * c, r.v_mps * s, self.robot_radius_m, person=False)
+            )
+        return out
+
+    def wall_push(self, x_m: float, y_m: float) -> tuple[float, float, float]:
+        g = self.geometry
+        h = g.resolution_m
+        d = g.clearance_m(x_m, y_m)
+        gx = g.clearance_m(x_m + h, y_m) - g.clearance_m(x_m - h, y_m)
+        gy = g.clearance_m(x_m, y_m + h) - g.clearance_m(x_m, y_m - h)
+        n = math.hypot(gx, gy)
+        if n < 1e-12:
+            return d, 0.0, 0.0
+        return d, gx / n, gy / n
+
+    def walkable(self, x_m: float, y_m: float) -> bool:
+        return self.geometry.people_grid.is_free(x_m, y_m)
+
+    def lying_place(self, furniture: str, near_xy: tuple[float, float]) -> LyingPlace:
+        """Lie along the long axis of the piece's footprint, head toward the axis' + end."""
+        f = self._furniture[furniture]
+        if f.kind not in LYING_SURFACE_M:
+            raise ValueError(f"cannot lie on {furniture!r}: a {f.kind} (only sofas and beds)")
+        pts = np.asarray(f.polygon(), dtype=np.float64)
+        centre = pts.mean(axis=0)
+        cov = np.cov((pts - centre).T)
+        _, vecs = np.linalg.eigh(cov)
+        axis = vecs[:, 1]  # long axis
+        side = np.array([-axis[1], axis[0]])
+        half_depth = float(np.max(np.abs((pts - centre) @ side)))
+        surface = min(LYING_SURFACE_M[f.kind], f.height_m)
+        beside = [centre + s * (half_depth + LIE_BESIDE_M) * side for s in (1.0, -1.0)]
+        free = [b for b in beside if self.walkable(float(b[0]), float(b[1]))] or beside
+        near = np.asarray(near_xy, dtype=np.float64)
+        best = min(free, key=lambda b: float(np.hypot(*(b - near))))
+        return LyingPlace(
+            float(centre[0]), float(centre[1]), math.atan2(axis[1], axis[0]), surface,
+            (float(best[0]), float(best[1])),
+        )  # fmt: skip
 
     # ================================================================== navigation (NavHost)
     def plan_robot(

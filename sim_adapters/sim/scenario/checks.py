@@ -17,6 +17,7 @@ from sim_adapters.sim.scenario.steps import (
     FollowRobotStep,
     GoToStep,
     LeaveStep,
+    LieDownStep,
     OpenDoorStep,
     SitStep,
     StepModel,
@@ -32,6 +33,8 @@ if TYPE_CHECKING:
 
 DOOR_SIDE_PROBE_M = 0.3
 """How far either side of a door's centre the two rooms it joins are probed [m]."""
+LIE_ON_KINDS = ("sofa", "bed")
+"""Furniture a person may lie down on."""
 ON_FURNITURE_MARGIN_M = 0.05
 """How far a drink may stand beyond the edge of the piece it is on [m]."""
 
@@ -255,6 +258,9 @@ def _check_step(
             _ref(f"{at}.seat", step.seat, seats, "seat")
     elif isinstance(step, SwapSeatsStep):
         _ref(f"{at}.with", step.with_, others, "person")
+    elif isinstance(step, LieDownStep) and step.on is not None:
+        beds = [f.name for f in arena.furniture if f.kind in LIE_ON_KINDS]
+        _ref(f"{at}.on", step.on, beds, "sofa or bed")
 
 
 __all__ = ["FieldProblem", "check_scenario"]

@@ -167,6 +167,32 @@ class SwapSeatsStep(StepModel):
     with_: Name = Field(alias="with")
 
 
+class GestureStep(StepModel):
+    """Start an arm gesture with the right arm and go straight on to the next step (the
+    gesture goes with it): ``raised_hand``, ``waving`` (forearm waving at about 2 Hz),
+    ``pointing`` (arm straight ahead) or ``down`` (end a gesture). It lasts ``duration_s`` [s],
+    or, without it, until the next gesture step."""
+
+    do: Literal["gesture"]
+    arm: Literal["down", "raised_hand", "waving", "pointing"]
+    duration_s: float | None = Field(default=None, gt=0)
+
+
+class LieDownStep(StepModel):
+    """Lie down on a sofa or bed (``on``, walking beside it first), or on the floor where the
+    person stands (no ``on``), head toward the way they face. Walking stands them up again."""
+
+    do: Literal["lie_down"]
+    on: Name | None = None
+
+
+class StandUpStep(StepModel):
+    """Get up from a seat (stepping in front of it) or from lying (beside where the person
+    lay) and stand; no-op for a standing person."""
+
+    do: Literal["stand_up"]
+
+
 class LeaveStep(StepModel):
     """Walk through a door (opening it if closed) and disappear from the arena."""
 
@@ -190,6 +216,9 @@ Step = Annotated[
     | SitStep
     | PaceStep
     | SwapSeatsStep
+    | GestureStep
+    | LieDownStep
+    | StandUpStep
     | LeaveStep,
     Field(discriminator="do"),
 ]
@@ -213,6 +242,9 @@ STEP_KINDS: dict[str, type[StepModel]] = {
         SitStep,
         PaceStep,
         SwapSeatsStep,
+        GestureStep,
+        LieDownStep,
+        StandUpStep,
         LeaveStep,
     )
 }
