@@ -269,6 +269,29 @@ class LaserSpec(Spec):
     """Mounting height of the scan plane above the floor [m]."""
     mount_x_m: float = Field(default=0.15)
     """Forward offset of the scanner from the base centre [m]."""
+    range_sigma_m: float = Field(default=0.01, ge=0, le=1.0)
+    """Range noise: constant part of the Gaussian standard deviation [m]."""
+    range_sigma_fraction: float = Field(default=0.005, ge=0, le=0.2)
+    """Range noise: part of the standard deviation proportional to the range [m per m]."""
+    dropout_prob: float = Field(default=0.002, ge=0, le=1)
+    """Probability that a beam returns nothing (reported as +inf, like a real driver)."""
+    mixed_pixel_prob: float = Field(default=0.05, ge=0, le=1)
+    """Probability that a beam whose footprint straddles a depth edge returns a range between
+    the foreground and the background."""
+    beam_divergence_deg: float = Field(default=0.6, ge=0, le=10)
+    """Full divergence angle of the beam [deg]; with the exit diameter it sets the footprint."""
+    beam_exit_diameter_m: float = Field(default=0.008, ge=0, le=0.1)
+    """Diameter of the beam where it leaves the scanner [m]."""
+    range_resolution_m: float = Field(default=0.001, ge=0, le=0.1)
+    """Ranges are reported in steps of this size (drivers report mm) [m]; 0: unquantised."""
+
+    @model_validator(mode="after")
+    def _range_order(self) -> LaserSpec:
+        if self.range_min_m >= self.range_max_m:
+            raise ValueError(
+                f"range_min_m ({self.range_min_m}) must be below range_max_m ({self.range_max_m})"
+            )
+        return self
 
 
 class CameraSpec(Spec):
