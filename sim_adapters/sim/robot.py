@@ -1,7 +1,7 @@
 """The simulated robot as a :class:`executive.port.RobotPort`: thin parts over a SimWorld.
 
-A part is present only if the scenario's ``robot.capabilities`` declares it; laser and camera
-are not simulated yet, so those parts are always ``None`` and their capabilities absent.
+A part is present only if the scenario's ``robot.capabilities`` declares it; the camera is not
+simulated yet, so that part is always ``None`` and its capability absent.
 """
 
 from __future__ import annotations
@@ -14,6 +14,7 @@ from executive.port import (
     Capability,
     CapabilityMissing,
     Laser,
+    LaserScan,
     Point3D,
     Twist2D,
     Utterance,
@@ -84,6 +85,17 @@ class SimHead:
         return self._world.head.move_to(pan, tilt, kind="look_at")
 
 
+class SimLaser:
+    """The base laser: the scanner's newest scan (``None`` before its first, at one period)."""
+
+    def __init__(self, world: SimWorld) -> None:
+        self._world = world
+
+    def latest_scan(self) -> LaserScan | None:
+        entry = self._world.laser
+        return entry.latest if entry is not None else None
+
+
 class SimSpeechOut:
     def __init__(self, world: SimWorld) -> None:
         self._world = world
@@ -135,7 +147,7 @@ class SimRobot:
         self.clock = SimClock(world)
         self.base = SimBase(world) if Capability.BASE in caps else None
         self.head = SimHead(world) if Capability.HEAD in caps else None
-        self.laser: Laser | None = None
+        self.laser: Laser | None = SimLaser(world) if Capability.LASER in caps else None
         self.camera: Camera | None = None
         self.speech_out = SimSpeechOut(world) if Capability.SPEECH_OUT in caps else None
         self.speech_in = SimSpeechIn(world) if Capability.SPEECH_IN in caps else None

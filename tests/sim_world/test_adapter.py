@@ -43,7 +43,7 @@ def test_default_session() -> None:
     robot = session.robot
     assert isinstance(robot, RobotPort)
     assert robot.name == "sim"
-    assert Capability.LASER not in robot.capabilities and robot.laser is None
+    assert Capability.LASER in robot.capabilities and robot.laser is not None
     assert Capability.CAMERA not in robot.capabilities and robot.camera is None
     for part in ("base", "head", "speech_out", "speech_in", "gestures", "signals"):
         assert getattr(robot, part) is not None, part
@@ -108,7 +108,7 @@ def test_describe_is_json_and_names_the_arena() -> None:
     assert desc["name"] == "apartment_inspection"
     assert {d["name"] for d in desc["doors"]} >= {"entrance", "exit"}
     assert desc["simulator"]["dt_s"] == 0.05
-    assert "laser" in desc["simulator"]["not_simulated"]
+    assert "laser" in desc["simulator"]["capabilities"]
     assert desc["scenario_file"].endswith("apartment_inspection.yaml")
 
 
@@ -119,9 +119,11 @@ def session_with(capabilities: list[str]) -> SimSession:
 
 def test_undeclared_parts_are_none() -> None:
     robot = session_with(["base", "speech_out", "laser"]).robot
-    assert robot.capabilities == frozenset({Capability.BASE, Capability.SPEECH_OUT})
+    assert robot.capabilities == frozenset(
+        {Capability.BASE, Capability.SPEECH_OUT, Capability.LASER}
+    )
     assert robot.head is None and robot.speech_in is None and robot.gestures is None
-    assert robot.signals is None and robot.laser is None
+    assert robot.signals is None and robot.laser is not None and robot.camera is None
 
 
 def test_start_button_only_when_declared() -> None:

@@ -319,7 +319,8 @@ def find_straddles(fan: BeamFan, hits: FanHits, noise: LaserNoise) -> Straddles:
     """
     r, tgt = hits.range_m, hits.target
     left, right = r[:-1], r[1:]
-    gap = np.abs(left - right)
+    with np.errstate(invalid="ignore"):  # inf - inf where neither beam hits
+        gap = np.abs(left - right)
     is_edge = (
         np.isfinite(left) & np.isfinite(right) & (tgt[:-1] != tgt[1:]) & (gap > EDGE_MIN_GAP_M)
     )
