@@ -164,3 +164,22 @@ def clusters_near(scan: LaserScan, xy: tuple[float, float], within_m: float) -> 
         if np.all(np.hypot(p[:, 0] - xy[0], p[:, 1] - xy[1]) <= within_m):
             out.append(p)
     return out
+
+
+def person_entry(pid: str, start: list[float] | None, script: list[dict[str, Any]]) -> dict:
+    """A scenario person with plausible looks."""
+    return {
+        "id": pid,
+        "name": pid.capitalize(),
+        "role": "passive",
+        "clothing": {
+            "upper": {"colour": "red", "type": "t-shirt"},
+            "lower": {"colour": "blue", "type": "jeans"},
+            "shoes_colour": "white",
+        },
+        "height_m": 1.7,
+        "age_range": [20, 30],
+        "hair_colour": "brown",
+        "start": start,
+        "script": script,
+    }
