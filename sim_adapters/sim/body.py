@@ -67,6 +67,8 @@ SWING_LIFT_M = 0.04
 SEAT_HEIGHT_M = 0.45
 """Hip height of a person sitting on a seat [m]."""
 WHEELCHAIR_SEAT_M = 0.48
+WHEELCHAIR_KNEE_RISE_M = 0.05
+WHEELCHAIR_SHIN_FORWARD_M = 0.10
 LYING_LIFT_M = 0.10
 """Height of a lying person's body axis above what they lie on [m]."""
 WAVE_HZ = 2.0
@@ -317,12 +319,20 @@ def _build(body: Body) -> _Local:
             (L_HIP, L_KNEE, L_ANK, 1.0),
         ):
             j[hip_i] = (0.0, side * hh, hip_z)
+            if sk.wheelchair:
+                # Knees a little up, shins down and slightly forward onto the footplates.
+                rise = WHEELCHAIR_KNEE_RISE_M
+                kf = math.sqrt(sk.thigh * sk.thigh - rise * rise)
+                j[knee_i] = (kf, side * hh, hip_z + rise)
+                fwd = WHEELCHAIR_SHIN_FORWARD_M
+                j[ank_i] = (kf + fwd, side * hh, hip_z + rise - math.sqrt(sk.shin**2 - fwd**2))
+                continue
             j[knee_i] = (sk.thigh, side * hh, hip_z)
-            foot_z = 0.15 if sk.wheelchair else ANKLE_Z * h
+            foot_z = ANKLE_Z * h
             dz = hip_z - foot_z
             if dz >= sk.shin:  # feet hang above the floor
                 j[ank_i] = (sk.thigh, side * hh, hip_z - sk.shin)
-            else:
+            else:  # vertical shins would put the feet below the floor: they slide forward
                 dx = math.sqrt(sk.shin * sk.shin - dz * dz)
                 j[ank_i] = (sk.thigh + dx, side * hh, foot_z)
         pivot_z = hip_z
@@ -498,11 +508,14 @@ def _aid_parts(sk: _Local) -> _AidParts | None:
         tubes.append((front, -w, 0.8 * grip, front, w, 0.8 * grip, r))  # front cross bar
         wheels = [(front, side * w, 0.065, 0.065, 0.012) for side in (-1.0, 1.0)]
         return _AidParts(np.array(tubes), np.array(wheels), AID_RGB["walker"])
-    # Wheelchair: the person's pelvis over the seat, 0.05 m ahead of the rear axle.
+    # Wheelchair: the person's pelvis over the seat, 0.05 m ahead of the rear axle; the rear
+    # of the wheels is 0.35 m behind the pelvis, the front of the footplates 0.65 m ahead.
     seat = WHEELCHAIR_SEAT_M - 0.02
     wr = 0.5 * WHEELCHAIR_WIDTH_M - TYRE_HALF_M
-    back = REAR_WHEEL_R_M - 0.05  # rear of the wheels is 0.35 m behind the pelvis
-    foot_front = WHEELCHAIR_LENGTH_M - back - 0.1 - 0.02
+    axle = -0.05
+    plate_r = 0.02
+    foot_front = WHEELCHAIR_LENGTH_M - (REAR_WHEEL_R_M - axle) - plate_r
+    plate_z = 0.05
     r = FRAME_TUBE_M
     tubes = []
     for side in (-1.0, 1.0):
@@ -511,15 +524,14 @@ def _aid_parts(sk: _Local) -> _AidParts | None:
         tubes.append((0.28, y, CASTER_R_M, 0.28, y, seat, r))  # front post to the caster
         tubes.append((-0.22, y, seat, -0.26, y, 0.95, r))  # back cane / push handle
         tubes.append((-0.26, y, 0.95, -0.36, y, 0.95, 0.018))  # handle grip
-        tubes.append((0.26, side * 0.19, seat, foot_front - 0.05, side * 0.17, 0.12, r))  # hanger
-        tubes.append(
-            (-0.05, side * 0.25, seat + 0.2, 0.2, side * 0.25, seat + 0.2, 0.02)
-        )  # armrest
+        tubes.append((0.28, side * 0.19, seat, 0.47, side * 0.17, plate_z, r))  # hanger
+        tubes.append((-0.05, side * 0.25, seat + 0.2, 0.2, side * 0.25, seat + 0.2, 0.02))  # arm
+        tubes.append((0.47, side * 0.1, plate_z, foot_front, side * 0.1, plate_z, plate_r))  # plate
     tubes.append((0.28, -0.23, seat, 0.28, 0.23, seat, r))  # front seat bar
     for z in (0.60, 0.72, 0.84):  # backrest sling
         tubes.append((-0.24, -0.22, z, -0.24, 0.22, z, 0.03))
-    tubes.append((foot_front - 0.05, -0.2, 0.10, foot_front - 0.05, 0.2, 0.10, 0.05))  # footrest
-    wheels = [(-0.05, side * wr, REAR_WHEEL_R_M, REAR_WHEEL_R_M, TYRE_HALF_M) for side in (-1, 1)]
+    tubes.append((0.47, -0.17, plate_z, 0.47, 0.17, plate_z, plate_r))  # footrest cross bar
+    wheels = [(axle, side * wr, REAR_WHEEL_R_M, REAR_WHEEL_R_M, TYRE_HALF_M) for side in (-1, 1)]
     wheels += [(0.30, side * 0.23, CASTER_R_M, CASTER_R_M, 0.015) for side in (-1, 1)]
     return _AidParts(np.array(tubes), np.array(wheels, dtype=float), AID_RGB["wheelchair"])
 

@@ -99,6 +99,8 @@ the people near it [s]."""
 STUCK_FRACTION = 0.25
 SQUEEZE_S = 3.0
 """With no way around the people in its way, a walker squeezes past them this long [s]."""
+DETOUR_MAX_EXTRA_M = 3.0
+"""A way around people in the way is taken only if it is at most this much longer [m]."""
 WAYPOINT_REACHED_M = 0.3
 """A social-force walker heads for the next waypoint once this close to the current one [m]."""
 LIE_BESIDE_M = 0.45
@@ -291,7 +293,8 @@ class Walk:
     While the robot is in the way the person waits; if it stays there for
     :data:`DETOUR_AFTER_S`, the person plans a way around it. A social-force walker that makes
     no headway for :data:`STUCK_S` (someone stands in the way) plans around the people near it;
-    if there is no such way, it squeezes past them for :data:`SQUEEZE_S`.
+    if there is no such way, or it is more than :data:`DETOUR_MAX_EXTRA_M` longer, it squeezes
+    past them (ignoring them) for :data:`SQUEEZE_S`.
     """
 
     __slots__ = (
@@ -334,10 +337,15 @@ class Walk:
                 return False
             self._next_plan_s = host.t_s + REPLAN_PERIOD_S
             start = (p.x_m, p.y_m)
-            self.path = host.plan_walk(start, self.goal, self._around_robot, self._around_people)
-            if self.path is None and self._around_people:
-                self.path = host.plan_walk(start, self.goal, self._around_robot)
-                self._squeeze_until = host.t_s + SQUEEZE_S
+            self.path = host.plan_walk(start, self.goal, self._around_robot)
+            if self._around_people and self.path is not None:
+                around = host.plan_walk(start, self.goal, self._around_robot, self._around_people)
+                if around is not None and _length_m(around) <= (
+                    _length_m(self.path) + DETOUR_MAX_EXTRA_M
+                ):
+                    self.path = around
+                else:  # no reasonable way around: squeeze past them
+                    self._squeeze_until = host.t_s + SQUEEZE_S
             self._around_robot = False
             self._around_people = []
             self.index = 1
@@ -469,6 +477,10 @@ class Walk:
         if not host.walkable(nx, ny):
             return None
         return nx, ny, index
+
+
+def _length_m(path: np.ndarray) -> float:
+    return float(np.sum(np.hypot(*np.diff(path, axis=0).T)))
 
 
 # --------------------------------------------------------------------------- step runners
