@@ -12,12 +12,13 @@ from collections.abc import Callable
 from rich.console import Console
 from rich.table import Table
 
-from benchmarks import executive_overhead, sim_realtime_factor
+from benchmarks import executive_overhead, laser_scan, sim_realtime_factor
 from benchmarks.common import Figure
 
 BENCHMARKS: dict[str, Callable[[int], Figure]] = {
     "executive_overhead": executive_overhead.run,
     "sim_realtime_factor": sim_realtime_factor.run,
+    "laser_scan": laser_scan.run,
 }
 
 

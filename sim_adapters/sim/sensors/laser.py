@@ -199,7 +199,7 @@ class FanHits:
     ``range_m`` (N,) [m], ``inf`` where nothing was hit; ``target`` (N,) the index of the
     target hit (segments first, then circles), -1 for none; ``lo_rad``/``hi_rad`` (T,) each
     target's angular extent, counter-clockwise, measured from the fan's first beam [rad]
-    (``nan`` for targets out of range or not facing the scanner).
+    (meaningful for the targets hit).
     """
 
     range_m: np.ndarray
@@ -245,10 +245,8 @@ def cast_fan(
     n_all = n_seg + circ.shape[0]
     out = np.full(n, np.inf)
     owner = np.full(n, -1, dtype=np.int64)
-    lo_all = np.full(n_all, np.nan)
-    hi_all = np.full(n_all, np.nan)
     if n_all == 0:
-        return FanHits(out, owner, lo_all, hi_all)
+        return FanHits(out, owner, np.zeros(0), np.zeros(0))
     o = np.array(origin_xy, dtype=np.float64)
     base = heading_rad + fan.angle_min_rad  # map-frame direction of beam 0
     max2 = max_range_m * max_range_m
@@ -279,13 +277,11 @@ def cast_fan(
 
     lo = np.mod(np.concatenate([seg_lo, circ_lo]), _TWO_PI)
     hi = lo + np.concatenate([seg_span, 2.0 * half])
-    keep = np.concatenate([keep_s, keep_c])
-    lo_all[keep], hi_all[keep] = lo[keep], hi[keep]
-    kept = np.flatnonzero(keep)
-    pt, pb = _sector_beams(lo[kept], hi[kept], fan)
+    # Targets not kept get an empty sector (below every beam, even shifted by 2 pi).
+    hi_cast = np.where(np.concatenate([keep_s, keep_c]), hi, -10.0)
+    pt, pb = _sector_beams(lo, hi_cast, fan)
     if pt.shape[0] == 0:
-        return FanHits(out, owner, lo_all, hi_all)
-    pt = kept[pt]
+        return FanHits(out, owner, lo, hi)
     cos_b, sin_b = fan.directions(heading_rad)
     is_seg = pt < n_seg
     ps, bs = pt[is_seg], pb[is_seg]
@@ -302,7 +298,7 @@ def cast_fan(
     far = out > max_range_m
     out[far] = np.inf
     owner[far] = -1
-    return FanHits(out, owner, lo_all, hi_all)
+    return FanHits(out, owner, lo, hi)
 
 
 # --------------------------------------------------------------------------- depth edges
