@@ -275,7 +275,7 @@ class LaserSpec(Spec):
     """Range noise: part of the standard deviation proportional to the range [m per m]."""
     dropout_prob: float = Field(default=0.002, ge=0, le=1)
     """Probability that a beam returns nothing (reported as +inf, like a real driver)."""
-    mixed_pixel_prob: float = Field(default=0.05, ge=0, le=1)
+    mixed_pixel_prob: float = Field(default=0.03, ge=0, le=1)
     """Probability that a beam whose footprint straddles a depth edge returns a range between
     the foreground and the background."""
     beam_divergence_deg: float = Field(default=0.6, ge=0, le=10)

@@ -26,7 +26,7 @@ class LaserNoise:
     range_sigma_m: float = 0.01
     range_sigma_fraction: float = 0.005
     dropout_prob: float = 0.002
-    mixed_pixel_prob: float = 0.05
+    mixed_pixel_prob: float = 0.03
     beam_divergence_rad: float = math.radians(0.6)
     beam_exit_diameter_m: float = 0.008
     range_resolution_m: float = 0.001
