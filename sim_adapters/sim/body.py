@@ -53,6 +53,14 @@ FOOT_LEN = 0.152
 HAND_LEN = 0.108
 HEAD_RADIUS = 0.052
 """Head sphere radius / body height (top of the sphere at the top of the head)."""
+NECK_RADIUS = 0.03
+UPPER_ARM_RADIUS = 0.026
+FOREARM_RADIUS = 0.021
+HAND_RADIUS = 0.022
+SHOE_RADIUS = 0.025
+"""Segment radii / body height."""
+TORSO_RADIUS = 0.2
+"""Radius of each of the two torso capsules (and the pelvis) / shoulder width."""
 SHOULDER_WIDTH = 0.25
 """Default shoulder (biacromial) width / body height."""
 HIP_HALF = 0.2
@@ -224,36 +232,59 @@ def effective_posture(body: Body) -> Posture:
 _N_JOINTS = 32
 
 
-def _unit(v: np.ndarray) -> np.ndarray:
-    n = float(np.linalg.norm(v))
-    return v / n if n > 1e-12 else v
+Vec = tuple[float, float, float]
 
 
-def _ik(root: np.ndarray, end: np.ndarray, l1: float, l2: float, bend: np.ndarray) -> np.ndarray:
+def _unit(v: Vec) -> Vec:
+    n = math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])
+    return (v[0] / n, v[1] / n, v[2] / n) if n > 1e-12 else v
+
+
+def _axpy(a: float, x: Vec, y: Vec) -> Vec:
+    """``a * x + y``."""
+    return (a * x[0] + y[0], a * x[1] + y[1], a * x[2] + y[2])
+
+
+def _comb(a: float, x: Vec, b: float, y: Vec, c: float = 0.0, z: Vec = (0.0, 0.0, 0.0)) -> Vec:
+    """``a * x + b * y + c * z``."""
+    return (
+        a * x[0] + b * y[0] + c * z[0],
+        a * x[1] + b * y[1] + c * z[1],
+        a * x[2] + b * y[2] + c * z[2],
+    )
+
+
+def _ik(root: Vec, end: Vec, l1: float, l2: float, bend: Vec) -> Vec:
     """Middle joint of a two-link chain from ``root`` toward ``end``, bending toward ``bend``.
 
     If ``end`` is out of reach the chain is straight toward it (the end is not reached).
     """
-    d_vec = end - root
-    d = float(np.linalg.norm(d_vec))
+    dx, dy, dz = end[0] - root[0], end[1] - root[1], end[2] - root[2]
+    d = math.sqrt(dx * dx + dy * dy + dz * dz)
     if d < 1e-9:
-        return root + l1 * _unit(bend)
-    u = d_vec / d
+        return _axpy(l1, _unit(bend), root)
+    u = (dx / d, dy / d, dz / d)
     if d >= l1 + l2:
-        return root + l1 * u
+        return _axpy(l1, u, root)
     d = max(d, abs(l1 - l2) + 1e-6)
     a = (l1 * l1 - l2 * l2 + d * d) / (2.0 * d)
     h = math.sqrt(max(0.0, l1 * l1 - a * a))
-    n = bend - float(np.dot(bend, u)) * u
-    return root + a * u + h * _unit(n)
+    bu = bend[0] * u[0] + bend[1] * u[1] + bend[2] * u[2]
+    n = _unit(_axpy(-bu, u, bend))
+    return _comb(1.0, root, a, u, h, n)
 
 
 class _Local:
     """Skeleton in the body frame: ``f`` forward, ``l`` left, ``z`` up, origin under the pelvis."""
 
+    __slots__ = (
+        "body", "j", "posture", "wheelchair", "h", "sw", "hip_half", "thigh", "shin",
+        "upper_arm", "forearm", "head_r", "hand_target", "hip_z",
+    )  # fmt: skip
+
     def __init__(self, body: Body) -> None:
         self.body = body
-        self.j = np.zeros((_N_JOINTS, 3))
+        self.j: list[Vec] = [(0.0, 0.0, 0.0)] * _N_JOINTS
         self.posture = effective_posture(body)
         self.wheelchair = body.params.aid is Aid.WHEELCHAIR
         pr = body.params
@@ -266,22 +297,27 @@ class _Local:
         self.upper_arm = (SHOULDER_Z - ELBOW_Z) * h
         self.forearm = (ELBOW_Z - WRIST_Z) * h
         self.head_r = HEAD_RADIUS * h
+        self.hip_z = HIP_Z * h
         # Hand targets set by a walking aid (None: the arm pose decides).
-        self.hand_target: list[np.ndarray | None] = [None, None]  # right, left
+        self.hand_target: list[Vec | None] = [None, None]  # right, left
 
 
-_F = np.array([1.0, 0.0, 0.0])
-_L = np.array([0.0, 1.0, 0.0])
-_Z = np.array([0.0, 0.0, 1.0])
+_F: Vec = (1.0, 0.0, 0.0)
+_L: Vec = (0.0, 1.0, 0.0)
+_Z: Vec = (0.0, 0.0, 1.0)
 
 
-def _gait_feet(sk: _Local) -> tuple[np.ndarray, np.ndarray, float]:
+def _walk_fraction(st: BodyState, height_m: float) -> float:
+    full = 0.5 * STEP_LENGTH * height_m
+    return min(1.0, st.stride_m / full) if full > 0 else 0.0
+
+
+def _gait_feet(sk: _Local) -> tuple[Vec, Vec, float]:
     """Ankle positions (right, left) while standing/walking, and the pelvis drop [m]."""
     st = sk.body.state
     h = sk.h
     leg = sk.thigh + sk.shin
-    full = 0.5 * STEP_LENGTH * h
-    walk = min(1.0, st.stride_m / full) if full > 0 else 0.0
+    walk = _walk_fraction(st, h)
     df, dl = math.cos(st.gait_dir_rad), math.sin(st.gait_dir_rad)
     s, c = math.sin(st.gait_phase_rad), math.cos(st.gait_phase_rad)
     fwd = min(1.0, 2.0 * walk) * df * df  # how much walking narrows the feet (forward only)
@@ -296,20 +332,17 @@ def _gait_feet(sk: _Local) -> tuple[np.ndarray, np.ndarray, float]:
         lat = min(lat, -0.02) if side < 0 else max(lat, 0.02)
         swing = max(0.0, sign * c)  # foot moving forward relative to the pelvis
         lift = SWING_LIFT_M * walk * swing * swing
-        feet.append(np.array([along * df, lat, ankle_z + lift]))
+        feet.append((along * df, lat, ankle_z + lift))
     drop = leg - math.sqrt(max(0.0, leg * leg - (amp * s) ** 2))
     return feet[0], feet[1], drop
 
 
-def _build(body: Body) -> _Local:
-    sk = _Local(body)
+def _legs(sk: _Local) -> float:
+    """Hips, knees, ankles and feet; returns the sway pivot height [m]."""
     j = sk.j
-    h, st = sk.h, body.state
+    h, st = sk.h, sk.body.state
     hh = sk.hip_half
-    posture = sk.posture
-    sitting_like = posture is Posture.SITTING
-    # ---- legs and pelvis
-    if sitting_like:
+    if sk.posture is Posture.SITTING:
         seat = st.support_m
         if seat is None:
             seat = WHEELCHAIR_SEAT_M if sk.wheelchair else SEAT_HEIGHT_M
@@ -346,15 +379,20 @@ def _build(body: Body) -> _Local:
         j[R_KNEE] = _ik(j[R_HIP], r_ank, sk.thigh, sk.shin, _F)
         j[L_KNEE] = _ik(j[L_HIP], l_ank, sk.thigh, sk.shin, _F)
         pivot_z = ANKLE_Z * h
+    sk.hip_z = hip_z
     j[PELVIS] = (0.0, 0.0, hip_z)
-    # ---- feet
-    shoe_r = 0.025 * h
+    shoe_r = SHOE_RADIUS * h
     for ank_i, heel_i, toe_i in ((R_ANK, R_HEEL, R_TOE), (L_ANK, L_HEEL, L_TOE)):
         a = j[ank_i]
         base = a[2] - ANKLE_Z * h + shoe_r
         j[heel_i] = (a[0] - 0.01 * h, a[1], base)
         j[toe_i] = (a[0] + 0.6 * FOOT_LEN * h, a[1], base)
-    # ---- upper body, upright above the pelvis
+    return pivot_z
+
+
+def _upper(sk: _Local) -> None:
+    """Torso, head and arms, upright above the pelvis."""
+    j, h, hip_z = sk.j, sk.h, sk.hip_z
     up = hip_z - HIP_Z * h  # shift relative to standing proportions
     sh_z = SHOULDER_Z * h + up
     j[NECK] = (0.0, 0.0, sh_z)
@@ -371,85 +409,104 @@ def _build(body: Body) -> _Local:
     j[L_EYE] = (0.85 * hr, 0.35 * hr, eye_z)
     j[R_EAR] = (-0.1 * hr, -0.97 * hr, eye_z)
     j[L_EAR] = (-0.1 * hr, 0.97 * hr, eye_z)
-    tr = 0.2 * sk.sw
+    tr = TORSO_RADIUS * sk.sw
     j[TORSO_R_LO] = (0.0, -tr, hip_z + 0.5 * tr)
     j[TORSO_R_HI] = (0.0, -tr, sh_z - tr)
     j[TORSO_L_LO] = (0.0, tr, hip_z + 0.5 * tr)
     j[TORSO_L_HI] = (0.0, tr, sh_z - tr)
-    # ---- walking aid (may set hand targets), then arms
     _aid_hands(sk)
     _arms(sk)
-    # ---- sway: inverted pendulum about the ankles (standing) or the hips (sitting)
+
+
+def _build(body: Body, legs_only: bool = False) -> tuple[_Local, np.ndarray]:
+    """The skeleton in the map frame ``(_N_JOINTS, 3)``; with ``legs_only`` the rows above
+    the hips are left at the origin (cheaper, for cuts below the upper body)."""
+    sk = _Local(body)
+    st = body.state
+    pivot_z = _legs(sk)
+    if not legs_only:
+        _upper(sk)
+    j = np.array(sk.j)
+    posture = sk.posture
+    # Sway: inverted pendulum about the ankles (standing) or the hips (sitting).
     if posture is not Posture.LYING and (st.sway_m[0] != 0.0 or st.sway_m[1] != 0.0):
         c, s = math.cos(st.theta_rad), math.sin(st.theta_rad)
         sx, sy = st.sway_m
         sf, sl = sx * c + sy * s, -sx * s + sy * c
+        sh_z = SHOULDER_Z * sk.h + sk.hip_z - HIP_Z * sk.h
         span = max(1e-6, sh_z - pivot_z)
         k = np.clip((j[:, 2] - pivot_z) / span, 0.0, None)
         j[:, 0] += sf * k
         j[:, 1] += sl * k
     if posture is Posture.LYING:
-        _lie(sk)
-    return sk
+        j = _lie(j, st)
+    return sk, _to_map(st, j)
+
+
+def _upper_body_low_m(sk: _Local) -> float:
+    """A height [m] below which nothing of the upper body (pelvis, torso, arms) reaches."""
+    h = sk.h
+    pelvis = sk.hip_z - TORSO_RADIUS * sk.sw
+    if sk.posture is Posture.SITTING:
+        return pelvis - 0.01
+    hands = (WRIST_Z - 0.6 * HAND_LEN - HAND_RADIUS) * h - 0.02
+    return min(pelvis, hands) - 0.01
 
 
 def _arms(sk: _Local) -> None:
     j, st = sk.j, sk.body.state
     ua, fa = sk.upper_arm, sk.forearm
     h = sk.h
-    full = 0.5 * STEP_LENGTH * h
-    walk = min(1.0, st.stride_m / full) if full > 0 else 0.0
-    swing = 0.35 * walk * math.sin(st.gait_phase_rad)  # left arm forward with the right leg
+    swing = 0.35 * _walk_fraction(st, h) * math.sin(st.gait_phase_rad)
     for k, (sh_i, el_i, wr_i, hand_i, side) in enumerate(
         ((R_SH, R_EL, R_WR, R_HAND, -1.0), (L_SH, L_EL, L_WR, L_HAND, 1.0))
     ):
         sh = j[sh_i]
-        out = side * _L
+        out: Vec = (0.0, side, 0.0)
         pose = st.arm if side < 0 else ArmPose.DOWN
         target = sk.hand_target[k]
         if pose is ArmPose.DOWN and target is not None:
-            el = _ik(sh, target, ua, fa, -_F + 0.5 * out)
-            wr = el + fa * _unit(target - el)
-            d2 = _unit(wr - el)
+            el = _ik(sh, target, ua, fa, (-1.0, 0.5 * side, 0.0))
+            d2 = _unit(_axpy(-1.0, el, target))
+            wr = _axpy(fa, d2, el)
         elif pose is ArmPose.RAISED_HAND:
-            el = sh + ua * _unit(0.3 * out + 0.95 * _Z)
-            d2 = _Z.copy()
-            wr = el + fa * d2
+            el = _axpy(ua, _unit(_comb(0.3, out, 0.95, _Z)), sh)
+            d2 = _Z
+            wr = _axpy(fa, d2, el)
         elif pose is ArmPose.WAVING:
-            el = sh + ua * _unit(0.8 * out + 0.35 * _Z + 0.2 * _F)
+            el = _axpy(ua, _unit(_comb(0.8, out, 0.35, _Z, 0.2, _F)), sh)
             a = WAVE_AMPLITUDE_RAD * math.sin(2.0 * math.pi * WAVE_HZ * st.t_s)
-            d2 = math.sin(a) * out + math.cos(a) * _Z
-            wr = el + fa * d2
+            d2 = _comb(math.sin(a), out, math.cos(a), _Z)
+            wr = _axpy(fa, d2, el)
         elif pose is ArmPose.POINTING:
-            el = sh + ua * _F
-            d2 = _F.copy()
-            wr = el + fa * d2
+            el = _axpy(ua, _F, sh)
+            d2 = _F
+            wr = _axpy(fa, d2, el)
         elif sk.posture is Posture.SITTING:
             # Upper arm hanging, forearm forward resting on the thigh.
-            el = sh + ua * _unit(-_Z + 0.1 * out + 0.1 * _F)
-            d2 = _unit(_F - 0.2 * _Z)
-            wr = el + fa * d2
+            el = _axpy(ua, _unit((0.1, 0.1 * side, -1.0)), sh)
+            d2 = _unit((1.0, 0.0, -0.2))
+            wr = _axpy(fa, d2, el)
         else:
-            a = -side * swing  # right arm (side -1) swings with +swing... i.e. with the left leg
-            d1 = _unit(math.sin(a) * _F - math.cos(a) * _Z + 0.08 * out)
-            el = sh + ua * d1
-            d2 = _unit(d1 + 0.15 * _F)
-            wr = el + fa * d2
+            a = -side * swing  # each arm swings with the opposite leg
+            d1 = _unit((math.sin(a), 0.08 * side, -math.cos(a)))
+            el = _axpy(ua, d1, sh)
+            d2 = _unit((d1[0] + 0.15, d1[1], d1[2]))
+            wr = _axpy(fa, d2, el)
         j[el_i] = el
         j[wr_i] = wr
-        j[hand_i] = wr + 0.6 * HAND_LEN * h * d2
+        j[hand_i] = _axpy(0.6 * HAND_LEN * h, d2, wr)
 
 
-def _lie(sk: _Local) -> None:
-    """Turn the standing skeleton onto its back: head toward ``+f``, face up."""
-    j, st = sk.j, sk.body.state
+def _lie(j: np.ndarray, st: BodyState) -> np.ndarray:
+    """Turn a standing body-frame skeleton onto its back: head toward ``+f``, face up."""
     support = st.support_m if st.support_m is not None else 0.0
     rel = j - j[PELVIS]
     out = np.empty_like(j)
     out[:, 0] = rel[:, 2]
     out[:, 1] = -rel[:, 1]
     out[:, 2] = rel[:, 0] + support + LYING_LIFT_M
-    sk.j = out
+    return out
 
 
 # --------------------------------------------------------------------------- walking aids
@@ -544,14 +601,14 @@ def _aid_hands(sk: _Local) -> None:
         s = math.sin(st.gait_phase_rad)
         for k, (side, leg_sign) in enumerate(((-1.0, -1.0), (1.0, 1.0))):
             opp = leg_sign * st.stride_m * s
-            sk.hand_target[k] = np.array([0.12 + 0.3 * opp, side * (hh + 0.15), WRIST_Z * h])
+            sk.hand_target[k] = (0.12 + 0.3 * opp, side * (hh + 0.15), WRIST_Z * h)
     elif aid is Aid.WALKER and sk.posture is Posture.STANDING:
         w = 0.5 * WALKER_WIDTH_M
         for k, side in enumerate((-1.0, 1.0)):
-            sk.hand_target[k] = np.array([0.2, side * w, WRIST_Z * h])
+            sk.hand_target[k] = (0.2, side * w, WRIST_Z * h)
     elif aid is Aid.WHEELCHAIR and sk.posture is Posture.SITTING:
         for k, side in enumerate((-1.0, 1.0)):
-            sk.hand_target[k] = np.array([0.1, side * 0.25, WHEELCHAIR_SEAT_M + 0.22])
+            sk.hand_target[k] = (0.1, side * 0.25, WHEELCHAIR_SEAT_M + 0.22)
 
 
 # --------------------------------------------------------------------------- to the map frame
@@ -567,15 +624,10 @@ def _to_map(state: BodyState, pts: np.ndarray) -> np.ndarray:
     return out
 
 
-def _map_joints(body: Body) -> tuple[_Local, np.ndarray]:
-    sk = _build(body)
-    return sk, _to_map(body.state, sk.j)
-
-
 def keypoints_3d(body: Body) -> np.ndarray:
     """``(18, 3)`` map-frame keypoints [m] in OpenPose COCO-18 order
     (:data:`executive.port.COCO18_KEYPOINTS`)."""
-    _, j = _map_joints(body)
+    _, j = _build(body)
     return j[:18].copy()
 
 
@@ -600,33 +652,46 @@ _SEGMENTS: tuple[tuple[str, int, int, str, str], ...] = (
     ("shoe_r", R_HEEL, R_TOE, "shoe", "shoes"),
     ("shoe_l", L_HEEL, L_TOE, "shoe", "shoes"),
 )
-_LEG_ROWS = tuple(i for i, s in enumerate(_SEGMENTS) if s[0].startswith(("thigh", "shin", "shoe")))
+_LEG_ROWS = np.array(
+    [i for i, s in enumerate(_SEGMENTS) if s[0].startswith(("thigh", "shin", "shoe"))]
+)
+_SEG_A = np.array([s[1] for s in _SEGMENTS])
+_SEG_B = np.array([s[2] for s in _SEGMENTS])
+_RADIUS_KEYS = ("head", "hair", "neck", "torso", "upper_arm", "forearm", "hand", "thigh", "shin",
+                "shoe")  # fmt: skip
+_SEG_RADIUS = np.array([_RADIUS_KEYS.index(s[3]) for s in _SEGMENTS])
 
 
-def _radii(sk: _Local) -> dict[str, float]:
+def _radii(sk: _Local) -> np.ndarray:
+    """Radius [m] of each :data:`_RADIUS_KEYS` entry for this body."""
     h, leg = sk.h, sk.body.params.leg_radius_m
-    return {
-        "head": sk.head_r,
-        "hair": sk.head_r * 1.04,
-        "neck": 0.03 * h,
-        "torso": 0.2 * sk.sw,
-        "upper_arm": 0.026 * h,
-        "forearm": 0.021 * h,
-        "hand": 0.022 * h,
-        "thigh": THIGH_SCALE * leg,
-        "shin": leg,
-        "shoe": 0.025 * h,
-    }
+    return np.array(
+        [
+            sk.head_r,
+            sk.head_r * 1.04,
+            NECK_RADIUS * h,
+            TORSO_RADIUS * sk.sw,
+            UPPER_ARM_RADIUS * h,
+            FOREARM_RADIUS * h,
+            HAND_RADIUS * h,
+            THIGH_SCALE * leg,
+            leg,
+            SHOE_RADIUS * h,
+        ]
+    )
 
 
-def _segment_arrays(body: Body) -> tuple[_Local, np.ndarray, np.ndarray, np.ndarray]:
-    """Map-frame capsule ends ``a``, ``b`` ``(N, 3)`` and radii ``(N,)`` of :data:`_SEGMENTS`."""
-    sk, j = _map_joints(body)
-    radii = _radii(sk)
-    ia = np.array([s[1] for s in _SEGMENTS])
-    ib = np.array([s[2] for s in _SEGMENTS])
-    r = np.array([radii[s[3]] for s in _SEGMENTS])
-    return sk, j[ia], j[ib], r
+def _segment_arrays(
+    body: Body, legs_only: bool = False
+) -> tuple[_Local, np.ndarray, np.ndarray, np.ndarray]:
+    """Map-frame capsule ends ``a``, ``b`` ``(N, 3)`` and radii ``(N,)`` of :data:`_SEGMENTS`
+    (only the leg rows with ``legs_only``)."""
+    sk, j = _build(body, legs_only)
+    r = _radii(sk)[_SEG_RADIUS]
+    if legs_only:
+        rows = _LEG_ROWS
+        return sk, j[_SEG_A[rows]], j[_SEG_B[rows]], r[rows]
+    return sk, j[_SEG_A], j[_SEG_B], r
 
 
 def body_capsules(body: Body) -> list[Capsule]:
@@ -641,31 +706,30 @@ def body_capsules(body: Body) -> list[Capsule]:
         "shoes": pr.shoes_rgb,
     }
     out = [
-        Capsule(_t3(a[i]), _t3(b[i]), float(r[i]), colours[seg[4]], seg[0])
-        for i, seg in enumerate(_SEGMENTS)
+        Capsule(tuple(ai), tuple(bi), ri, colours[seg[4]], seg[0])  # type: ignore[arg-type]
+        for ai, bi, ri, seg in zip(a.tolist(), b.tolist(), r.tolist(), _SEGMENTS, strict=True)
     ]
     parts = _aid_parts(sk)
     if parts is not None:
+        st = body.state
         tubes = parts.tubes
-        ta = _to_map(body.state, tubes[:, 0:3])
-        tb = _to_map(body.state, tubes[:, 3:6])
+        ta = _to_map(st, tubes[:, 0:3]).tolist()
+        tb = _to_map(st, tubes[:, 3:6]).tolist()
+        rgb = parts.tube_rgb
         out += [
-            Capsule(_t3(ta[i]), _t3(tb[i]), float(tubes[i, 6]), parts.tube_rgb, "aid")
-            for i in range(tubes.shape[0])
+            Capsule(tuple(ai), tuple(bi), ri, rgb, "aid")  # type: ignore[arg-type]
+            for ai, bi, ri in zip(ta, tb, tubes[:, 6].tolist(), strict=True)
         ]
         for w in parts.wheels:
             ring = _wheel_ring(w)
-            ra = _to_map(body.state, ring[:, 0:3])
-            rb = _to_map(body.state, ring[:, 3:6])
+            ra = _to_map(st, ring[:, 0:3]).tolist()
+            rb = _to_map(st, ring[:, 3:6]).tolist()
+            tyre = float(w[4])
             out += [
-                Capsule(_t3(ra[i]), _t3(rb[i]), float(w[4]), AID_RGB["tyre"], "aid")
-                for i in range(ring.shape[0])
+                Capsule(tuple(ai), tuple(bi), tyre, AID_RGB["tyre"], "aid")  # type: ignore[arg-type]
+                for ai, bi in zip(ra, rb, strict=True)
             ]
     return out
-
-
-def _t3(v: np.ndarray) -> tuple[float, float, float]:
-    return (float(v[0]), float(v[1]), float(v[2]))
 
 
 _RING_N = 10
@@ -693,46 +757,43 @@ def _capsule_circles(a: np.ndarray, b: np.ndarray, r: np.ndarray, z: float) -> n
     nearly horizontal one (rise below its radius) gives a row of overlapping circles along
     its axis with the chord radius; a sphere (``a == b``) its circular cut.
     """
-    if a.shape[0] == 0:
-        return np.zeros((0, 3))
-    dz = b[:, 2] - a[:, 2]
-    out: list[np.ndarray] = []
-    steep = np.abs(dz) >= r
-    if steep.any():
-        t = (z - a[steep, 2]) / dz[steep]
-        ok = (t >= 0.0) & (t <= 1.0)
-        if ok.any():
-            ts = t[ok][:, None]
-            p = a[steep][ok] + ts * (b[steep][ok] - a[steep][ok])
-            out.append(np.column_stack([p[:, 0], p[:, 1], r[steep][ok]]))
-    flat = ~steep
-    if flat.any():
-        for ai, bi, ri in zip(a[flat], b[flat], r[flat], strict=True):
-            zm = 0.5 * (ai[2] + bi[2])
-            dzp = z - zm
-            if abs(dzp) >= ri:
-                continue
-            rc = math.sqrt(ri * ri - dzp * dzp)
-            length = math.hypot(bi[0] - ai[0], bi[1] - ai[1])
-            n = max(1, math.ceil(length / max(rc, 1e-3))) + 1
-            ts = np.linspace(0.0, 1.0, n)[:, None]
-            p = ai[None, :2] + ts * (bi[None, :2] - ai[None, :2])
-            out.append(np.column_stack([p, np.full(n, rc)]))
+    out: list[tuple[float, float, float]] = []
+    for (ax, ay, az), (bx, by, bz), ri in zip(a.tolist(), b.tolist(), r.tolist(), strict=True):
+        dz = bz - az
+        if abs(dz) >= ri:
+            t = (z - az) / dz
+            if 0.0 <= t <= 1.0:
+                out.append((ax + t * (bx - ax), ay + t * (by - ay), ri))
+            continue
+        dzp = z - 0.5 * (az + bz)
+        if abs(dzp) >= ri:
+            continue
+        rc = math.sqrt(ri * ri - dzp * dzp)
+        length = math.hypot(bx - ax, by - ay)
+        if length < 1e-9:
+            out.append((ax, ay, rc))
+            continue
+        n = math.ceil(length / max(rc, 1e-3)) + 1
+        for i in range(n):
+            t = i / (n - 1)
+            out.append((ax + t * (bx - ax), ay + t * (by - ay), rc))
     if not out:
         return np.zeros((0, 3))
-    return np.concatenate(out, axis=0)
+    return np.array(out)
 
 
 def leg_sections(body: Body, height_m: float) -> np.ndarray:
     """Where the legs (thighs, shins, shoes) cut the plane at ``height_m``: ``(K, 3)``
     [x, y, r] in the map frame [m]. Usually one circle per leg; none above the hips."""
-    _, a, b, r = _segment_arrays(body)
-    rows = np.array(_LEG_ROWS)
-    return _capsule_circles(a[rows], b[rows], r[rows], height_m)
+    _, a, b, r = _segment_arrays(body, legs_only=True)
+    return _capsule_circles(a, b, r, height_m)
 
 
 def body_sections(body: Body, height_m: float) -> np.ndarray:
     """Like :func:`leg_sections` for the whole body (torso, arms, head at their heights)."""
+    sk, a, b, r = _segment_arrays(body, legs_only=True)
+    if height_m < _upper_body_low_m(sk):
+        return _capsule_circles(a, b, r, height_m)
     _, a, b, r = _segment_arrays(body)
     return _capsule_circles(a, b, r, height_m)
 
@@ -767,8 +828,7 @@ def aid_sections(body: Body, height_m: float) -> tuple[np.ndarray, np.ndarray]:
     """The walking aid cut at ``height_m``: circles ``(K, 3)`` [x, y, r] (crutch tubes, walker
     legs, wheelchair posts) and thin segments ``(S, 4)`` [x1, y1, x2, y2] (wheels as chords,
     horizontal bars at that height), map frame [m]. Empty without an aid."""
-    sk = _build(body)
-    parts = _aid_parts(sk)
+    parts = _aid_parts(_Local(body))
     if parts is None:
         return np.zeros((0, 3)), np.zeros((0, 4))
     return _aid_cut(parts, body.state, height_m)
@@ -781,9 +841,8 @@ def laser_scene(bodies: Sequence[Body], height_m: float) -> LaserScene:
     c_owner: list[str] = []
     s_owner: list[str] = []
     for body in bodies:
-        sk, a, b, r = _segment_arrays(body)
-        cb = _capsule_circles(a, b, r, height_m)
-        parts = _aid_parts(sk)
+        cb = body_sections(body, height_m)
+        parts = _aid_parts(_Local(body))
         if parts is not None:
             ca, sa = _aid_cut(parts, body.state, height_m)
             cb = np.concatenate([cb, ca], axis=0)
