@@ -18,8 +18,11 @@ overlap in a laser at 30 cm (one merged blob), and at the extremes they are far 
 Standing people sway as an inverted pendulum about the ankles (``sway_m`` is the shoulder
 offset). Wheelchair users are always seated in their wheelchair.
 
-API additions after the first version (all defaulted, so older callers keep working):
-``BodyState.gait_dir_rad`` and ``BodyState.support_m``.
+Additions to the agreed API (additive: defaulted fields and new functions, so callers of
+the agreed API keep working): ``BodyState.gait_dir_rad`` (side-steps while pacing) and
+``BodyState.support_m`` (seat or bed height); :func:`body_sections` (the whole body cut at any
+height; :func:`laser_scene` uses it, so a scanner mounted at chest height sees torsos) and
+:func:`effective_posture`.
 """
 
 from __future__ import annotations
