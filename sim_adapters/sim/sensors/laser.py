@@ -113,9 +113,9 @@ class LaserTargets:
     def of(segments: np.ndarray, circles: np.ndarray, *, one_sided: bool) -> LaserTargets:
         seg = np.asarray(segments, dtype=np.float64).reshape(-1, 4)
         circ = np.asarray(circles, dtype=np.float64).reshape(-1, 3)
-        if not (np.all(np.isfinite(seg)) and np.all(np.isfinite(circ))):
+        if not math.isfinite(float(seg.sum()) + float(circ.sum())):
             raise ValueError("laser targets contain non-finite coordinates")
-        if np.any(circ[:, 2] <= 0.0):
+        if circ.shape[0] and float(circ[:, 2].min()) <= 0.0:
             raise ValueError("laser target circles need positive radii")
         return LaserTargets(seg, np.full(seg.shape[0], one_sided), circ)
 
@@ -128,9 +128,9 @@ class LaserTargets:
         if other.size == 0:
             return self
         return LaserTargets(
-            np.vstack([self.segments, other.segments]),
+            np.concatenate([self.segments, other.segments]),
             np.concatenate([self.one_sided, other.one_sided]),
-            np.vstack([self.circles, other.circles]),
+            np.concatenate([self.circles, other.circles]),
         )
 
 
@@ -314,12 +314,11 @@ def find_straddles(fan: BeamFan, hits: FanHits, noise: LaserNoise) -> Straddles:
     range, contains the edge and its own range belongs to the side its centre is on.
     """
     r, tgt = hits.range_m, hits.target
-    left, right = r[:-1], r[1:]
-    with np.errstate(invalid="ignore"):  # inf - inf where neither beam hits
-        gap = np.abs(left - right)
-    is_edge = (
-        np.isfinite(left) & np.isfinite(right) & (tgt[:-1] != tgt[1:]) & (gap > EDGE_MIN_GAP_M)
-    )
+    hit = tgt >= 0
+    rh = np.where(hit, r, 0.0)
+    left, right = rh[:-1], rh[1:]
+    gap = np.abs(left - right)
+    is_edge = hit[:-1] & hit[1:] & (tgt[:-1] != tgt[1:]) & (gap > EDGE_MIN_GAP_M)
     i = np.flatnonzero(is_edge)
     if i.shape[0] == 0:
         return Straddles.none()
@@ -328,7 +327,8 @@ def find_straddles(fan: BeamFan, hits: FanHits, noise: LaserNoise) -> Straddles:
     fg_t = np.where(fg_left, tgt[i], tgt[i + 1])
     edge = np.where(fg_left, hits.hi_rad[fg_t], hits.lo_rad[fg_t])
     # Edge offset from beam i in beam units, within [0, 1].
-    t = np.clip((np.mod(edge - i * inc + math.pi, _TWO_PI) - math.pi) / inc, 0.0, 1.0)
+    t = (np.mod(edge - i * inc + math.pi, _TWO_PI) - math.pi) / inc
+    t = np.minimum(np.maximum(t, 0.0), 1.0)
     r_fg = np.minimum(left[i], right[i])
     r_bg = np.maximum(left[i], right[i])
     half = noise.footprint_half_angle_rad(r_fg) / inc  # beam units
@@ -340,15 +340,12 @@ def find_straddles(fan: BeamFan, hits: FanHits, noise: LaserNoise) -> Straddles:
     dj = k[None, :] - t[:, None]
     h = half[:, None]
     straddle = (np.abs(dj) < h) & (j >= 0) & (j < fan.count)
-    jc = np.clip(j, 0, fan.count - 1)
+    jc = np.minimum(np.maximum(j, 0), fan.count - 1)
     fl = fg_left[:, None]
     on_fg = np.where(fl, dj < 0.0, dj > 0.0)
     expected = np.where(on_fg, r_fg[:, None], r_bg[:, None])
-    with np.errstate(invalid="ignore"):
-        consistent = np.abs(r[jc] - expected) <= 0.5 * gap[i][:, None]
+    consistent = np.abs(r[jc] - expected) <= 0.5 * gap[i][:, None]  # r[jc] may be inf
     sel = straddle & consistent
-    if not np.any(sel):
-        return Straddles.none()
     fg_fraction = np.where(fl, (h - dj) / (2.0 * h), (h + dj) / (2.0 * h))
     beams, first = np.unique(j[sel], return_index=True)
     rows = np.nonzero(sel)[0][first]
