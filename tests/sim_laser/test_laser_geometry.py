@@ -97,6 +97,17 @@ def test_wall_straight_ahead_at_its_distance() -> None:
     assert scan.ranges_m[ahead] == pytest.approx(face_m / np.cos(a[ahead]), abs=1e-5)
 
 
+def test_full_circle_field_of_view_sees_behind() -> None:
+    las, _ = laser_for(room(), fov_deg=360.0, **NOISELESS)
+    scan = las.scan(ROBOT, NO_PEOPLE, 0.1)
+    assert scan.ranges_m.shape == (round(360 / 0.35) + 1,)
+    behind_m = SCANNER_X - 0.06  # the west wall's inner face
+    ends = np.r_[0:3, -3:0]
+    expected = behind_m / np.abs(np.cos(scan.angles_rad()[ends]))
+    assert scan.ranges_m[ends] == pytest.approx(expected, abs=1e-5)
+    assert np.all(np.isfinite(scan.ranges_m))
+
+
 def test_beyond_range_is_plus_inf_and_too_close_minus_inf() -> None:
     # A 30 m long hall: the far wall (28.8 m) is out of range, the side walls are not.
     las, _ = laser_for(room(30.0, 8.0), **NOISELESS)

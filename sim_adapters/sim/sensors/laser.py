@@ -54,6 +54,9 @@ MAX_FOOTPRINT_BEAMS = 16
 """A footprint is never taken to cover more than this many beams either side of an edge."""
 CAST_MARGIN = 1.1
 """Beams are cast this factor beyond ``range_max`` so noise can push returns either way."""
+BODY_REACH_M = 1.5
+"""No part of a person (or their walking aid) is farther than this from their position [m];
+people farther than the cast range plus this are not cut by the plane at all."""
 
 _TWO_PI = 2.0 * math.pi
 
@@ -439,5 +442,8 @@ class SimLaser:
         )
 
     def capture(self, world: SimWorld, t_s: float) -> LaserScan:
-        people = laser_scene(world.bodies(), self.spec.height_m)
-        return self.scan(world.robot_xyth(), people, t_s)
+        robot = world.robot_xyth()
+        sx, sy, _ = self.scanner_pose(robot)
+        reach = self._cast_max_m + BODY_REACH_M
+        near = [b for b in world.bodies() if math.hypot(b.state.x_m - sx, b.state.y_m - sy) < reach]
+        return self.scan(robot, laser_scene(near, self.spec.height_m), t_s)
