@@ -12,13 +12,15 @@ from collections.abc import Callable
 from rich.console import Console
 from rich.table import Table
 
-from benchmarks import executive_overhead, laser_scan, sim_realtime_factor
+from benchmarks import executive_overhead, laser_scan, sensor_trial, sim_realtime_factor
 from benchmarks.common import Figure
 
 BENCHMARKS: dict[str, Callable[[int], Figure]] = {
     "executive_overhead": executive_overhead.run,
     "sim_realtime_factor": sim_realtime_factor.run,
     "laser_scan": laser_scan.run,
+    "camera_frame": sensor_trial.run_camera,
+    "sim_realtime_factor_sensors": sensor_trial.run_realtime,
 }
 
 
