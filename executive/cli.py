@@ -280,4 +280,8 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    # Run the imported module's main, not this __main__ copy, so that plug-ins raising
+    # executive.cli.CliError are caught by the same class.
+    from executive.cli import main as _main
+
+    sys.exit(_main())
