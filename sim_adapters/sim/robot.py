@@ -1,7 +1,6 @@
 """The simulated robot as a :class:`executive.port.RobotPort`: thin parts over a SimWorld.
 
-A part is present only if the scenario's ``robot.capabilities`` declares it; the camera is not
-simulated yet, so that part is always ``None`` and its capability absent.
+A part is present only if the scenario's ``robot.capabilities`` declares it.
 """
 
 from __future__ import annotations
@@ -11,6 +10,7 @@ from collections.abc import Sequence
 from executive.port import (
     ActionHandle,
     Camera,
+    CameraFrame,
     Capability,
     CapabilityMissing,
     Laser,
@@ -96,6 +96,17 @@ class SimLaser:
         return entry.latest if entry is not None else None
 
 
+class SimCamera:
+    """The head camera: its newest frame (``None`` before its first, at one period)."""
+
+    def __init__(self, world: SimWorld) -> None:
+        self._world = world
+
+    def latest_frame(self) -> CameraFrame | None:
+        entry = self._world.camera
+        return entry.latest if entry is not None else None
+
+
 class SimSpeechOut:
     def __init__(self, world: SimWorld) -> None:
         self._world = world
@@ -148,7 +159,7 @@ class SimRobot:
         self.base = SimBase(world) if Capability.BASE in caps else None
         self.head = SimHead(world) if Capability.HEAD in caps else None
         self.laser: Laser | None = SimLaser(world) if Capability.LASER in caps else None
-        self.camera: Camera | None = None
+        self.camera: Camera | None = SimCamera(world) if Capability.CAMERA in caps else None
         self.speech_out = SimSpeechOut(world) if Capability.SPEECH_OUT in caps else None
         self.speech_in = SimSpeechIn(world) if Capability.SPEECH_IN in caps else None
         self.gestures = SimGestures(world) if Capability.POINTING in caps else None

@@ -19,7 +19,7 @@ from typing import Any
 import numpy as np
 
 from executive.events import COLLISION, DOOR, TRUTH, Event, EventSink, NullSink
-from executive.port import ActionHandle, Capability, LaserScan, Utterance
+from executive.port import ActionHandle, CameraFrame, Capability, LaserScan, Utterance
 from sim_adapters.sim.arena import ArenaGeometry
 from sim_adapters.sim.base_control import BaseController
 from sim_adapters.sim.body import Body, BodyParams, BodyState, body_params
@@ -45,6 +45,7 @@ from sim_adapters.sim.people import (
 from sim_adapters.sim.referee import SimReferee
 from sim_adapters.sim.scenario.schema import Scenario
 from sim_adapters.sim.sensors import Scheduled, SensorSchedule
+from sim_adapters.sim.sensors.camera import CameraSensor
 from sim_adapters.sim.sensors.laser import SimLaser
 from sim_adapters.sim.social_force import Agent
 from sim_adapters.sim.speech import (
@@ -58,7 +59,7 @@ from sim_adapters.sim.speech import (
     speech_duration_s,
 )
 
-NOT_SIMULATED = frozenset({Capability.CAMERA})
+NOT_SIMULATED: frozenset[Capability] = frozenset()
 """Parts this simulator does not provide yet; they are never declared."""
 LYING_SURFACE_M = {"sofa": 0.42, "bed": 0.50}
 """Height of the lying surface of a sofa or bed [m] (at most the piece's height)."""
@@ -128,7 +129,8 @@ class SimWorld:
             raise ValueError(f"seed must be >= 0, got {seed}")
         # One seed sequence, one child per subsystem (a new subsystem appends a child, so
         # existing streams stay as they are).
-        noise_seed, answer_seed, body_seed, laser_seed = np.random.SeedSequence(seed).spawn(4)
+        seeds = np.random.SeedSequence(seed).spawn(5)
+        noise_seed, answer_seed, body_seed, laser_seed, camera_seed = seeds
         self._answer_rng = np.random.default_rng(answer_seed)
 
         # Robot.
@@ -199,6 +201,10 @@ class SimWorld:
         if Capability.LASER in self.capabilities:
             laser = SimLaser(spec.laser, arena, self.doors, np.random.default_rng(laser_seed))
             self.laser = self.sensors.add(laser)
+        self.camera: Scheduled[CameraFrame] | None = None
+        if Capability.CAMERA in self.capabilities:
+            camera = CameraSensor(spec.camera, arena, self.doors, camera_seed)
+            self.camera = self.sensors.add(camera)
 
         # Gestures.
         self._pointing: _Pointing | None = None

@@ -44,7 +44,7 @@ def test_default_session() -> None:
     assert isinstance(robot, RobotPort)
     assert robot.name == "sim"
     assert Capability.LASER in robot.capabilities and robot.laser is not None
-    assert Capability.CAMERA not in robot.capabilities and robot.camera is None
+    assert Capability.CAMERA in robot.capabilities and robot.camera is not None
     for part in ("base", "head", "speech_out", "speech_in", "gestures", "signals"):
         assert getattr(robot, part) is not None, part
     assert isinstance(session.semantic_map(), SemanticMap)

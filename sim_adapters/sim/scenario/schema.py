@@ -305,6 +305,42 @@ class CameraSpec(Spec):
     """Height of the optical centre above the floor at zero tilt [m]."""
     depth_min_m: float = Field(default=0.4, ge=0)
     depth_max_m: float = Field(default=6.0, gt=0)
+    fx_px: float | None = Field(default=None, gt=0)
+    """Intrinsics [px]; all four or none (then square pixels from ``hfov_deg``, centred)."""
+    fy_px: float | None = Field(default=None, gt=0)
+    cx_px: float | None = None
+    cy_px: float | None = None
+    depth_noise_per_m: float = Field(default=1.5e-3, ge=0, le=0.1)
+    """Depth noise standard deviation ``k z^2`` [m] at depth ``z`` [m] (structured light)."""
+    depth_edge_holes_px: int = Field(default=2, ge=0, le=10)
+    """Depth readings missing this many pixels around depth discontinuities."""
+    depth_hole_fraction: float = Field(default=0.005, ge=0, le=0.5)
+    """Fraction of pixels with no depth reading at random."""
+    rgb_noise: float = Field(default=2.0, ge=0, le=50)
+    """Colour noise standard deviation in normal light [0..255 levels]; grows in the dark."""
+    white_balance: float = Field(default=0.6, ge=0, le=1)
+    """Fraction of a light's colour cast the camera's white balance removes."""
+    auto_exposure: float = Field(default=0.5, ge=0, le=1)
+    """Fraction of a room's brightness difference the camera's exposure removes."""
+    keypoint_confidence: float = Field(default=0.85, gt=0, le=1)
+    """Pose detector: confidence of a clearly seen keypoint."""
+    keypoint_min_confidence: float = Field(default=0.1, ge=0, lt=1)
+    """Pose detector: keypoints below this confidence are reported missing."""
+    keypoint_noise_px: float = Field(default=1.0, ge=0, le=20)
+    """Pose detector: pixel noise of a keypoint on a 100 px tall person [px]."""
+    spurious_rate: float = Field(default=0.03, ge=0, le=1)
+    """Pose detector: probability per frame of a spurious detection on clutter."""
+
+    @model_validator(mode="after")
+    def _consistent(self) -> CameraSpec:
+        if self.depth_min_m >= self.depth_max_m:
+            raise ValueError(
+                f"depth_min_m ({self.depth_min_m}) must be below depth_max_m ({self.depth_max_m})"
+            )
+        given = [v is not None for v in (self.fx_px, self.fy_px, self.cx_px, self.cy_px)]
+        if any(given) and not all(given):
+            raise ValueError("give all of fx_px, fy_px, cx_px, cy_px or none of them")
+        return self
 
 
 class RobotSpec(Spec):

@@ -1,0 +1,235 @@
+"""The simulated RGB-D camera on the pan/tilt head, with an OpenPose-like keypoint detector.
+
+Each capture renders the world (:mod:`.render`), adds the sensor's faults and runs the pose
+detector model (:mod:`.keypoints`) against the noise-free depth buffer:
+
+- **Pose**: optical centre ``height_m`` above the floor at zero tilt, on the head's tilt axis
+  (:data:`~sim_adapters.sim.head.HEAD_HEIGHT_M`) offset upward, so it moves as the head
+  tilts; pan turns about the robot's centre. ``camera_pose`` maps the optical frame
+  (x right, y down, z forward) to the map.
+- **Depth** [m]: optical z with Gaussian noise of standard deviation
+  ``depth_noise_per_m * z^2`` (structured light; 6 mm at 2 m, 24 mm at 4 m), times
+  ``1 + (brightness - 1)`` in rooms brighter than normal (sunlight washes out the pattern);
+  ``nan`` outside ``[depth_min_m, depth_max_m]``, for ``depth_edge_holes_px`` around depth
+  discontinuities (wider on the right side, the projector's shadow) and at random
+  (``depth_hole_fraction``).
+- **RGB**: lit render plus Gaussian noise (``rgb_noise`` levels, more in the dark).
+
+Noise comes from pools drawn once from the camera's seed and read at a random offset each
+frame, which costs nothing per frame and is as random as a perception algorithm can tell.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from typing import TYPE_CHECKING
+
+import cv2
+import numpy as np
+
+from executive.port import CameraFrame, CameraIntrinsics, Pose3D
+from sim_adapters.sim.body import Body, body_capsules, keypoints_3d
+from sim_adapters.sim.doors import DoorState
+from sim_adapters.sim.head import HEAD_HEIGHT_M
+from sim_adapters.sim.scenario.schema import ArenaSpec, CameraSpec
+from sim_adapters.sim.sensors.keypoints import (
+    KeypointConfig,
+    KeypointDetector,
+    Subject,
+    body_normals,
+)
+from sim_adapters.sim.sensors.lighting import rgb_noise_scale
+from sim_adapters.sim.sensors.render import Capsules, Rendered, Renderer, View, optical_rotation
+
+if TYPE_CHECKING:
+    from sim_adapters.sim.world import SimWorld
+
+_POOL_FRAMES = 4
+"""Noise pools hold this many frames' worth of samples."""
+EDGE_JUMP_M = 0.05
+EDGE_JUMP_PER_M = 0.04
+"""A depth step larger than EDGE_JUMP_M + EDGE_JUMP_PER_M * z between neighbours is an edge."""
+_RGB_POOL_MEAN = 128.0
+_RGB_POOL_SIGMA = 32.0
+"""Colour noise is pooled as uint8 around this mean with this standard deviation."""
+_KERNEL_3 = np.ones((3, 3), dtype=np.uint8)
+BODY_REACH_M = 1.2
+"""Bodies whose centre is this far outside the field of view may still show [m]."""
+
+
+def intrinsics_of(spec: CameraSpec) -> CameraIntrinsics:
+    """The camera's intrinsics: given in the spec, or square pixels from its field of view."""
+    if spec.fx_px is not None:
+        assert spec.fy_px is not None and spec.cx_px is not None and spec.cy_px is not None
+        return CameraIntrinsics(
+            spec.width_px, spec.height_px, spec.fx_px, spec.fy_px, spec.cx_px, spec.cy_px
+        )
+    return CameraIntrinsics.from_fov(spec.width_px, spec.height_px, math.radians(spec.hfov_deg))
+
+
+def camera_view(
+    x_m: float,
+    y_m: float,
+    theta_rad: float,
+    pan_rad: float,
+    tilt_rad: float,
+    height_m: float,
+    pivot_m: float = HEAD_HEIGHT_M,
+) -> View:
+    """Where the camera is for a robot pose and head angles (pan left, tilt up positive)."""
+    yaw = theta_rad + pan_rad
+    offset = height_m - pivot_m  # optical centre above the tilt axis at zero tilt
+    ct, st = math.cos(tilt_rad), math.sin(tilt_rad)
+    cy, sy = math.cos(yaw), math.sin(yaw)
+    back = -offset * st
+    pos = np.array([x_m + back * cy, y_m + back * sy, pivot_m + offset * ct])
+    return View(pos, optical_rotation(yaw, tilt_rad), yaw, tilt_rad)
+
+
+def pose_of(view: View) -> Pose3D:
+    rot = tuple(tuple(float(v) for v in row) for row in view.rotation)
+    pos = view.position_m
+    return Pose3D((float(pos[0]), float(pos[1]), float(pos[2])), rot)
+
+
+class CameraSensor:
+    """An RGB-D camera with a pose detector, captured by the world's sensor schedule."""
+
+    def __init__(
+        self,
+        spec: CameraSpec,
+        arena: ArenaSpec,
+        doors: Mapping[str, DoorState],
+        seed: np.random.SeedSequence,
+    ) -> None:
+        self.spec = spec
+        self.period_s = 1.0 / spec.rate_hz
+        self.intrinsics = k = intrinsics_of(spec)
+        self.renderer = Renderer(
+            arena,
+            {name: d.segment() for name, d in doors.items()},
+            k,
+            white_balance=spec.white_balance,
+            auto_exposure=spec.auto_exposure,
+        )
+        self._rng = rng = np.random.default_rng(seed)
+        n = k.width_px * k.height_px
+        self._n = n
+        self._depth_pool = rng.standard_normal(n * _POOL_FRAMES, dtype=np.float32)
+        rgb = _RGB_POOL_MEAN + _RGB_POOL_SIGMA * rng.standard_normal(3 * n * _POOL_FRAMES)
+        self._rgb_pool = np.clip(rgb, 0.0, 255.0).astype(np.uint8)
+        holes = rng.random(n * _POOL_FRAMES) < spec.depth_hole_fraction
+        self._hole_pool = holes.astype(np.uint8) * np.uint8(255)
+        self.detector = KeypointDetector(
+            k,
+            KeypointConfig(
+                base_confidence=spec.keypoint_confidence,
+                min_confidence=spec.keypoint_min_confidence,
+                noise_px=spec.keypoint_noise_px,
+                spurious_rate=spec.spurious_rate,
+            ),
+            rng,
+        )
+        # Holes around depth edges: the 3x3 gradient marks one pixel each side; wider ones
+        # grow, more to the right (the IR projector sits beside the camera: its shadow).
+        e = spec.depth_edge_holes_px - 1
+        self._edge_kernel = np.ones((2 * e + 1, 3 * e + 1), dtype=np.uint8) if e > 0 else None
+        self._edge_anchor = (e, e)
+        self._picture_subjects = self.renderer.display_subjects(self.detector.config.picture_factor)
+
+    # ------------------------------------------------------------------ capture
+    def capture(self, world: SimWorld, t_s: float) -> CameraFrame:
+        """A frame of the world as it is now (the sensor-schedule entry point)."""
+        x, y, th = world.robot_xyth()
+        head = world.head
+        view = camera_view(x, y, th, head.pan_rad, head.tilt_rad, self.spec.height_m)
+        return self.frame(view, world.bodies(), world.closed_doors(), t_s)
+
+    def frame(
+        self, view: View, bodies: Sequence[Body], closed_doors: Sequence[str], t_s: float
+    ) -> CameraFrame:
+        """A frame from ``view`` of ``bodies`` with the named doors closed, stamped ``t_s``."""
+        seen = [b for b in bodies if self._maybe_in_view(view, b)]
+        capsules, subjects = self._people(seen)
+        rendered = self.renderer.render(view, closed_doors, capsules)
+        subjects += self._picture_subjects
+        clutter = ~rendered.person & np.isfinite(rendered.depth_m)
+        keypoints = self.detector.detect(
+            subjects, view.position_m, view.rotation, rendered.depth_m, clutter
+        )
+        brightness = self.renderer.brightness_at(
+            float(view.position_m[0]), float(view.position_m[1])
+        )
+        rgb = self._rgb(rendered, brightness)
+        depth = self._depth(rendered, brightness)
+        return CameraFrame(t_s, pose_of(view), self.intrinsics, rgb, depth, keypoints)
+
+    def _maybe_in_view(self, view: View, body: Body) -> bool:
+        dx = body.state.x_m - float(view.position_m[0])
+        dy = body.state.y_m - float(view.position_m[1])
+        fwd = dx * math.cos(view.yaw_rad) + dy * math.sin(view.yaw_rad)
+        lat = -dx * math.sin(view.yaw_rad) + dy * math.cos(view.yaw_rad)
+        if fwd < -BODY_REACH_M:
+            return False
+        half = math.atan2(self.intrinsics.width_px / 2.0, self.intrinsics.fx_px) / math.cos(
+            min(abs(view.tilt_rad), 1.2)
+        )
+        return abs(lat) <= fwd * math.tan(min(half, 1.5)) + BODY_REACH_M
+
+    def _people(self, bodies: Sequence[Body]) -> tuple[Capsules, list[Subject]]:
+        """Bodies as lit capsules for the renderer and as subjects for the pose detector."""
+        if not bodies:
+            return Capsules.empty(), []
+        rows: list[tuple[float, ...]] = []
+        gains: list[np.ndarray] = []
+        subjects: list[Subject] = []
+        for body in bodies:
+            st = body.state
+            gain, light = self.renderer.light_at(st.x_m, st.y_m)
+            caps = body_capsules(body)
+            rows += [(*c.a_m, *c.b_m, c.radius_m, *c.rgb) for c in caps]
+            gains.append(np.broadcast_to(gain, (len(caps), 3)))
+            kp = keypoints_3d(body)
+            subjects.append(
+                Subject(kp, body_normals(kp, st.theta_rad), body.params.height_m, light)
+            )
+        arr = np.array(rows, dtype=np.float64)
+        rgb = (arr[:, 7:10] * np.concatenate(gains, axis=0)).astype(np.float32)
+        return Capsules(arr[:, 0:3], arr[:, 3:6], arr[:, 6], rgb), subjects
+
+    # ------------------------------------------------------------------ sensor faults
+    def _pool(self, pool: np.ndarray, size: int) -> np.ndarray:
+        start = int(self._rng.integers(0, pool.shape[0] - size + 1))
+        return pool[start : start + size]
+
+    def _rgb(self, rendered: Rendered, brightness: float) -> np.ndarray:
+        sigma = self.spec.rgb_noise * rgb_noise_scale(brightness)
+        if sigma <= 0.0:
+            return rendered.rgb.copy()
+        h, w = rendered.depth_m.shape
+        noise = self._pool(self._rgb_pool, 3 * self._n).reshape(h, w, 3)
+        gain = sigma / _RGB_POOL_SIGMA
+        return cv2.addWeighted(rendered.rgb, 1.0, noise, gain, -_RGB_POOL_MEAN * gain)
+
+    def _depth(self, rendered: Rendered, brightness: float) -> np.ndarray:
+        spec = self.spec
+        true = rendered.depth_m
+        h, w = true.shape
+        k_noise = spec.depth_noise_per_m * (1.0 + max(0.0, brightness - 1.0))
+        out = true * true
+        out *= self._pool(self._depth_pool, self._n).reshape(h, w)
+        out *= k_noise
+        out += true
+        valid = cv2.inRange(true, spec.depth_min_m, spec.depth_max_m)  # 255: a reading
+        if spec.depth_edge_holes_px > 0:
+            grad = cv2.morphologyEx(true, cv2.MORPH_GRADIENT, _KERNEL_3)
+            cv2.scaleAdd(true, -EDGE_JUMP_PER_M, grad, dst=grad)  # jump - k z > c: an edge
+            edge = cv2.compare(grad, EDGE_JUMP_M, cv2.CMP_GT)
+            if self._edge_kernel is not None:
+                edge = cv2.dilate(edge, self._edge_kernel, anchor=self._edge_anchor)
+            cv2.subtract(valid, edge, dst=valid)
+        if spec.depth_hole_fraction > 0:
+            cv2.subtract(valid, self._pool(self._hole_pool, self._n).reshape(h, w), dst=valid)
+        np.copyto(out, np.float32(np.nan), where=valid == 0)
+        return out

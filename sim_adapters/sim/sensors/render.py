@@ -1,0 +1,597 @@
+"""A 2.5D renderer for the simulated RGB-D camera: RGB and aligned depth of arena and people.
+
+A frame is made in three layers, each vectorised over pixels (cv2 only fills polygons):
+
+1. **Background** (walls, closed doors, floor, ceiling): a column ray-caster. Every pixel's
+   ray has a horizontal bearing; pixels are binned by bearing (one bin per pixel column at
+   zero tilt) and one floor-plane ray per bin finds the nearest wall face. A pixel shows
+   that wall if its ray meets the wall between floor and ceiling, else the floor or the
+   ceiling (of the room under that point, sampled along the bin's ray). Walls reach the
+   ceiling; doorways are open to it.
+2. **Objects** (furniture, pictures, TVs; see :mod:`.scene`): planar polygons drawn
+   far-to-near (painter's algorithm, by group) into an id image. A pixel's depth comes from
+   its polygon's plane, and an object replaces the background only where it is nearer.
+3. **People**: body capsules drawn far-to-near; each pixel's depth is the capsule's surface
+   (round across, so bodies have relief), z-tested per pixel against the scene, so a person
+   behind a table, a wall or another person is cut where they should be.
+
+Colour = albedo x the room's light x shading by the surface's angle (a ceiling light and a
+light at the camera) and distance. Depth is the optical-frame z [m], capped at
+:data:`FAR_M` where nothing is hit. Everything here is noise-free; the camera adds the
+sensor's faults.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+from executive.port import CameraIntrinsics
+from sim_adapters.sim.scenario.schema import ArenaSpec
+from sim_adapters.sim.sensors.keypoints import Subject, figure_subject
+from sim_adapters.sim.sensors.lighting import keypoint_light_factor
+from sim_adapters.sim.sensors.scene import CEILING_M, Scene
+
+NEAR_M = 0.05
+"""Near clipping distance [m]."""
+FAR_M = 1.0e3
+"""Depth reported where a ray meets nothing [m]."""
+DISTANCE_SHADING_PER_M = 0.03
+"""Surfaces darken as 1 / (1 + k z) with optical depth z [m]."""
+SHADE_LEVELS = 8
+"""People are shaded across each capsule in this many steps."""
+_FIXED = 16.0
+"""cv2 sub-pixel drawing: coordinates in 1/16 px (shift = 4)."""
+_SHIFT = 4
+_LIM = 1 << 22
+_SAMPLE_R0_M = 0.2
+_SAMPLE_STEP = 0.06
+_N_SAMPLES = 90
+SAMPLE_R_M = _SAMPLE_R0_M * (1.0 + _SAMPLE_STEP) ** np.arange(_N_SAMPLES)
+"""Horizontal distances at which floor/ceiling rooms are sampled along each bearing [m]."""
+
+
+@dataclass(frozen=True, slots=True)
+class View:
+    """The camera: optical centre [m] and rotation optical->map, with its yaw and tilt [rad]."""
+
+    position_m: np.ndarray
+    rotation: np.ndarray
+    yaw_rad: float
+    tilt_rad: float
+
+
+def optical_rotation(yaw_rad: float, tilt_rad: float) -> np.ndarray:
+    """Optical frame (x right, y down, z forward) -> map, for a camera without roll
+    looking along ``yaw_rad`` and tilted up by ``tilt_rad``: columns are the axes."""
+    cy, sy = math.cos(yaw_rad), math.sin(yaw_rad)
+    ct, st = math.cos(tilt_rad), math.sin(tilt_rad)
+    x = (sy, -cy, 0.0)
+    z = (ct * cy, ct * sy, st)
+    y = (st * cy, st * sy, -ct)
+    return np.array([x, y, z], dtype=np.float64).T
+
+
+@dataclass(frozen=True, slots=True)
+class Capsules:
+    """People's body segments: ends ``a_m``/``b_m`` (N, 3) [m], ``radius_m`` (N,), lit
+    colour ``rgb`` (N, 3) in 0..255 (albedo x room light)."""
+
+    a_m: np.ndarray
+    b_m: np.ndarray
+    radius_m: np.ndarray
+    rgb: np.ndarray
+
+    @staticmethod
+    def empty() -> Capsules:
+        z3 = np.zeros((0, 3))
+        return Capsules(z3, z3, np.zeros(0), z3.astype(np.float32))
+
+
+@dataclass(frozen=True, slots=True)
+class Rendered:
+    """A noise-free frame: ``rgb`` (H, W, 3) uint8, ``depth_m`` (H, W) float32 optical z
+    (:data:`FAR_M` where nothing is hit), ``person`` (H, W) bool (pixel shows a body)."""
+
+    rgb: np.ndarray
+    depth_m: np.ndarray
+    person: np.ndarray
+
+
+def cast_rays(
+    origin_xy: np.ndarray, dirs: np.ndarray, segs: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """Nearest hit of each ray ``origin + r dir`` (dirs (N, 2) unit) on segments (M, 4):
+    ranges (N,) [m] (inf if none) and the segment index (N,) (-1 if none)."""
+    n = dirs.shape[0]
+    keep = _in_wedge(origin_xy, dirs[0], dirs[-1], segs) if n > 1 else np.ones(len(segs), bool)
+    kept = np.flatnonzero(keep)
+    if kept.shape[0] == 0:
+        return np.full(n, np.inf), np.full(n, -1, dtype=np.int64)
+    segs = segs[kept]
+    p = segs[:, :2]
+    e = segs[:, 2:] - p
+    q = p - origin_xy[None, :]
+    dx, dy = dirs[:, 0:1], dirs[:, 1:2]
+    denom = dx * e[None, :, 1] - dy * e[None, :, 0]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        inv = 1.0 / denom
+        r = (q[:, 0] * e[:, 1] - q[:, 1] * e[:, 0])[None, :] * inv
+        s = (q[None, :, 0] * dy - q[None, :, 1] * dx) * inv
+    r[~((r > 1e-6) & (s >= 0.0) & (s <= 1.0))] = np.inf
+    idx = np.argmin(r, axis=1)
+    best = r[np.arange(n), idx]
+    return best, np.where(np.isfinite(best), kept[idx], -1)
+
+
+def _in_wedge(origin: np.ndarray, d_first: np.ndarray, d_last: np.ndarray, segs: np.ndarray):
+    """Segments (M, 4) not wholly on the outer side of either edge ray of a wedge (< pi)."""
+    rel_a = segs[:, :2] - origin[None, :]
+    rel_b = segs[:, 2:] - origin[None, :]
+    if d_first[0] * d_last[1] - d_first[1] * d_last[0] < 0:  # make the wedge counter-clockwise
+        d_first, d_last = d_last, d_first
+
+    def side(d: np.ndarray, rel: np.ndarray) -> np.ndarray:
+        return d[0] * rel[:, 1] - d[1] * rel[:, 0]
+
+    right_of_first = (side(d_first, rel_a) < 0) & (side(d_first, rel_b) < 0)
+    left_of_last = (side(d_last, rel_a) > 0) & (side(d_last, rel_b) > 0)
+    return ~(right_of_first | left_of_last)
+
+
+def _clip_near(pts: np.ndarray, near: float) -> np.ndarray:
+    """Sutherland-Hodgman clip of a polygon (K, 3) in the optical frame to z >= near."""
+    out: list[list[float]] = []
+    p_list = pts.tolist()
+    n = len(p_list)
+    for i in range(n):
+        p, q = p_list[i], p_list[(i + 1) % n]
+        p_in, q_in = p[2] >= near, q[2] >= near
+        if p_in:
+            out.append(p)
+        if p_in != q_in:
+            t = (near - p[2]) / (q[2] - p[2])
+            out.append([p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1]), near])
+    return np.array(out, dtype=np.float64).reshape(-1, 3)
+
+
+class PixelRays:
+    """Per-pixel ray geometry for one tilt and camera height (cached by the renderer).
+
+    For the ray of pixel (a, b) (normalised image coordinates) tilted up by ``t``: forward
+    ``cos t + b sin t``, left ``-a``, up ``sin t - b cos t``; its bearing bin, its rise per
+    metre of horizontal travel (``slope``), optical depth per horizontal metre
+    (``inv_hn``), the depth at which it meets the floor or ceiling, and where along its bin
+    that point lies (``sample_idx`` into the bin x distance room table).
+    """
+
+    def __init__(
+        self,
+        a: np.ndarray,
+        b: np.ndarray,
+        fx_px: float,
+        tilt_rad: float,
+        height_m: float,
+        ceiling_m: float,
+        floor_id0: int,
+        ceiling_id0: int,
+    ) -> None:
+        self.tilt_rad = tilt_rad
+        self.height_m = height_m
+        ct, st = math.cos(tilt_rad), math.sin(tilt_rad)
+        fwd = ct + b * st
+        left = -a
+        up = st - b * ct
+        if float(fwd.min()) < 0.05:
+            raise ValueError(
+                f"camera tilt {tilt_rad:.2f} rad plus the vertical field of view reaches "
+                "straight up or down; the 2.5D renderer cannot draw that"
+            )
+        hn = np.hypot(fwd, left)
+        w = left / fwd  # tan of the bearing relative to the camera's yaw (left positive)
+        w0 = float(w.min())
+        n_bins = int(math.ceil((float(w.max()) - w0) * fx_px)) + 1
+        self.bin = np.rint((w - w0) * fx_px).astype(np.intp)
+        # Level camera: bins are exactly the columns, right to left (gathers become copies).
+        cols = a.shape[1]
+        self.columns = n_bins == cols and bool(np.all(self.bin == (cols - 1 - np.arange(cols))))
+        self.bin_angle = np.arctan(w0 + np.arange(n_bins) / fx_px)
+        self.slope = (up / hn).astype(np.float32)
+        self.inv_hn = (1.0 / hn).astype(np.float32)
+        with np.errstate(divide="ignore"):
+            r_fc = np.where(
+                self.slope < 0,
+                -height_m / self.slope,
+                np.where(self.slope > 0, (ceiling_m - height_m) / self.slope, np.inf),
+            )
+        self.fc_depth = np.minimum(r_fc / hn, FAR_M).astype(np.float32)
+        k = np.log(np.maximum(np.minimum(r_fc, 1e6), _SAMPLE_R0_M) / _SAMPLE_R0_M)
+        k = np.clip(np.rint(k / math.log1p(_SAMPLE_STEP)), 0, _N_SAMPLES - 1).astype(np.intp)
+        k_lo, k_hi = int(k.min()), int(k.max())
+        self.sample_r = SAMPLE_R_M[k_lo : k_hi + 1]
+        n_s = k_hi - k_lo + 1
+        self.sample_idx = self.bin * n_s + (k - k_lo)
+        self.fc_id0 = np.where(self.slope < 0, floor_id0, ceiling_id0).astype(np.intp)
+
+
+class _Buffers:
+    """Per-frame work arrays, allocated once (fresh large arrays cost page faults)."""
+
+    def __init__(self, h: int, w: int) -> None:
+        self.ids = np.zeros((h, w), dtype=np.intp)
+        self.static_ids = np.zeros((h, w), dtype=np.intp)
+        self.static_depth = np.zeros((h, w), dtype=np.float32)
+        self.i1 = np.zeros((h, w), dtype=np.intp)
+        self.depth = np.zeros((h, w), dtype=np.float32)
+        self.f1 = np.zeros((h, w), dtype=np.float32)
+        self.f2 = np.zeros((h, w), dtype=np.float32)
+        self.m1 = np.zeros((h, w), dtype=bool)
+        self.m2 = np.zeros((h, w), dtype=bool)
+        self.person = np.zeros((h, w), dtype=bool)
+        self.rgba32 = np.zeros((h, w), dtype=np.uint32)
+        self.rgba = self.rgba32.view(np.uint8).reshape(h, w, 4)
+        self.atten = np.zeros((h, w), dtype=np.uint8)
+        self.atten4 = np.zeros((h, w, 4), dtype=np.uint8)
+        self.rgb = np.zeros((h, w, 3), dtype=np.uint8)
+
+
+class Renderer:
+    """Renders a scenario's arena (built once) and people from any camera view."""
+
+    def __init__(
+        self,
+        arena: ArenaSpec,
+        door_segments: dict[str, tuple[float, float, float, float]],
+        intrinsics: CameraIntrinsics,
+        *,
+        white_balance: float = 0.6,
+        auto_exposure: float = 0.5,
+        ceiling_m: float = CEILING_M,
+    ) -> None:
+        self.k = intrinsics
+        self.scene = sc = Scene(
+            arena,
+            door_segments,
+            white_balance=white_balance,
+            auto_exposure=auto_exposure,
+            ceiling_m=ceiling_m,
+        )
+        self.ceiling_m = ceiling_m
+        # Per surface: inverse-depth plane 1/z = p0 a + p1 b + p2 (objects; 0 elsewhere).
+        self._inv_plane = np.zeros((3, sc.n_surfaces), dtype=np.float32)
+        self._closed: tuple[str, ...] | None = None
+        self._segs, self._seg_ids = sc.wall_segs, sc.wall_ids
+        w, h = intrinsics.width_px, intrinsics.height_px
+        u = (np.arange(w, dtype=np.float64) - intrinsics.cx_px) / intrinsics.fx_px
+        v = (np.arange(h, dtype=np.float64) - intrinsics.cy_px) / intrinsics.fy_px
+        self._a, self._b = np.meshgrid(u, v)
+        self._a32, self._b32 = self._a.astype(np.float32), self._b.astype(np.float32)
+        self._rays: PixelRays | None = None
+        self._obj = np.zeros((h, w), dtype=np.uint16)
+        self._pid = np.zeros((h, w), dtype=np.uint16)
+        self._buf = _Buffers(h, w)
+        self._static_key: tuple[bytes, bytes, tuple[str, ...]] | None = None
+        self._static_lut = np.zeros(self.scene.n_surfaces, dtype=np.uint32)
+
+    # ------------------------------------------------------------------ lights, pictures
+    def light_at(self, x_m: float, y_m: float) -> tuple[np.ndarray, float]:
+        """The RGB gain and the pose detector's light factor at a floor point."""
+        sc = self.scene
+        rm = sc.rooms.at(x_m, y_m)
+        return sc.room_gain[rm], keypoint_light_factor(float(sc.room_brightness[rm]))
+
+    def brightness_at(self, x_m: float, y_m: float) -> float:
+        sc = self.scene
+        return float(sc.room_brightness[sc.rooms.at(x_m, y_m)])
+
+    def display_subjects(self, factor: float) -> list[Subject]:
+        """The people shown on pictures and TVs, as pose-detector subjects."""
+        sc = self.scene
+        out = []
+        for fig in sc.figures:
+            light = keypoint_light_factor(float(sc.room_brightness[fig.room]))
+            out.append(
+                figure_subject(fig.origin_m, fig.right, fig.normal, fig.height_m, light, factor)
+            )
+        return out
+
+    # ------------------------------------------------------------------ per frame
+    def _pixel_rays(self, tilt_rad: float, height_m: float) -> PixelRays:
+        r = self._rays
+        if r is None or r.tilt_rad != tilt_rad or r.height_m != height_m:
+            sc = self.scene
+            r = PixelRays(self._a, self._b, self.k.fx_px, tilt_rad, height_m, self.ceiling_m,
+                          sc.floor_id0, sc.ceiling_id0)  # fmt: skip
+            self._rays = r
+        return r
+
+    def _set_doors(self, closed: tuple[str, ...]) -> None:
+        if closed == self._closed:
+            return
+        sc = self.scene
+        self._segs = np.vstack([sc.wall_segs] + [sc.door_segs[n][0] for n in closed])
+        self._seg_ids = np.concatenate([sc.wall_ids] + [sc.door_segs[n][1] for n in closed])
+        self._closed = closed
+
+    def render(self, view: View, closed_doors: Sequence[str], people: Capsules) -> Rendered:
+        """One noise-free frame from ``view`` with the named doors closed.
+
+        The returned arrays are the renderer's own buffers: the next call overwrites them.
+        """
+        closed = tuple(sorted(closed_doors))
+        b = self._buf
+        key = (view.position_m.tobytes(), view.rotation.tobytes(), closed)
+        if key != self._static_key:  # the arena looks the same from the same view
+            self._set_doors(closed)
+            rays = self._pixel_rays(view.tilt_rad, float(view.position_m[2]))
+            self._background(view, rays)
+            self._objects(view)
+            np.copyto(b.static_ids, b.ids)
+            np.copyto(b.static_depth, b.depth)
+            self._static_lut = self._frame_colours(view)
+            self._static_key = key
+        else:
+            np.copyto(b.ids, b.static_ids)
+            np.copyto(b.depth, b.static_depth)
+        people_px = self._people(view, people)
+        # Colours: packed RGBA, one 4-byte gather per pixel.
+        np.take(self._static_lut, b.ids, out=b.rgba32, mode="clip")
+        if people_px is not None:
+            flat, colour = people_px
+            b.rgba32.reshape(-1)[flat] = colour
+        np.multiply(b.depth, DISTANCE_SHADING_PER_M, out=b.f1)
+        b.f1 += 1.0
+        np.divide(255.0, b.f1, out=b.f1)
+        np.copyto(b.atten, b.f1, casting="unsafe")
+        cv2.cvtColor(b.atten, cv2.COLOR_GRAY2RGBA, dst=b.atten4)
+        cv2.multiply(b.rgba, b.atten4, dst=b.rgba, scale=1.0 / 255.0)
+        cv2.cvtColor(b.rgba, cv2.COLOR_RGBA2RGB, dst=b.rgb)
+        return Rendered(b.rgb, b.depth, b.person)
+
+    def _background(self, view: View, rays: PixelRays) -> None:
+        """Surface ids and depth of walls, floor and ceiling into ``ids`` and ``depth``."""
+        b = self._buf
+        c = view.position_m
+        ang = view.yaw_rad + rays.bin_angle
+        dirs = np.column_stack([np.cos(ang), np.sin(ang)])
+        r_bin, seg = cast_rays(c[:2], dirs, self._segs)
+        face_bin = np.where(seg >= 0, self._seg_ids[np.maximum(seg, 0)], 0).astype(np.intp)
+        r_bin = np.minimum(r_bin, FAR_M).astype(np.float32)
+        room = self.scene.rooms.along_rays(c[:2], dirs, rays.sample_r)
+        if rays.columns:
+            np.copyto(b.f1, r_bin[None, ::-1])  # horizontal range to the wall
+        else:
+            np.take(r_bin, rays.bin, out=b.f1, mode="clip")
+        np.multiply(b.f1, rays.slope, out=b.f2)  # the ray's height there, above the camera
+        np.greater_equal(b.f2, -float(c[2]), out=b.m1)
+        np.less_equal(b.f2, self.ceiling_m - float(c[2]), out=b.m2)
+        np.logical_and(b.m1, b.m2, out=b.m1)
+        np.take(room, rays.sample_idx, out=b.ids, mode="clip")
+        b.ids += rays.fc_id0
+        if rays.columns:
+            np.copyto(b.i1, face_bin[None, ::-1])
+        else:
+            np.take(face_bin, rays.bin, out=b.i1, mode="clip")
+        np.copyto(b.ids, b.i1, where=b.m1)
+        np.copyto(b.depth, rays.fc_depth)
+        np.multiply(b.f1, rays.inv_hn, out=b.f1)
+        np.copyto(b.depth, b.f1, where=b.m1)
+
+    def _objects(self, view: View) -> None:
+        """Draw furniture and displays far-to-near into ``ids``/``depth`` where nearer."""
+        sc, k, b = self.scene, self.k, self._buf
+        if sc.fid.shape[0] == 0:
+            return
+        c, rot = view.position_m, view.rotation
+        vc = (sc.fverts - c[None, :]) @ rot
+        zs = np.maximum(vc[:, 2], NEAR_M)
+        uvz = np.column_stack(
+            [k.fx_px * vc[:, 0] / zs + k.cx_px, k.fy_px * vc[:, 1] / zs + k.cy_px, vc[:, 2]]
+        )
+        lo = np.minimum.reduceat(uvz, sc.fstart, axis=0)
+        hi = np.maximum.reduceat(uvz, sc.fstart, axis=0)
+        w, h = k.width_px, k.height_px
+        facing = np.einsum("ij,ij->i", c[None, :] - sc.fpoint, sc.fnormal) > 0
+        behind = lo[:, 2] <= NEAR_M
+        in_img = (hi[:, 0] >= -1) & (lo[:, 0] <= w) & (hi[:, 1] >= -1) & (lo[:, 1] <= h)
+        cand = facing & (hi[:, 2] > NEAR_M) & (in_img | behind)
+        idx = np.flatnonzero(cand)
+        if idx.shape[0] == 0:
+            return
+        part_d = np.hypot(sc.part_xy[:, 0] - c[0], sc.part_xy[:, 1] - c[1])
+        order = idx[np.lexsort((idx, -part_d[sc.fpart[idx]]))]
+        fixed = np.clip(np.rint(uvz[:, :2] * _FIXED), -_LIM, _LIM).astype(np.int32)
+        obj = self._obj
+        obj.fill(0)
+        rows = zip(
+            sc.fstart[order].tolist(),
+            sc.fcount[order].tolist(),
+            sc.fid[order].tolist(),
+            sc.fconvex[order].tolist(),
+            behind[order].tolist(),
+            strict=True,
+        )
+        front = idx[~behind[idx]]
+        x0, y0 = (int(v) for v in lo[front, :2].min(axis=0)) if front.size else (w, h)
+        x1, y1 = (int(v) + 2 for v in hi[front, :2].max(axis=0)) if front.size else (0, 0)
+        for s, n, fid, convex, clip in rows:
+            if clip:
+                cl = _clip_near(vc[s : s + n], NEAR_M)
+                if cl.shape[0] < 3:
+                    continue
+                zc = cl[:, 2]
+                puv = np.column_stack(
+                    [k.fx_px * cl[:, 0] / zc + k.cx_px, k.fy_px * cl[:, 1] / zc + k.cy_px]
+                )
+                np.clip(puv, -_LIM / _FIXED, _LIM / _FIXED, out=puv)
+                x0, y0 = min(x0, int(puv[:, 0].min())), min(y0, int(puv[:, 1].min()))
+                x1, y1 = max(x1, int(puv[:, 0].max()) + 2), max(y1, int(puv[:, 1].max()) + 2)
+                pts = np.rint(puv * _FIXED).astype(np.int32)
+            else:
+                pts = fixed[s : s + n]
+            if convex:
+                cv2.fillConvexPoly(obj, pts, fid, cv2.LINE_8, _SHIFT)
+            else:
+                cv2.fillPoly(obj, [pts], fid, cv2.LINE_8, _SHIFT)
+        x0, y0, x1, y1 = max(x0, 0), max(y0, 0), min(x1, w), min(y1, h)
+        if x1 <= x0 or y1 <= y0:
+            return
+        # Inverse depth of each drawn face: n . (a, b, 1) / (n . (p - c)) in the optical frame.
+        used = sc.fid[idx]
+        e = np.einsum("ij,ij->i", sc.fpoint[idx] - c[None, :], sc.fnormal[idx])
+        coef = (sc.fnormal[idx] @ rot) / np.where(np.abs(e) > 1e-9, e, 1e-9)[:, None]
+        pl = self._inv_plane
+        pl[:, used] = coef.T
+        # Work on the objects' bounding box, in contiguous slices of the flat buffers.
+        sh, sw = y1 - y0, x1 - x0
+        sub = b.i1.reshape(-1)[: sh * sw].reshape(sh, sw)
+        np.copyto(sub, obj[y0:y1, x0:x1])
+        inv = b.f1.reshape(-1)[: sh * sw].reshape(sh, sw)
+        tmp = b.f2.reshape(-1)[: sh * sw].reshape(sh, sw)
+        np.take(pl[0], sub, out=inv, mode="clip")
+        inv *= self._a32[y0:y1, x0:x1]
+        np.take(pl[1], sub, out=tmp, mode="clip")
+        tmp *= self._b32[y0:y1, x0:x1]
+        inv += tmp
+        np.take(pl[2], sub, out=tmp, mode="clip")
+        inv += tmp
+        pl[:, used] = 0.0
+        # Nearer than the background (by 1 cm: pictures hang on walls) and in front.
+        d_sub = b.depth[y0:y1, x0:x1]
+        m = b.m1.reshape(-1)[: sh * sw].reshape(sh, sw)
+        m2 = b.m2.reshape(-1)[: sh * sw].reshape(sh, sw)
+        np.greater(inv, 0.0, out=m)
+        with np.errstate(divide="ignore"):
+            np.divide(1.0, inv, out=inv)
+        np.add(d_sub, 0.01, out=tmp)
+        np.less(inv, tmp, out=m2)
+        m &= m2
+        np.copyto(d_sub, inv, where=m)
+        np.copyto(b.ids[y0:y1, x0:x1], sub, where=m)
+
+    def _frame_colours(self, view: View) -> np.ndarray:
+        """Colour table (N,) of packed RGBA uint32 for this view: lit albedo x shading."""
+        sc = self.scene
+        to_cam = view.position_m[None, :] - sc.centre
+        to_cam /= np.maximum(np.linalg.norm(to_cam, axis=1, keepdims=True), 1e-9)
+        n = sc.normal
+        facing = np.abs(np.einsum("ij,ij->i", n, to_cam))
+        shade = np.minimum(0.6 + 0.25 * np.maximum(n[:, 2], 0.0) + 0.25 * facing, 1.0)
+        shade = np.where(sc.by_angle, shade, sc.fixed)
+        rgba = np.zeros((sc.n_surfaces, 4), dtype=np.uint8)
+        rgba[:, :3] = np.clip(sc.lit * shade[:, None], 0.0, 255.0)
+        return rgba.view(np.uint32).reshape(-1)
+
+    def _people(self, view: View, caps: Capsules) -> tuple[np.ndarray, np.ndarray] | None:
+        """Draw capsules far-to-near and z-test them per pixel against ``depth`` (updated,
+        with ``person``). Returns the visible pixels (flat indices) and their packed RGBA
+        colours (before distance shading), or None."""
+        b = self._buf
+        depth, person = b.depth, b.person
+        h, w = depth.shape
+        person.fill(False)
+        if caps.radius_m.shape[0] == 0:
+            return None
+        k = self.k
+        c, rot = view.position_m, view.rotation
+        pa = (caps.a_m - c[None, :]) @ rot
+        pb = (caps.b_m - c[None, :]) @ rot
+        za, zb = pa[:, 2], pb[:, 2]
+        keep = np.maximum(za, zb) > NEAR_M
+        with np.errstate(divide="ignore", invalid="ignore"):
+            ta = np.clip((NEAR_M - za) / (zb - za), 0.0, 1.0)[:, None]
+            tb = np.clip((NEAR_M - zb) / (za - zb), 0.0, 1.0)[:, None]
+        pa, pb = (
+            np.where((za < NEAR_M)[:, None], pa + ta * (pb - pa), pa),
+            np.where((zb < NEAR_M)[:, None], pb + tb * (pa - pb), pb),
+        )
+        za, zb = np.maximum(pa[:, 2], NEAR_M), np.maximum(pb[:, 2], NEAR_M)
+        uax, uay = k.fx_px * pa[:, 0] / za + k.cx_px, k.fy_px * pa[:, 1] / za + k.cy_px
+        ubx, uby = k.fx_px * pb[:, 0] / zb + k.cx_px, k.fy_px * pb[:, 1] / zb + k.cy_px
+        ra, rb = k.fx_px * caps.radius_m / za, k.fx_px * caps.radius_m / zb
+        lox, loy = np.minimum(uax - ra, ubx - rb), np.minimum(uay - ra, uby - rb)
+        hix, hiy = np.maximum(uax + ra, ubx + rb), np.maximum(uay + ra, uby + rb)
+        keep &= (hix >= 0) & (lox < w) & (hiy >= 0) & (loy < h)
+        keep &= np.maximum(ra, rb) < 4.0 * max(w, h)
+        idx = np.flatnonzero(keep)
+        if idx.shape[0] == 0:
+            return None
+        pid = self._pid
+        pid.fill(0)
+        # Per capsule, drawn far-to-near: a disc (sphere), a thick line (even radius) or a
+        # tapered hull (quad + two end discs), all in 1/16 px.
+        seg_px = np.hypot(ubx - uax, uby - uay)
+        inv_seg = 1.0 / np.maximum(seg_px, 1e-9)
+        nx, ny = -(uby - uay) * inv_seg, (ubx - uax) * inv_seg  # unit normal in the image
+        quads = np.rint(
+            np.stack(
+                [
+                    np.column_stack([uax + nx * ra, uay + ny * ra]),
+                    np.column_stack([ubx + nx * rb, uby + ny * rb]),
+                    np.column_stack([ubx - nx * rb, uby - ny * rb]),
+                    np.column_stack([uax - nx * ra, uay - ny * ra]),
+                ],
+                axis=1,
+            )
+            * _FIXED
+        ).astype(np.int32)
+        rmax = np.maximum(ra, rb)
+        kind = np.where(seg_px < 0.5, 0, np.where(np.abs(ra - rb) < 0.15 * rmax, 1, 2))
+        order = idx[np.argsort(-(za[idx] + zb[idx]), kind="stable")]
+        fa = np.rint(np.column_stack([uax, uay])[order] * _FIXED).astype(np.int64).tolist()
+        fb = np.rint(np.column_stack([ubx, uby])[order] * _FIXED).astype(np.int64).tolist()
+        thick = np.maximum(1, np.rint(ra + rb)).astype(np.int64)[order].tolist()
+        r16 = np.maximum(1, np.rint(np.column_stack([ra, rb, rmax]) * _FIXED)).astype(np.int64)
+        rows = zip(order.tolist(), kind[order].tolist(), fa, fb, thick, r16[order].tolist(),
+                   strict=True)  # fmt: skip
+        for i, kd, a0, a1, th, (r0, r1, rm) in rows:
+            if kd == 0:
+                cv2.circle(pid, a0, rm, i + 1, -1, cv2.LINE_8, _SHIFT)
+            elif kd == 1:
+                cv2.line(pid, a0, a1, i + 1, th, cv2.LINE_8, _SHIFT)
+            else:
+                cv2.fillConvexPoly(pid, quads[i], i + 1, cv2.LINE_8, _SHIFT)
+                cv2.circle(pid, a0, r0, i + 1, -1, cv2.LINE_8, _SHIFT)
+                cv2.circle(pid, a1, r1, i + 1, -1, cv2.LINE_8, _SHIFT)
+        np.not_equal(pid, 0, out=b.m1)  # (a bool mask is much faster to scan than uint16)
+        flat = np.flatnonzero(b.m1)
+        if flat.shape[0] == 0:
+            return None
+        ci = np.take(pid.reshape(-1), flat).astype(np.intp) - 1
+        yi, xi = np.divmod(flat, w)
+        ys, xs = yi.astype(np.float32), xi.astype(np.float32)
+        # Surface depth: nearest point of the capsule's axis in the image, minus the bulge.
+        f32 = np.float32
+        table = np.stack(
+            [uax, uay, ubx - uax, uby - uay, inv_seg * inv_seg, za, zb - za, caps.radius_m]
+        ).astype(f32)
+        pax, pay, dx, dy, inv_len2, z0, dz, r_m = (np.take(row, ci) for row in table)
+        qx, qy = xs - pax, ys - pay
+        tt = (qx * dx + qy * dy) * inv_len2
+        np.clip(tt, 0.0, 1.0, out=tt)
+        ex, ey = qx - tt * dx, qy - tt * dy
+        z_ax = z0 + tt * dz
+        r_px = f32(k.fx_px) * r_m / z_ax
+        q2 = (ex * ex + ey * ey) / (r_px * r_px)
+        np.minimum(q2, 1.0, out=q2)
+        bulge = np.sqrt(1.0 - q2)
+        zp = z_ax - r_m * bulge
+        d_flat = depth.reshape(-1)
+        vis = zp < np.take(d_flat, flat)
+        if not bool(vis.all()):
+            flat, ci, zp, bulge = flat[vis], ci[vis], zp[vis], bulge[vis]
+        d_flat[flat] = zp
+        person.reshape(-1)[flat] = True
+        # Shading across the capsule (round), in SHADE_LEVELS steps from a per-capsule table.
+        levels = np.linspace(0.6, 1.0, SHADE_LEVELS, dtype=np.float32)
+        lit = np.clip(caps.rgb[:, None, :] * levels[None, :, None], 0.0, 255.0)
+        packed = np.zeros((caps.rgb.shape[0], SHADE_LEVELS, 4), dtype=np.uint8)
+        packed[:, :, :3] = lit
+        table32 = packed.view(np.uint32).reshape(-1)
+        level = (bulge * (SHADE_LEVELS - 0.01)).astype(np.intp)
+        return flat, np.take(table32, ci * SHADE_LEVELS + level)
+        person.reshape(-1)[flat] = True
