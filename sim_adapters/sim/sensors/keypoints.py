@@ -237,15 +237,25 @@ class KeypointDetector:
         if n == 0:
             return np.zeros((0, N_KEYPOINTS, 3))
         kp = np.stack([s.keypoints_m for s in subjects])
-        normals = np.stack([s.normals for s in subjects])
-        height = np.array([s.height_m for s in subjects])
-        factor = np.array([s.factor * s.light for s in subjects])
         rel = kp - cam[None, None, :]
         pc = rel @ rotation  # optical frame (S, 18, 3)
         z = pc[:, :, 2]
         zs = np.maximum(z, 1e-3)
         u = k.fx_px * pc[:, :, 0] / zs + k.cx_px
         v = k.fy_px * pc[:, :, 1] / zs + k.cy_px
+        h, w = depth_m.shape
+        front = z > 0.1
+        in_view = (front & (u > -0.5) & (u < w - 0.5) & (v > -0.5) & (v < h - 0.5)).any(axis=1)
+        if not in_view.all():
+            if not in_view.any():
+                return np.zeros((0, N_KEYPOINTS, 3))
+            keep = np.flatnonzero(in_view)
+            subjects = [subjects[i] for i in keep]
+            n = len(subjects)
+            rel, pc, z, zs, u, v = rel[keep], pc[keep], z[keep], zs[keep], u[keep], v[keep]
+        normals = np.stack([s.normals for s in subjects])
+        height = np.array([s.height_m for s in subjects])
+        factor = np.array([s.factor * s.light for s in subjects])
         size_px = k.fy_px * height / np.maximum(np.median(zs, axis=1), 1e-3)
         span = cfg.full_size_px - cfg.min_size_px
         size = np.sqrt(np.clip((size_px - cfg.min_size_px) / span, 0.0, 1.0))
@@ -258,7 +268,6 @@ class KeypointDetector:
         graded = 1.0 - _NEAR_SIDE_GAIN * 0.5 * (1.0 - cosang)
         side *= np.where(_SIDED[None, :] & has_dir, graded, 1.0)
         # Occlusion against the depth buffer; outside the image: missing.
-        h, w = depth_m.shape
         ui, vi = np.rint(u).astype(np.int64), np.rint(v).astype(np.int64)
         inside = (z > 0.1) & (ui >= 0) & (ui < w) & (vi >= 0) & (vi < h)
         buf = np.take(depth_m.reshape(-1), np.where(inside, vi * w + ui, 0))

@@ -40,10 +40,13 @@ NEAR_M = 0.05
 """Near clipping distance [m]."""
 FAR_M = 1.0e3
 """Depth reported where a ray meets nothing [m]."""
-DISTANCE_SHADING_PER_M = 0.03
+DISTANCE_SHADING_PER_M = 0.015
 """Surfaces darken as 1 / (1 + k z) with optical depth z [m]."""
 SHADE_LEVELS = 8
 """People are shaded across each capsule in this many steps."""
+BULGE_SOFTNESS = 1.4
+"""A capsule's relief across is that of a cylinder this much wider than it is drawn, so
+side-by-side capsules (the torso) make a gently rounded surface, not two tubes."""
 _FIXED = 16.0
 """cv2 sub-pixel drawing: coordinates in 1/16 px (shift = 4)."""
 _SHIFT = 4
@@ -575,7 +578,7 @@ class Renderer:
         np.clip(tt, 0.0, 1.0, out=tt)
         ex, ey = qx - tt * dx, qy - tt * dy
         z_ax = z0 + tt * dz
-        r_px = f32(k.fx_px) * r_m / z_ax
+        r_px = f32(k.fx_px * BULGE_SOFTNESS) * r_m / z_ax
         q2 = (ex * ex + ey * ey) / (r_px * r_px)
         np.minimum(q2, 1.0, out=q2)
         bulge = np.sqrt(1.0 - q2)
@@ -587,11 +590,10 @@ class Renderer:
         d_flat[flat] = zp
         person.reshape(-1)[flat] = True
         # Shading across the capsule (round), in SHADE_LEVELS steps from a per-capsule table.
-        levels = np.linspace(0.6, 1.0, SHADE_LEVELS, dtype=np.float32)
+        levels = np.linspace(0.7, 1.0, SHADE_LEVELS, dtype=np.float32)
         lit = np.clip(caps.rgb[:, None, :] * levels[None, :, None], 0.0, 255.0)
         packed = np.zeros((caps.rgb.shape[0], SHADE_LEVELS, 4), dtype=np.uint8)
         packed[:, :, :3] = lit
         table32 = packed.view(np.uint32).reshape(-1)
         level = (bulge * (SHADE_LEVELS - 0.01)).astype(np.intp)
         return flat, np.take(table32, ci * SHADE_LEVELS + level)
-        person.reshape(-1)[flat] = True

@@ -239,18 +239,40 @@ def furniture_prisms(
             seat_poly = _clip_half_plane(poly, centre, back, cut, keep_below=True)
             back_poly = _clip_half_plane(poly, centre, back, cut, keep_below=False)
             seat_top = SEAT_TOP_M
-            out = [(back_poly, 0.0, h, rgb)]
-            if f.legs:
-                out.append((seat_poly, seat_top - TABLE_TOP_M, seat_top, rgb))
-                out += [(leg, 0.0, seat_top - TABLE_TOP_M, rgb) for leg in _legs(seat_poly)]
-            else:
-                out.append((seat_poly, 0.0, seat_top, rgb))
-            return out
+            if f.legs:  # a chair: seat slab on four legs, backrest from the seat up
+                slab = seat_top - TABLE_TOP_M
+                out = [(back_poly, slab, h, rgb), (seat_poly, slab, seat_top, rgb)]
+                whole = np.vstack([seat_poly, back_poly])
+                out += [(leg, 0.0, slab, rgb) for leg in _legs(_ccw(_hull(whole)))]
+                return out
+            return [(back_poly, 0.0, h, rgb), (seat_poly, 0.0, seat_top, rgb)]
     if f.legs:
         out = [(poly, max(0.0, h - TABLE_TOP_M), h, rgb)]
         out += [(leg, 0.0, max(0.0, h - TABLE_TOP_M), rgb) for leg in _legs(poly)]
         return out
     return [(poly, 0.0, h, rgb)]
+
+
+def _hull(pts: np.ndarray) -> np.ndarray:
+    """Convex hull (K, 2) of points (monotone chain), counter-clockwise."""
+    p = sorted({(round(float(x), 9), round(float(y), 9)) for x, y in pts})
+    if len(p) < 3:
+        return np.array(p)
+
+    def cross(o: tuple[float, float], a: tuple[float, float], b: tuple[float, float]) -> float:
+        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+
+    lower: list[tuple[float, float]] = []
+    for q in p:
+        while len(lower) >= 2 and cross(lower[-2], lower[-1], q) <= 0:
+            lower.pop()
+        lower.append(q)
+    upper: list[tuple[float, float]] = []
+    for q in reversed(p):
+        while len(upper) >= 2 and cross(upper[-2], upper[-1], q) <= 0:
+            upper.pop()
+        upper.append(q)
+    return np.array(lower[:-1] + upper[:-1])
 
 
 def _legs(poly: np.ndarray) -> list[np.ndarray]:
