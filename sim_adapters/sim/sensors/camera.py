@@ -45,7 +45,7 @@ from sim_adapters.sim.sensors.render import Capsules, Rendered, Renderer, View, 
 if TYPE_CHECKING:
     from sim_adapters.sim.world import SimWorld
 
-_POOL_FRAMES = 4
+_POOL_FRAMES = 2
 """Noise pools hold this many frames' worth of samples."""
 EDGE_JUMP_M = 0.05
 EDGE_JUMP_PER_M = 0.04

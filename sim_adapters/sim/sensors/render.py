@@ -273,6 +273,8 @@ class Renderer:
         v = (np.arange(h, dtype=np.float64) - intrinsics.cy_px) / intrinsics.fy_px
         self._a, self._b = np.meshgrid(u, v)
         self._a32, self._b32 = self._a.astype(np.float32), self._b.astype(np.float32)
+        uu, vv = np.meshgrid(np.arange(w, dtype=np.float32), np.arange(h, dtype=np.float32))
+        self._u32, self._v32 = uu.reshape(-1), vv.reshape(-1)  # pixel coordinates, flat
         self._rays: PixelRays | None = None
         self._obj = np.zeros((h, w), dtype=np.uint16)
         self._pid = np.zeros((h, w), dtype=np.uint16)
@@ -373,8 +375,13 @@ class Renderer:
         np.greater_equal(b.f2, -float(c[2]), out=b.m1)
         np.less_equal(b.f2, self.ceiling_m - float(c[2]), out=b.m2)
         np.logical_and(b.m1, b.m2, out=b.m1)
-        np.take(room, rays.sample_idx, out=b.ids, mode="clip")
-        b.ids += rays.fc_id0
+        # Floor and ceiling: the room under each pixel's point (one room in view: no lookup).
+        seen = room.reshape(r_bin.shape[0], -1)[rays.sample_r[None, :] <= r_bin[:, None] + 0.5]
+        if seen.size and int(seen.min()) == int(seen.max()):
+            np.add(rays.fc_id0, int(seen[0]), out=b.ids)
+        else:
+            np.take(room, rays.sample_idx, out=b.ids, mode="clip")
+            b.ids += rays.fc_id0
         if rays.columns:
             np.copyto(b.i1, face_bin[None, ::-1])
         else:
@@ -565,8 +572,7 @@ class Renderer:
         if flat.shape[0] == 0:
             return None
         ci = np.take(pid.reshape(-1), flat).astype(np.intp) - 1
-        yi, xi = np.divmod(flat, w)
-        ys, xs = yi.astype(np.float32), xi.astype(np.float32)
+        xs, ys = np.take(self._u32, flat), np.take(self._v32, flat)
         # Surface depth: nearest point of the capsule's axis in the image, minus the bulge.
         f32 = np.float32
         table = np.stack(

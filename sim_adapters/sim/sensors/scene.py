@@ -50,6 +50,10 @@ FLOOR_RGB: tuple[tuple[int, int, int], ...] = (
 CEILING_RGB = (236, 236, 234)
 DOOR_RGB = (132, 92, 56)
 VOID_RGB = (30, 30, 30)
+"""What a ray meeting nothing shows."""
+VENUE_FLOOR_RGB = (112, 112, 116)
+VENUE_CEILING_RGB = (150, 150, 158)
+"""Floor and ceiling beyond every room (the venue around the arena)."""
 FURNITURE_RGB: dict[str, tuple[int, int, int]] = {
     "sofa": (72, 82, 112),
     "armchair": (122, 72, 52),
@@ -475,11 +479,12 @@ class Scene:
         names = [r.name for r in arena.rooms]
         self.floor_id0 = len(self._rgb)
         for i in range(n_rooms + 1):
-            floor = _stable_pick(names[i], FLOOR_RGB) if i < n_rooms else VOID_RGB
+            floor = _stable_pick(names[i], FLOOR_RGB) if i < n_rooms else VENUE_FLOOR_RGB
             self._add(floor, i, np.zeros(3), np.zeros(3), 0.95)
         self.ceiling_id0 = len(self._rgb)
         for i in range(n_rooms + 1):
-            self._add(CEILING_RGB, i, np.zeros(3), np.zeros(3), 0.8)
+            ceiling = CEILING_RGB if i < n_rooms else VENUE_CEILING_RGB
+            self._add(ceiling, i, np.zeros(3), np.zeros(3), 0.8)
 
         segs: list[np.ndarray] = []
         ids: list[int] = []
