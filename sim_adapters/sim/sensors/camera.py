@@ -135,7 +135,7 @@ class CameraSensor:
         # grow, more to the right (the IR projector sits beside the camera: its shadow).
         e = spec.depth_edge_holes_px - 1
         self._edge_kernel = np.ones((2 * e + 1, 3 * e + 1), dtype=np.uint8) if e > 0 else None
-        self._edge_anchor = (e, e)
+        self._edge_anchor = (2 * e, e)
         self._picture_subjects = self.renderer.display_subjects(self.detector.config.picture_factor)
 
     # ------------------------------------------------------------------ capture
