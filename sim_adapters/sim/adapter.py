@@ -64,4 +64,8 @@ def create_session(options: AdapterOptions) -> SimSession:
     name = options.scenario if options.scenario is not None else options.default_scenario
     path = resolve_scenario(str(name))
     scenario = load_scenario(path)
-    return SimSession(scenario, options, source=str(path))
+    return SimSession(scenario, options, source=str(path), config=TRIAL_CONFIG)
+
+
+TRIAL_CONFIG = WorldConfig(lazy_sensor_idle_s=1.0)
+"""Trials run lazy sensors: the laser and the camera only work while a skill reads them."""

@@ -93,7 +93,7 @@ class SimLaser:
 
     def latest_scan(self) -> LaserScan | None:
         entry = self._world.laser
-        return entry.latest if entry is not None else None
+        return entry.read(self._world, self._world.t_s) if entry is not None else None
 
 
 class SimCamera:
@@ -104,7 +104,7 @@ class SimCamera:
 
     def latest_frame(self) -> CameraFrame | None:
         entry = self._world.camera
-        return entry.latest if entry is not None else None
+        return entry.read(self._world, self._world.t_s) if entry is not None else None
 
 
 class SimSpeechOut:

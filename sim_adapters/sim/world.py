@@ -80,6 +80,9 @@ class WorldConfig:
     point_duration_s: float = 1.5
     contact_release_m: float = 0.03
     start_button_press_s: float = 2.0
+    lazy_sensor_idle_s: float | None = None
+    """``None``: laser and camera capture at their rate all the time; a number: they capture
+    only while read, idling after that long without a read [s] (trials use 1 s)."""
 
     def __post_init__(self) -> None:
         if not self.dt_s > 0:
@@ -196,7 +199,7 @@ class SimWorld:
         """Every sentence the robot finished, ``(t_s, text)``."""
 
         # Sensors (laser, camera) register here; see sim_adapters.sim.sensors.
-        self.sensors = SensorSchedule()
+        self.sensors = SensorSchedule(cfg.lazy_sensor_idle_s)
         self.laser: Scheduled[LaserScan] | None = None
         if Capability.LASER in self.capabilities:
             laser = SimLaser(spec.laser, arena, self.doors, np.random.default_rng(laser_seed))
