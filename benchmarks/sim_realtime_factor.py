@@ -2,7 +2,9 @@
 
 The baseline is real time itself (1.0 = as fast as the clock on the wall); the trial runs
 through the runner with the trace recorded, exactly as ``athome run inspection --record``
-does, minus the report. The median over several seeds is reported.
+does, minus the report. The median over several seeds is reported. The robot declares a
+laser and a camera, but trials run lazy sensors and Inspection reads neither, so they cost
+nothing here; ``sim_realtime_factor_sensors`` measures a trial with both sensors working.
 """
 
 from __future__ import annotations
