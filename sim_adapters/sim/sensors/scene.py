@@ -184,6 +184,7 @@ class _Face:
     rgb: tuple[int, int, int]
     room: int
     part: int
+    convex: bool = True
 
 
 def _prism_faces(
@@ -203,10 +204,11 @@ def _prism_faces(
         verts = np.array([[a[0], a[1], z0], [b[0], b[1], z0], [b[0], b[1], z1], [a[0], a[1], z1]])
         faces.append(_Face(verts, n, rgb, room, part))
     top = np.column_stack([p, np.full(k, z1)])
-    faces.append(_Face(top, np.array([0.0, 0.0, 1.0]), rgb, room, part))
+    convex = _is_convex(p)
+    faces.append(_Face(top, np.array([0.0, 0.0, 1.0]), rgb, room, part, convex))
     if z0 > 0.02:
         bottom = np.column_stack([p[::-1], np.full(k, z0)])
-        faces.append(_Face(bottom, np.array([0.0, 0.0, -1.0]), rgb, room, part))
+        faces.append(_Face(bottom, np.array([0.0, 0.0, -1.0]), rgb, room, part, convex))
     return faces
 
 
@@ -572,16 +574,5 @@ class Scene:
         self.fnormal = np.array([f.normal for f in faces]).reshape(-1, 3)
         self.fpoint = np.array([f.verts[0] for f in faces]).reshape(-1, 3)
         self.fpart = np.array([f.part for f in faces], dtype=np.intp)
-        self.fconvex = np.array([_is_convex(_in_plane(f)) for f in faces], dtype=bool)
+        self.fconvex = np.array([f.convex for f in faces], dtype=bool)
         self.part_xy = np.array(part_xy, dtype=np.float64).reshape(-1, 2)
-
-
-def _in_plane(f: _Face) -> np.ndarray:
-    """A face's vertices in 2D coordinates of its own plane (for the convexity test)."""
-    n = f.normal
-    ref = np.array([0.0, 0.0, 1.0]) if abs(n[2]) < 0.9 else np.array([1.0, 0.0, 0.0])
-    e1 = np.cross(n, ref)
-    e1 /= np.linalg.norm(e1)
-    e2 = np.cross(n, e1)
-    rel = f.verts - f.verts[0]
-    return np.column_stack([rel @ e1, rel @ e2])
