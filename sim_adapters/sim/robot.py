@@ -85,7 +85,7 @@ class SimHead:
         return self._world.head.move_to(pan, tilt, kind="look_at")
 
 
-class SimLaser:
+class SimLaserPort:
     """The base laser: the scanner's newest scan (``None`` before its first, at one period)."""
 
     def __init__(self, world: SimWorld) -> None:
@@ -96,7 +96,7 @@ class SimLaser:
         return entry.read(self._world, self._world.t_s) if entry is not None else None
 
 
-class SimCamera:
+class SimCameraPort:
     """The head camera: its newest frame (``None`` before its first, at one period)."""
 
     def __init__(self, world: SimWorld) -> None:
@@ -158,8 +158,8 @@ class SimRobot:
         self.clock = SimClock(world)
         self.base = SimBase(world) if Capability.BASE in caps else None
         self.head = SimHead(world) if Capability.HEAD in caps else None
-        self.laser: Laser | None = SimLaser(world) if Capability.LASER in caps else None
-        self.camera: Camera | None = SimCamera(world) if Capability.CAMERA in caps else None
+        self.laser: Laser | None = SimLaserPort(world) if Capability.LASER in caps else None
+        self.camera: Camera | None = SimCameraPort(world) if Capability.CAMERA in caps else None
         self.speech_out = SimSpeechOut(world) if Capability.SPEECH_OUT in caps else None
         self.speech_in = SimSpeechIn(world) if Capability.SPEECH_IN in caps else None
         self.gestures = SimGestures(world) if Capability.POINTING in caps else None
