@@ -146,12 +146,13 @@ def cmd_tree(args: argparse.Namespace) -> int:
 
 def cmd_run(args: argparse.Namespace) -> int:
     from executive.runner import RunConfig, Runner
+    from executive.trace import trace_path
 
     task = _task(args.task)
     rules = _rules(task, args.rules)
     if args.tick_hz <= 0:
         raise CliError("--tick-hz must be positive", EXIT_USAGE)
-    if args.record is not None and (args.record / "trace.jsonl").exists():
+    if args.record is not None and trace_path(args.record).exists():
         raise CliError(f"{args.record}: already holds a trace; refusing to overwrite", EXIT_USAGE)
     try:
         sheet = task.score_sheet(rules)

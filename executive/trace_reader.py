@@ -22,11 +22,9 @@ from pydantic import ValidationError
 
 from executive import events as ev
 from executive.scoring import ScoreSheet
+from executive.trace import OUTCOMES, STATUS_CODES, TRACE_FILE, TRACE_VERSION
 
-TRACE_FILE = "trace.jsonl"
-SUPPORTED_VERSIONS = (1,)
-OUTCOMES = ("SUCCESS", "FAILURE", "TIMEOUT")
-STATUS_CODES = {"R": "running", "S": "success", "F": "failure", "I": "invalid"}
+SUPPORTED_VERSIONS = (TRACE_VERSION,)
 
 
 class TraceError(ValueError):
