@@ -17,6 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from sim_adapters.sim.body import NORMAL_SPEED_MPS, STEP_LENGTH, Aid, Posture
+from sim_adapters.sim.nav.diff_drive import wrap_angle
 
 STRIDE_TAU_S = 0.25
 """Time constant of the stride amplitude following the walking speed [s]."""
@@ -72,8 +73,7 @@ def advance(
         step = step_length_m(speed, height_m, aid)
         if step > 0.0:
             g.phase_rad = (g.phase_rad + math.pi * d / step) % (2.0 * math.pi)
-            rel = math.atan2(dy, dx) - theta_rad
-            g.dir_rad = math.pi - (math.pi - rel) % (2.0 * math.pi)
+            g.dir_rad = wrap_angle(math.atan2(dy, dx) - theta_rad)
             target = 0.5 * step
     elif g.stride_m > 0.0:
         # Run on to the next mid-stance (phase a multiple of pi).

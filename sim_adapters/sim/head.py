@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 
 from executive.port import ActionHandle
+from sim_adapters.sim.nav.diff_drive import wrap_angle
 
 HEAD_HEIGHT_M = 1.2
 """Height of the head's pan/tilt centre above the floor [m] (for ``look_at``)."""
@@ -79,6 +80,6 @@ def look_at_angles(
     """Pan (left positive) and tilt (up positive) [rad] that point the head at a map point."""
     dx, dy = x_m - robot_x_m, y_m - robot_y_m
     pan = math.atan2(dy, dx) - robot_theta_rad
-    pan = math.pi - (math.pi - pan) % (2.0 * math.pi)
+    pan = wrap_angle(pan)
     tilt = math.atan2(z_m - HEAD_HEIGHT_M, math.hypot(dx, dy))
     return pan, tilt

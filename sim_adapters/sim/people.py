@@ -30,6 +30,7 @@ import numpy as np
 from sim_adapters.sim.body import ArmPose, Posture
 from sim_adapters.sim.doors import DoorState
 from sim_adapters.sim.gait import Gait
+from sim_adapters.sim.nav.diff_drive import wrap_angle
 from sim_adapters.sim.scenario.schema import PersonSpec
 from sim_adapters.sim.scenario.steps import (
     ArriveStep,
@@ -275,13 +276,9 @@ class Person:
         if self.lying:
             return
         want = math.atan2(y_m - self.y_m, x_m - self.x_m)
-        err = _wrap(want - self.theta_rad)
+        err = wrap_angle(want - self.theta_rad)
         limit = TURN_RATE_RADPS * dt_s
-        self.theta_rad = _wrap(self.theta_rad + max(-limit, min(limit, err)))
-
-
-def _wrap(a: float) -> float:
-    return math.pi - (math.pi - a) % (2.0 * math.pi)
+        self.theta_rad = wrap_angle(self.theta_rad + max(-limit, min(limit, err)))
 
 
 # --------------------------------------------------------------------------- walking
