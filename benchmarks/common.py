@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import statistics
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -37,6 +37,12 @@ def inspection_session(seed: int, task: TaskDefinition = TASK) -> AdapterSession
             scenario=None, default_scenario=task.default_scenario, seed=seed,
         )
     )  # fmt: skip
+
+
+def middle(values: Sequence[float]) -> float:
+    """The middle value of ``values`` once sorted (the upper one of the two for an even count,
+    so it is always a measured sample)."""
+    return sorted(values)[len(values) // 2]
 
 
 def median_of(repeats: int, measure: Callable[[int], float]) -> tuple[float, list[float]]:

@@ -17,7 +17,7 @@ from pathlib import Path
 
 import py_trees
 
-from benchmarks.common import Figure, inspection_session, median_of
+from benchmarks.common import Figure, inspection_session, median_of, middle
 from executive.events import NullSink
 from executive.runner import RunConfig, Runner
 from executive.task import TaskContext
@@ -105,13 +105,13 @@ def run(repeats: int = 5) -> Figure:
         return r / b
 
     ratio, samples = median_of(repeats, one)
-    raw_ratio = sorted(r / w for r, w in zip(runner_us, raw_us, strict=True))[len(raw_us) // 2]
+    raw_ratio = middle([r / w for r, w in zip(runner_us, raw_us, strict=True)])
     return Figure(
         "executive_overhead", ratio, f"<= {GOAL}", ratio <= GOAL, "x (runner tick / bare tick)",
         {
-            "runner_tick_us": round(sorted(runner_us)[len(runner_us) // 2], 2),
-            "bare_tick_us": round(sorted(bare_us)[len(bare_us) // 2], 2),
-            "raw_root_tick_us": round(sorted(raw_us)[len(raw_us) // 2], 2),
+            "runner_tick_us": round(middle(runner_us), 2),
+            "bare_tick_us": round(middle(bare_us), 2),
+            "raw_root_tick_us": round(middle(raw_us), 2),
             "ratio_vs_raw_root_tick": round(raw_ratio, 3),
             "samples": [round(s, 3) for s in samples],
             "ticks_per_trial": ticks,

@@ -20,7 +20,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-from benchmarks.common import Figure, median_of
+from benchmarks.common import Figure, median_of, middle
 from executive.port import Capability, GoalStatus
 from sim_adapters.sim.robot import SimRobot
 from sim_adapters.sim.scenario import Scenario, load_scenario
@@ -146,7 +146,7 @@ def run_camera(repeats: int = 5) -> Figure:
         return frame_ms
 
     ms, _ = median_of(repeats, one)
-    step = sorted(detail["world_step_ms"])[len(detail["world_step_ms"]) // 2]
+    step = middle(detail["world_step_ms"])
     return Figure(
         "camera_frame", ms, "< 10", ms < 10.0, "ms per RGB-D frame + keypoints (320x240)",
         {**detail, "ratio_vs_world_step": round(ms / step, 1), "people_detected": people},
