@@ -206,7 +206,10 @@ def _md_table(header: Sequence[str], rows: Iterable[Sequence[str]], align: str) 
 
 def report_text(trace: Trace, *, image: str | None = None) -> str:
     """The report as markdown; ``image`` is a relative path of the top view to link."""
-    s = _summarise(trace)
+    return _markdown(_summarise(trace), image)
+
+
+def _markdown(s: _Summary, image: str | None) -> str:
     lines = [f"# {md_escape(s.title)}", ""]
     lines += [f"- **{k}:** {md_escape(v)}" for k, v in s.facts]
     lines += [
@@ -283,7 +286,10 @@ def _html_table(
 
 def report_html(trace: Trace, *, png: bytes | None = None) -> str:
     """The report as one self-contained HTML page (``png`` embedded as base64)."""
-    s = _summarise(trace)
+    return _html(_summarise(trace), png)
+
+
+def _html(s: _Summary, png: bytes | None) -> str:
     facts = " · ".join(f"{_esc(k)}: <b>{_esc(v)}</b>" for k, v in s.facts)
     parts = [
         "<!DOCTYPE html>",
@@ -690,15 +696,16 @@ def write_report(trace: Trace, out_dir: Path, *, formats: Sequence[str] = FORMAT
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     png = topview_png(trace) if ("png" in formats or "html" in formats) else None
+    summary = _summarise(trace)  # once for both text formats
     written = []
     if "md" in formats:
         path = out_dir / FILE_NAMES["md"]
         image = FILE_NAMES["png"] if "png" in formats else None
-        path.write_text(report_text(trace, image=image), encoding="utf-8")
+        path.write_text(_markdown(summary, image), encoding="utf-8")
         written.append(path)
     if "html" in formats:
         path = out_dir / FILE_NAMES["html"]
-        path.write_text(report_html(trace, png=png), encoding="utf-8")
+        path.write_text(_html(summary, png), encoding="utf-8")
         written.append(path)
     if "png" in formats and png is not None:
         path = out_dir / FILE_NAMES["png"]
