@@ -82,9 +82,15 @@ def load_score_sheet(path: Path) -> ScoreSheet:
     try:
         return ScoreSheet.model_validate(raw)
     except ValidationError as exc:
-        err = exc.errors()[0]
-        where = ".".join(str(p) for p in err["loc"]) or "(top level)"
-        raise ScoreSheetError(f"{path}: field {where}: {err['msg']}") from exc
+        where, msg = first_error(exc)
+        raise ScoreSheetError(f"{path}: field {where}: {msg}") from exc
+
+
+def first_error(exc: ValidationError, top: str = "(top level)") -> tuple[str, str]:
+    """The first problem of a pydantic error: the dotted field path (``top`` if the whole
+    object is wrong) and pydantic's message."""
+    err = exc.errors()[0]
+    return ".".join(str(p) for p in err["loc"]) or top, err["msg"]
 
 
 @dataclass(frozen=True, slots=True)

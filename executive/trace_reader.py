@@ -21,7 +21,7 @@ import numpy as np
 from pydantic import ValidationError
 
 from executive import events as ev
-from executive.scoring import ScoreSheet
+from executive.scoring import ScoreSheet, first_error
 from executive.trace import OUTCOMES, STATUS_CODES, TRACE_FILE, TRACE_VERSION
 
 SUPPORTED_VERSIONS = (TRACE_VERSION,)
@@ -535,9 +535,8 @@ class _Builder:
         try:
             self.sheet = ScoreSheet.model_validate(rec["score_sheet"])
         except ValidationError as exc:
-            err = exc.errors()[0]
-            where = ".".join(str(p) for p in err["loc"]) or "(top level)"
-            raise self.fail(f"meta: field score_sheet.{where}: {err['msg']}") from exc
+            where, msg = first_error(exc)
+            raise self.fail(f"meta: field score_sheet.{where}: {msg}") from exc
         self.meta = rec
 
     def _arena(self, rec: dict[str, Any]) -> None:
