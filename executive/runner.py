@@ -229,7 +229,6 @@ class TreeTicker:
         """A composite that switches children may stop siblings it did not tick (a selector
         dropping a lower priority that finished earlier): look at the siblings of every
         changed node, once per parent."""
-        last = self._last
         checked: set[Behaviour] = set()
         i = 0
         while i < len(changed):
@@ -239,15 +238,8 @@ class TreeTicker:
                 continue
             checked.add(parent)
             for node in parent.children:
-                st = node.status
-                old = last.get(node, _UNKNOWN)
-                if old is not st:
-                    if old is _UNKNOWN:
-                        self.structure_changed = True
-                    last[node] = st
-                    changed.append(node)
-                    if st is _INVALID and node.children:
-                        self._sweep(node, changed)
+                if self._note(node, changed) and node.status is _INVALID and node.children:
+                    self._sweep(node, changed)
 
     def _tick_tree(self, visited: list[Behaviour]) -> None:
         """What ``BehaviourTree.tick()`` does (tick handlers, visitors, ``count``), collecting
@@ -285,16 +277,26 @@ class TreeTicker:
             handler(tree)
         tree.count += 1
 
+    def _note(self, node: Behaviour, changed: list[Behaviour]) -> bool:
+        """Record ``node``'s status in ``changed`` if it differs from the last known one
+        (a node never seen sets :attr:`structure_changed`); True if it did.
+
+        :meth:`tick`'s loop over the visited nodes does the same inline (it runs per node).
+        """
+        st = node.status
+        old = self._last.get(node, _UNKNOWN)
+        if old is st:
+            return False
+        if old is _UNKNOWN:
+            self.structure_changed = True
+        self._last[node] = st
+        changed.append(node)
+        return True
+
     def _sweep(self, top: Behaviour, changed: list[Behaviour]) -> None:
-        last = self._last
+        """Record every status change in ``top``'s subtree (``top`` included)."""
         for node in top.iterate():
-            st = node.status
-            old = last.get(node, _UNKNOWN)
-            if old is not st:
-                if old is _UNKNOWN:
-                    self.structure_changed = True
-                last[node] = st
-                changed.append(node)
+            self._note(node, changed)
 
     def stop(self) -> list[Behaviour]:
         """Stop the tree (``root.stop(INVALID)``); return the nodes that were running.
