@@ -49,8 +49,7 @@ class NavigateTo(HandleSkill):
         self.goal = goal
         self.ctx.emit(
             events.NAV_GOAL,
-            {"x_m": round(goal.x_m, 3), "y_m": round(goal.y_m, 3),
-             "theta_rad": round(goal.theta_rad, 3), "kind": "navigate",
+            {"x_m": goal.x_m, "y_m": goal.y_m, "theta_rad": goal.theta_rad, "kind": "navigate",
              "target": self.target if isinstance(self.target, str) else None},
         )  # fmt: skip
         return self.ctx.robot.base.navigate_to(goal, self.tolerance_m, self.tolerance_rad)  # type: ignore[union-attr]

@@ -111,7 +111,7 @@ class WaitForCommand(SkillBehaviour):
         self.ctx.emit(
             events.HEARD,
             {"text": None if utt is None else utt.text,
-             "confidence": None if utt is None else round(utt.confidence, 3)},
+             "confidence": None if utt is None else utt.confidence},
         )  # fmt: skip
         if utt is not None and contains_any(utt.text, self.keywords):
             self.heard = utt
