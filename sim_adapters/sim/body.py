@@ -634,6 +634,13 @@ def keypoints_3d(body: Body) -> np.ndarray:
     return j[:18].copy()
 
 
+def capsules_and_keypoints(body: Body) -> tuple[list[Capsule], np.ndarray]:
+    """:func:`body_capsules` and :func:`keypoints_3d` of one body from a single skeleton
+    build (what the camera needs per body and frame)."""
+    sk, j = _build(body)
+    return _capsules(sk, j), j[:18].copy()
+
+
 # Capsule table: (part, joint a, joint b, radius key, colour key)
 _SEGMENTS: tuple[tuple[str, int, int, str, str], ...] = (
     ("head", HEAD_C, HEAD_C, "head", "skin"),
@@ -685,21 +692,26 @@ def _radii(sk: _Local) -> np.ndarray:
 
 
 def _segment_arrays(
-    body: Body, legs_only: bool = False
-) -> tuple[_Local, np.ndarray, np.ndarray, np.ndarray]:
+    sk: _Local, j: np.ndarray, legs_only: bool = False
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Map-frame capsule ends ``a``, ``b`` ``(N, 3)`` and radii ``(N,)`` of :data:`_SEGMENTS`
-    (only the leg rows with ``legs_only``)."""
-    sk, j = _build(body, legs_only)
+    for a built skeleton ``j`` (only the leg rows with ``legs_only``)."""
     r = _radii(sk)[_SEG_RADIUS]
     if legs_only:
         rows = _LEG_ROWS
-        return sk, j[_SEG_A[rows]], j[_SEG_B[rows]], r[rows]
-    return sk, j[_SEG_A], j[_SEG_B], r
+        return j[_SEG_A[rows]], j[_SEG_B[rows]], r[rows]
+    return j[_SEG_A], j[_SEG_B], r
 
 
 def body_capsules(body: Body) -> list[Capsule]:
     """The body (and its walking aid) as coloured capsules in the map frame."""
-    sk, a, b, r = _segment_arrays(body)
+    return _capsules(*_build(body))
+
+
+def _capsules(sk: _Local, j: np.ndarray) -> list[Capsule]:
+    """:func:`body_capsules` of a built skeleton ``j``."""
+    body = sk.body
+    a, b, r = _segment_arrays(sk, j)
     pr = body.params
     colours = {
         "skin": pr.skin_rgb,
@@ -788,17 +800,22 @@ def _capsule_circles(a: np.ndarray, b: np.ndarray, r: np.ndarray, z: float) -> n
 def leg_sections(body: Body, height_m: float) -> np.ndarray:
     """Where the legs (thighs, shins, shoes) cut the plane at ``height_m``: ``(K, 3)``
     [x, y, r] in the map frame [m]. Usually one circle per leg; none above the hips."""
-    _, a, b, r = _segment_arrays(body, legs_only=True)
-    return _capsule_circles(a, b, r, height_m)
+    sk, j = _build(body, legs_only=True)
+    return _capsule_circles(*_segment_arrays(sk, j, legs_only=True), height_m)
 
 
 def body_sections(body: Body, height_m: float) -> np.ndarray:
     """Like :func:`leg_sections` for the whole body (torso, arms, head at their heights)."""
-    sk, a, b, r = _segment_arrays(body, legs_only=True)
-    if height_m < _upper_body_low_m(sk):
-        return _capsule_circles(a, b, r, height_m)
-    _, a, b, r = _segment_arrays(body)
-    return _capsule_circles(a, b, r, height_m)
+    return _body_sections(body, height_m)[1]
+
+
+def _body_sections(body: Body, height_m: float) -> tuple[_Local, np.ndarray]:
+    """:func:`body_sections` and the skeleton it was cut from."""
+    sk, j = _build(body, legs_only=True)
+    if height_m >= _upper_body_low_m(sk):
+        sk, j = _build(body)
+        return sk, _capsule_circles(*_segment_arrays(sk, j), height_m)
+    return sk, _capsule_circles(*_segment_arrays(sk, j, legs_only=True), height_m)
 
 
 def _aid_cut(parts: _AidParts, state: BodyState, z: float) -> tuple[np.ndarray, np.ndarray]:
@@ -844,8 +861,8 @@ def laser_scene(bodies: Sequence[Body], height_m: float) -> LaserScene:
     c_owner: list[str] = []
     s_owner: list[str] = []
     for body in bodies:
-        cb = body_sections(body, height_m)
-        parts = _aid_parts(_Local(body))
+        sk, cb = _body_sections(body, height_m)
+        parts = _aid_parts(sk)
         if parts is not None:
             ca, sa = _aid_cut(parts, body.state, height_m)
             cb = np.concatenate([cb, ca], axis=0)

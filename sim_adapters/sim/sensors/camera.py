@@ -29,7 +29,7 @@ import cv2
 import numpy as np
 
 from executive.port import CameraFrame, CameraIntrinsics, Pose3D
-from sim_adapters.sim.body import Body, body_capsules, keypoints_3d
+from sim_adapters.sim.body import Body, capsules_and_keypoints
 from sim_adapters.sim.doors import DoorState
 from sim_adapters.sim.head import HEAD_HEIGHT_M
 from sim_adapters.sim.scenario.schema import ArenaSpec, CameraSpec
@@ -187,10 +187,9 @@ class CameraSensor:
         for body in bodies:
             st = body.state
             gain, light = self.renderer.light_at(st.x_m, st.y_m)
-            caps = body_capsules(body)
+            caps, kp = capsules_and_keypoints(body)
             rows += [(*c.a_m, *c.b_m, c.radius_m, *c.rgb) for c in caps]
             gains.append(np.broadcast_to(gain, (len(caps), 3)))
-            kp = keypoints_3d(body)
             subjects.append(
                 Subject(kp, body_normals(kp, st.theta_rad), body.params.height_m, light)
             )
