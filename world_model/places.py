@@ -10,12 +10,14 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
+from typing import TypeVar
 
 import numpy as np
 
 from world_model.geometry import Pose2D
 
 Polygon = tuple[tuple[float, float], ...]
+_T = TypeVar("_T")
 
 
 def point_in_polygon(x_m: float, y_m: float, polygon: Polygon) -> bool:
@@ -185,7 +187,8 @@ class SemanticMap:
 
     # by name ------------------------------------------------------------------
     @staticmethod
-    def _lookup(table: dict, name: str, what: str):  # type: ignore[no-untyped-def]
+    def _lookup(table: dict[str, _T], name: str, what: str) -> _T:
+        """``table[name]``, else :class:`UnknownPlace` listing the known names."""
         try:
             return table[name]
         except KeyError:
@@ -193,15 +196,19 @@ class SemanticMap:
             raise UnknownPlace(f"no {what} named {name!r} (known: {known})") from None
 
     def room(self, name: str) -> Room:
+        """The room called ``name`` (:class:`UnknownPlace` if none)."""
         return self._lookup(self.rooms, name, "room")
 
     def location(self, name: str) -> NamedLocation:
+        """The named location ``name`` (:class:`UnknownPlace` if none)."""
         return self._lookup(self.locations, name, "location")
 
     def piece(self, name: str) -> Furniture:
+        """The piece of furniture called ``name`` (:class:`UnknownPlace` if none)."""
         return self._lookup(self.furniture, name, "furniture")
 
     def door(self, name: str) -> Door:
+        """The door called ``name`` (:class:`UnknownPlace` if none)."""
         return self._lookup(self.doors, name, "door")
 
     def pose_of(self, name: str) -> Pose2D:
@@ -225,9 +232,11 @@ class SemanticMap:
         return next((r for r in self.rooms.values() if r.contains(x_m, y_m)), None)
 
     def furniture_in(self, room: str) -> list[Furniture]:
+        """The pieces whose ``room`` is ``room`` (not checked against the rooms)."""
         return [f for f in self.furniture.values() if f.room == room]
 
     def seats(self, room: str | None = None) -> list[Seat]:
+        """The seats of the furniture in ``room``, or of all furniture if ``None``."""
         pieces = self.furniture.values() if room is None else self.furniture_in(room)
         return [s for f in pieces for s in f.seats]
 
