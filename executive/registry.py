@@ -29,18 +29,22 @@ class RegistryError(LookupError):
 
 
 def _points(group: str) -> dict[str, EntryPoint]:
+    """The installed entry points of ``group`` by name."""
     return {ep.name: ep for ep in entry_points(group=group)}
 
 
 def task_names() -> list[str]:
+    """Names of the installed tasks, sorted (nothing is imported)."""
     return sorted(_points(TASK_GROUP))
 
 
 def adapter_names() -> list[str]:
+    """Names of the installed adapters, sorted (nothing is imported)."""
     return sorted(_points(ADAPTER_GROUP))
 
 
 def _load(group: str, name: str, what: str) -> object:
+    """Load entry point ``name`` of ``group``; RegistryError if unknown or broken."""
     points = _points(group)
     if name not in points:
         known = ", ".join(sorted(points)) or "none installed"
@@ -54,6 +58,7 @@ def _load(group: str, name: str, what: str) -> object:
 
 
 def load_task(name: str) -> TaskDefinition:
+    """The task registered as ``name``; RegistryError if unknown, broken or not a task."""
     obj = _load(TASK_GROUP, name, "task")
     if not isinstance(obj, TaskDefinition):
         raise RegistryError(f"task {name!r} is a {type(obj).__name__}, not a TaskDefinition")
@@ -61,6 +66,8 @@ def load_task(name: str) -> TaskDefinition:
 
 
 def load_adapter(name: str) -> AdapterFactory:
+    """The adapter factory registered as ``name``; RegistryError if unknown, broken or not
+    callable."""
     obj = _load(ADAPTER_GROUP, name, "adapter")
     if not callable(obj):
         raise RegistryError(f"adapter {name!r} is not a callable factory")
