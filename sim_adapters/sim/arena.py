@@ -13,7 +13,12 @@ import numpy as np
 
 from sim_adapters.sim.doors import DOOR_LEAF_THICKNESS_M, DoorState
 from sim_adapters.sim.nav.collision import CollisionWorld
-from sim_adapters.sim.nav.geometry import ray_cast_circles, ray_cast_segments
+from sim_adapters.sim.nav.geometry import (
+    box_edges,
+    polygon_edges,
+    ray_cast_circles,
+    ray_cast_segments,
+)
 from sim_adapters.sim.nav.occupancy import OccupancyGrid
 from sim_adapters.sim.nav.planner import PlanResult, obstacle_cost_field, plan_path
 from sim_adapters.sim.scenario.schema import ArenaSpec
@@ -23,18 +28,6 @@ GRID_PAD_M = 1.0
 """Free margin around the arena's outline in the grids [m]."""
 PERSON_PLAN_MARGIN_M = 0.02
 """Extra inflation for people's walking grid beyond their radius [m]."""
-
-
-def _box_edges(a: tuple[float, float], b: tuple[float, float], thickness_m: float) -> np.ndarray:
-    """The 4 edges ``(4, 4)`` of the rectangle a wall piece of this thickness occupies."""
-    ax, ay = a
-    bx, by = b
-    length = math.hypot(bx - ax, by - ay)
-    if length < 1e-9:
-        return np.zeros((0, 4))
-    nx, ny = -(by - ay) / length * thickness_m / 2.0, (bx - ax) / length * thickness_m / 2.0
-    c = [(ax + nx, ay + ny), (bx + nx, by + ny), (bx - nx, by - ny), (ax - nx, ay - ny)]
-    return np.array([[*c[i], *c[(i + 1) % 4]] for i in range(4)], dtype=np.float64)
 
 
 class ArenaGeometry:
@@ -107,8 +100,8 @@ class ArenaGeometry:
         }
 
         # Rays: wall pieces as rectangles, furniture outlines; door leaves added when closed.
-        edges = [_box_edges((r[0], r[1]), (r[2], r[3]), r[4]) for r in wall_rows]
-        edges += [np.hstack([p, np.roll(p, -1, axis=0)]) for p in polygons]
+        edges = [box_edges((r[0], r[1]), (r[2], r[3]), r[4]) for r in wall_rows]
+        edges += [polygon_edges(p) for p in polygons]
         self._static_ray_segments = np.vstack(edges) if edges else np.zeros((0, 4))
         self._door_segments = {
             name: np.array([[d.ax, d.ay, d.bx, d.by]], dtype=np.float64)

@@ -66,6 +66,19 @@ def polygon_edges(poly: np.ndarray) -> np.ndarray:
     return np.hstack([p, np.roll(p, -1, axis=0)])
 
 
+def box_edges(a: tuple[float, float], b: tuple[float, float], thickness_m: float) -> np.ndarray:
+    """The 4 edges ``(4, 4)`` of the rectangle a straight piece from ``a`` to ``b`` of this
+    thickness covers [m] (none for a piece shorter than 1 nm)."""
+    ax, ay = a
+    bx, by = b
+    length = math.hypot(bx - ax, by - ay)
+    if length < 1e-9:
+        return np.zeros((0, 4))
+    nx, ny = -(by - ay) / length * thickness_m / 2.0, (bx - ax) / length * thickness_m / 2.0
+    c = [(ax + nx, ay + ny), (bx + nx, by + ny), (bx - nx, by - ny), (ax - nx, ay - ny)]
+    return np.array([[*c[i], *c[(i + 1) % 4]] for i in range(4)], dtype=np.float64)
+
+
 def closest_points_on_segments(points: np.ndarray, segs: np.ndarray) -> np.ndarray:
     """Closest point on every segment to every point: ``(M, N, 2)`` [m]."""
     p = as_points(points)

@@ -20,7 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from sim_adapters.sim.doors import DOOR_LEAF_THICKNESS_M
-from sim_adapters.sim.nav.geometry import point_in_polygon
+from sim_adapters.sim.nav.geometry import box_edges, point_in_polygon
 from sim_adapters.sim.scenario.schema import ArenaSpec, DisplaySpec, FurnitureSpec
 from sim_adapters.sim.sensors.keypoints import FIGURE_KEYPOINTS
 from sim_adapters.sim.sensors.lighting import light_gain
@@ -97,16 +97,6 @@ DISPLAY_OFFSET_M = 0.01
 
 
 # --------------------------------------------------------------------------- small geometry
-
-
-def _box_edges(a: tuple[float, float], b: tuple[float, float], thickness_m: float) -> np.ndarray:
-    """The 4 edges (4, 4) of the rectangle a wall piece of this thickness covers."""
-    ax, ay = a
-    bx, by = b
-    length = math.hypot(bx - ax, by - ay)
-    nx, ny = -(by - ay) / length * thickness_m / 2.0, (bx - ax) / length * thickness_m / 2.0
-    c = [(ax + nx, ay + ny), (bx + nx, by + ny), (bx - nx, by - ny), (ax - nx, ay - ny)]
-    return np.array([[*c[i], *c[(i + 1) % 4]] for i in range(4)], dtype=np.float64)
 
 
 def _ccw(poly: np.ndarray) -> np.ndarray:
@@ -547,7 +537,7 @@ class Scene:
         """The faces of a wall piece (or door leaf) as segments with surface ids."""
         centre = 0.5 * (np.asarray(a, dtype=np.float64) + np.asarray(b, dtype=np.float64))
         segs, ids = [], []
-        for e in _box_edges(a, b, thickness_m):
+        for e in box_edges(a, b, thickness_m):
             n = _outward(e, centre)
             for piece, rm in _split_by_room(e, n, self.rooms):
                 colour = rgb
