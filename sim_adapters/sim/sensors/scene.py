@@ -21,6 +21,7 @@ import numpy as np
 
 from sim_adapters.sim.doors import DOOR_LEAF_THICKNESS_M
 from sim_adapters.sim.nav.geometry import box_edges, point_in_polygon
+from sim_adapters.sim.scenario.colours import HAIR_COLOURS, SKIN_COLOURS
 from sim_adapters.sim.scenario.schema import ArenaSpec, DisplaySpec, FurnitureSpec
 from sim_adapters.sim.sensors.keypoints import FIGURE_KEYPOINTS
 from sim_adapters.sim.sensors.lighting import light_gain
@@ -73,7 +74,7 @@ PICTURE_FRAME_RGB = (92, 62, 32)
 PICTURE_BACK_RGB = (204, 192, 162)
 TV_BEZEL_RGB = (22, 22, 24)
 TV_SCREEN_RGB = (72, 112, 162)
-FIGURE_SKIN_RGB = ((241, 194, 167), (216, 163, 124), (141, 85, 54), (255, 224, 204))
+FIGURE_SKIN_RGB = tuple(SKIN_COLOURS[k] for k in ("light", "medium", "brown", "pale"))
 FIGURE_CLOTH_RGB = (
     (200, 40, 40),
     (40, 80, 180),
@@ -83,7 +84,7 @@ FIGURE_CLOTH_RGB = (
     (230, 200, 40),
     (120, 60, 140),
 )
-FIGURE_HAIR_RGB = ((25, 20, 20), (100, 65, 35), (225, 195, 120), (150, 150, 150))
+FIGURE_HAIR_RGB = tuple(HAIR_COLOURS[k] for k in ("black", "brown", "blond", "grey"))
 
 SEAT_TOP_M = 0.45
 """Seat height of sofas and armchairs [m]."""
