@@ -150,7 +150,7 @@ class CameraSensor:
         self, view: View, bodies: Sequence[Body], closed_doors: Sequence[str], t_s: float
     ) -> CameraFrame:
         """A frame from ``view`` of ``bodies`` with the named doors closed, stamped ``t_s``."""
-        seen = [b for b in bodies if self._maybe_in_view(view, b)]
+        seen = self._maybe_in_view(view, bodies)
         capsules, subjects = self._people(seen)
         rendered = self.renderer.render(view, closed_doors, capsules)
         subjects += self._picture_subjects
@@ -165,17 +165,23 @@ class CameraSensor:
         depth = self._depth(rendered, brightness)
         return CameraFrame(t_s, pose_of(view), self.intrinsics, rgb, depth, keypoints)
 
-    def _maybe_in_view(self, view: View, body: Body) -> bool:
-        dx = body.state.x_m - float(view.position_m[0])
-        dy = body.state.y_m - float(view.position_m[1])
-        fwd = dx * math.cos(view.yaw_rad) + dy * math.sin(view.yaw_rad)
-        lat = -dx * math.sin(view.yaw_rad) + dy * math.cos(view.yaw_rad)
-        if fwd < -BODY_REACH_M:
-            return False
+    def _maybe_in_view(self, view: View, bodies: Sequence[Body]) -> list[Body]:
+        """The bodies that may show in ``view``: within the horizontal field of view (widened
+        with the tilt) plus :data:`BODY_REACH_M`."""
         half = math.atan2(self.intrinsics.width_px / 2.0, self.intrinsics.fx_px) / math.cos(
             min(abs(view.tilt_rad), 1.2)
         )
-        return abs(lat) <= fwd * math.tan(min(half, 1.5)) + BODY_REACH_M
+        slope = math.tan(min(half, 1.5))
+        cx, cy = float(view.position_m[0]), float(view.position_m[1])
+        c, s = math.cos(view.yaw_rad), math.sin(view.yaw_rad)
+        out = []
+        for body in bodies:
+            dx, dy = body.state.x_m - cx, body.state.y_m - cy
+            fwd = dx * c + dy * s
+            lat = -dx * s + dy * c
+            if fwd >= -BODY_REACH_M and abs(lat) <= fwd * slope + BODY_REACH_M:
+                out.append(body)
+        return out
 
     def _people(self, bodies: Sequence[Body]) -> tuple[Capsules, list[Subject]]:
         """Bodies as lit capsules for the renderer and as subjects for the pose detector."""
