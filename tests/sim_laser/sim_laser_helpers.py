@@ -21,6 +21,7 @@ from sim_adapters.sim.body import (
 from sim_adapters.sim.doors import DoorState
 from sim_adapters.sim.scenario.schema import LaserSpec, Scenario
 from sim_adapters.sim.sensors.laser import SimLaser
+from tests.sim_world.sim_world_helpers import person
 
 JUMP_M = 0.1
 """Jump-distance segmentation threshold [m] (as in the laser people-detection literature)."""
@@ -167,19 +168,5 @@ def clusters_near(scan: LaserScan, xy: tuple[float, float], within_m: float) -> 
 
 
 def person_entry(pid: str, start: list[float] | None, script: list[dict[str, Any]]) -> dict:
-    """A scenario person with plausible looks."""
-    return {
-        "id": pid,
-        "name": pid.capitalize(),
-        "role": "passive",
-        "clothing": {
-            "upper": {"colour": "red", "type": "t-shirt"},
-            "lower": {"colour": "blue", "type": "jeans"},
-            "shoes_colour": "white",
-        },
-        "height_m": 1.7,
-        "age_range": [20, 30],
-        "hair_colour": "brown",
-        "start": start,
-        "script": script,
-    }
+    """A scenario person with plausible looks, named after its id."""
+    return person(pid, pid.capitalize(), start, script)
