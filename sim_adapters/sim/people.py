@@ -31,6 +31,7 @@ from sim_adapters.sim.body import ArmPose, Posture
 from sim_adapters.sim.doors import DoorState
 from sim_adapters.sim.gait import Gait
 from sim_adapters.sim.nav.diff_drive import wrap_angle
+from sim_adapters.sim.nav.planner import polyline_length_m
 from sim_adapters.sim.scenario.schema import PersonSpec
 from sim_adapters.sim.scenario.steps import (
     ArriveStep,
@@ -337,8 +338,8 @@ class Walk:
             self.path = host.plan_walk(start, self.goal, self._around_robot)
             if self._around_people and self.path is not None:
                 around = host.plan_walk(start, self.goal, self._around_robot, self._around_people)
-                if around is not None and _length_m(around) <= (
-                    _length_m(self.path) + DETOUR_MAX_EXTRA_M
+                if around is not None and polyline_length_m(around) <= (
+                    polyline_length_m(self.path) + DETOUR_MAX_EXTRA_M
                 ):
                     self.path = around
                 else:  # no reasonable way around: squeeze past them
@@ -474,10 +475,6 @@ class Walk:
         if not host.walkable(nx, ny):
             return None
         return nx, ny, index
-
-
-def _length_m(path: np.ndarray) -> float:
-    return float(np.sum(np.hypot(*np.diff(path, axis=0).T)))
 
 
 # --------------------------------------------------------------------------- step runners
