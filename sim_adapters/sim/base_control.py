@@ -68,8 +68,6 @@ class BaseController:
         self.handle: ActionHandle[None] | None = None
         self._cmd = (0.0, 0.0)
         self._follower: PathFollower | None = None
-        self._path: np.ndarray | None = None
-        self._cum: np.ndarray | None = None
         self._goal: Pose2D | None = None
         self._tol = (0.15, 0.3)
         self._replan = False
@@ -86,7 +84,6 @@ class BaseController:
             self.handle.fail(why)
         self.handle = None
         self._follower = None
-        self._path = None
 
     def _new_handle(self, kind: str) -> ActionHandle[None]:
         box: list[ActionHandle[None]] = []
@@ -98,7 +95,6 @@ class BaseController:
         if handle is self.handle:
             self.handle = None
             self._follower = None
-            self._path = None
             self.mode = "idle"
             self._cmd = (0.0, 0.0)
 
@@ -150,7 +146,6 @@ class BaseController:
             self.handle.cancel()
         self.handle = None
         self._follower = None
-        self._path = None
         self.mode = "idle"
         self._cmd = (0.0, 0.0)
 
@@ -230,7 +225,6 @@ class BaseController:
     def _finish_failed(self, reason: str) -> None:
         handle, self.handle = self.handle, None
         self._follower = None
-        self._path = None
         self.mode = "idle"
         if handle is not None:
             handle.fail(reason)
@@ -267,19 +261,12 @@ class BaseController:
             max_linear_mps=lim.max_linear_mps,
             max_angular_radps=lim.max_angular_radps,
         )
-        self._path = path
-        seg = np.hypot(*np.diff(path, axis=0).T) if path.shape[0] > 1 else np.zeros(0)
-        self._cum = np.concatenate([[0.0], np.cumsum(seg)])
 
     def _blocked(self, host: NavHost) -> str | None:
-        follower, path, cum = self._follower, self._path, self._cum
-        if follower is None or path is None or cum is None or path.shape[0] < 2:
+        follower = self._follower
+        pts = follower.path_ahead(CHECK_AHEAD_M, AHEAD_SAMPLES) if follower is not None else None
+        if pts is None:
             return None
-        s0 = follower.progress_m
-        if s0 >= cum[-1]:
-            return None
-        s = np.linspace(s0, min(cum[-1], s0 + CHECK_AHEAD_M), AHEAD_SAMPLES)
-        pts = np.column_stack([np.interp(s, cum, path[:, 0]), np.interp(s, cum, path[:, 1])])
         who = host.person_blocking(pts[1:])
         if who is not None:
             return who

@@ -84,3 +84,18 @@ def test_no_goal_heading_finishes_on_position():
 def test_bad_path():
     with pytest.raises(ValueError, match="path_m"):
         PathFollower(np.zeros((3, 3)), None)
+
+
+def test_path_ahead_samples_from_the_progress_to_the_lookout_distance():
+    f = PathFollower(np.array([[0.0, 0.0], [2.0, 0.0], [2.0, 2.0]]), None)
+    pts = f.path_ahead(1.0, 5)
+    assert pts is not None
+    np.testing.assert_allclose(pts, [[0.0, 0.0], [0.25, 0.0], [0.5, 0.0], [0.75, 0.0], [1.0, 0.0]])
+    # Around the corner, and clipped at the path's end.
+    far = f.path_ahead(10.0, 3)
+    assert far is not None
+    np.testing.assert_allclose(far, [[0.0, 0.0], [2.0, 0.0], [2.0, 2.0]])
+
+
+def test_path_ahead_is_none_at_the_end_of_the_path():
+    assert PathFollower(np.array([[1.0, 1.0]]), None).path_ahead(1.0, 5) is None

@@ -105,6 +105,17 @@ class PathFollower:
         """True once the goal position and heading have been reached."""
         return self._done
 
+    def path_ahead(self, distance_m: float, samples: int) -> np.ndarray | None:
+        """``samples`` points ``(samples, 2)`` [m] evenly spaced along the path from the
+        current progress to ``distance_m`` beyond it (the path's end at most); None once the
+        progress has reached the end."""
+        s0, cum = self._progress_m, self._cum
+        if s0 >= cum[-1]:
+            return None
+        s = np.linspace(s0, min(cum[-1], s0 + distance_m), samples)
+        path = self._path
+        return np.column_stack([np.interp(s, cum, path[:, 0]), np.interp(s, cum, path[:, 1])])
+
     # ------------------------------------------------------------------ control
 
     def command(self, x_m: float, y_m: float, theta_rad: float) -> tuple[float, float, bool]:
