@@ -4,7 +4,9 @@ The robot drives a little between scans (so nothing is reused from the previous 
 five people walk in front of it at different gait phases. Two parts are timed: the scan
 itself (ray casting against the static arena and the people, mixed pixels, noise, the
 REP 117 encoding) and the plane sections of the five bodies it is given
-(``body.laser_scene``), which the world computes once per scan. The goal is on their sum.
+(``body.laser_scene``), which the world computes once per scan. The goal is on their sum;
+the same-run baseline is one physics step of the five-people scene with its sensors off
+(``ratio_vs_world_step``).
 """
 
 from __future__ import annotations
@@ -14,7 +16,8 @@ import time
 
 import numpy as np
 
-from benchmarks.common import Figure, median_of
+from benchmarks.common import Figure, median_of, middle
+from benchmarks.sensor_trial import world_step_ms
 from sim_adapters.sim.body import Aid, ArmPose, Body, BodyParams, BodyState, Posture, laser_scene
 from sim_adapters.sim.doors import DoorState
 from sim_adapters.sim.scenario.loader import SCENARIO_DIR, load_scenario
@@ -57,17 +60,19 @@ def per_scan_ms(repeat: int) -> tuple[float, float]:
 
 
 def run(repeats: int = 5) -> Figure:
-    parts: dict[str, list[float]] = {"scan_ms": [], "people_sections_ms": []}
+    parts: dict[str, list[float]] = {"scan_ms": [], "people_sections_ms": [], "world_step_ms": []}
 
     def one(i: int) -> float:
         scan_ms, scene_ms = per_scan_ms(i)
         parts["scan_ms"].append(round(scan_ms, 4))
         parts["people_sections_ms"].append(round(scene_ms, 4))
+        parts["world_step_ms"].append(round(world_step_ms(1 + i), 4))
         return scan_ms + scene_ms
 
     total, samples = median_of(repeats, one)
     return Figure(
         "laser_scan", total, f"< {GOAL_MS:g}", total < GOAL_MS, "ms per scan",
         {"samples": [round(s, 4) for s in samples], **parts,
+         "ratio_vs_world_step": round(total / middle(parts["world_step_ms"]), 1),
          "beams": 772, "people": 5, "scenario": "apartment"},
     )  # fmt: skip

@@ -124,14 +124,18 @@ def camera_frame_ms(seed: int, frames: int = 200) -> tuple[float, float, int]:
     for i in range(frames):
         frame = cam.sensor.capture(world, world.t_s + 1e-3 * i)
     frame_ms = 1e3 * (time.perf_counter() - t) / frames
+    return frame_ms, world_step_ms(seed), int(frame.keypoints.shape[0])
+
+
+def world_step_ms(seed: int, steps: int = 400) -> float:
+    """The same-run baseline of the sensor figures: one physics step [ms] of the five-people
+    scene with its sensors off (people pacing and swaying, the robot still)."""
     quiet = SimWorld(_scenario(False), seed)
     quiet.advance_to(1.0)
-    steps = 400
     t = time.perf_counter()
     for _ in range(steps):
         quiet.step()
-    step_ms = 1e3 * (time.perf_counter() - t) / steps
-    return frame_ms, step_ms, int(frame.keypoints.shape[0])
+    return 1e3 * (time.perf_counter() - t) / steps
 
 
 def run_camera(repeats: int = 5) -> Figure:
