@@ -223,7 +223,8 @@ class SemanticMap:
         learned = self.learned.named(name)
         if learned is not None:
             return learned.pose
-        known = sorted({*self.locations, *self.rooms, *self.furniture, *self.doors})
+        learned_names = (p.name for p in self.learned if p.name is not None)
+        known = sorted({*self.locations, *self.rooms, *self.furniture, *self.doors, *learned_names})
         raise UnknownPlace(f"nothing named {name!r} in the map (known: {', '.join(known)})")
 
     # by point -----------------------------------------------------------------

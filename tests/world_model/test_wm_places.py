@@ -111,3 +111,18 @@ def test_learned_places() -> None:
     assert [p.id for p in m.learned] == [1, 2]
     assert m.pose_of("charger") == Pose2D(1.0, 2.0)  # pose_of falls back to learned places
     assert m.pose_of("entrance") == Pose2D(8.5, 0.5, 1.57)  # the map's own names come first
+
+
+def test_unknown_name_lists_learned_places_too() -> None:
+    from world_model.geometry import Pose2D
+    from world_model.places import SemanticMap, UnknownPlace
+
+    m = SemanticMap()
+    m.learned.add(Pose2D(1.0, 2.0), name="charging_spot")
+    assert m.pose_of("charging_spot") == Pose2D(1.0, 2.0)
+    try:
+        m.pose_of("nowhere")
+    except UnknownPlace as exc:
+        assert "charging_spot" in str(exc)
+    else:
+        raise AssertionError("pose_of accepted an unknown name")
