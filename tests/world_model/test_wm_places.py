@@ -120,9 +120,5 @@ def test_unknown_name_lists_learned_places_too() -> None:
     m = SemanticMap()
     m.learned.add(Pose2D(1.0, 2.0), name="charging_spot")
     assert m.pose_of("charging_spot") == Pose2D(1.0, 2.0)
-    try:
+    with pytest.raises(UnknownPlace, match="charging_spot"):
         m.pose_of("nowhere")
-    except UnknownPlace as exc:
-        assert "charging_spot" in str(exc)
-    else:
-        raise AssertionError("pose_of accepted an unknown name")
