@@ -23,7 +23,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from executive.adapter import AdapterError
 from executive.events import SCORE, Event, EventSink, NullSink
-from executive.scoring import ScoreItem, ScoreSheet, ScoreSummary, summarise
+from executive.scoring import ScoreItem, ScoreSheet, ScoreSummary, first_error, summarise
 from sim_adapters.sim.speech import contains_phrase
 from world_model.places import SemanticMap, UnknownPlace
 
@@ -121,9 +121,8 @@ class JudgeRegistry:
         try:
             parsed = judge_type.Params.model_validate(params)
         except ValidationError as exc:
-            err = exc.errors()[0]
-            field = ".".join(str(p) for p in err["loc"]) or "(judge)"
-            raise JudgeError(f"{where}: judge {kind}: field {field}: {err['msg']}") from exc
+            field, msg = first_error(exc, top="(judge)")
+            raise JudgeError(f"{where}: judge {kind}: field {field}: {msg}") from exc
         try:
             return judge_type(parsed, ctx)  # type: ignore[call-arg]
         except (ValueError, UnknownPlace) as exc:
