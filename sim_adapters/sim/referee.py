@@ -15,7 +15,7 @@ built-in ones.
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
 from typing import Any, ClassVar, Literal, Protocol
 
@@ -341,34 +341,23 @@ class SimReferee:
     # world hooks ---------------------------------------------------------------
     def on_step(self, truth: TruthView) -> None:
         self._last_truth = truth
-        if self._finished is not None:
-            return
-        for slot in self._slots:
-            note = slot.judge.on_step(truth)
-            if note is not None:
-                self._award(slot, truth.t_s, note)
+        self._offer(truth, (s.judge.on_step(truth) for s in self._slots))
 
     def on_robot_said(self, truth: TruthView, text: str) -> None:
-        if self._finished is not None:
-            return
-        for slot in self._slots:
-            note = slot.judge.on_robot_said(truth, text)
-            if note is not None:
-                self._award(slot, truth.t_s, note)
+        self._offer(truth, (s.judge.on_robot_said(truth, text) for s in self._slots))
 
     def on_collision(self, truth: TruthView, with_what: str) -> None:
-        if self._finished is not None:
-            return
-        for slot in self._slots:
-            note = slot.judge.on_collision(truth, with_what)
-            if note is not None:
-                self._award(slot, truth.t_s, note)
+        self._offer(truth, (s.judge.on_collision(truth, with_what) for s in self._slots))
 
     def on_robot_pointed(self, truth: TruthView, x_m: float, y_m: float, z_m: float) -> None:
+        self._offer(truth, (s.judge.on_robot_pointed(truth, x_m, y_m, z_m) for s in self._slots))
+
+    def _offer(self, truth: TruthView, notes: Iterator[str | None]) -> None:
+        """Award each slot whose judge returned a note (``notes`` yields one per slot, in
+        order; it is not evaluated once the trial is finished)."""
         if self._finished is not None:
             return
-        for slot in self._slots:
-            note = slot.judge.on_robot_pointed(truth, x_m, y_m, z_m)
+        for slot, note in zip(self._slots, notes, strict=True):
             if note is not None:
                 self._award(slot, truth.t_s, note)
 
