@@ -2,15 +2,16 @@
 
 from __future__ import annotations
 
-import statistics
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, TypeVar
 
 from executive.adapter import AdapterOptions, AdapterSession
 from executive.task import TaskDefinition
 from sim_adapters.sim.adapter import create_session
 from tasks.inspection import TASK
+
+T = TypeVar("T")
 
 
 @dataclass
@@ -39,13 +40,13 @@ def inspection_session(seed: int, task: TaskDefinition = TASK) -> AdapterSession
     )  # fmt: skip
 
 
-def middle(values: Sequence[float]) -> float:
-    """The middle value of ``values`` once sorted (the upper one of the two for an even count,
-    so it is always a measured sample)."""
-    return sorted(values)[len(values) // 2]
+def middle(values: Sequence[T], key: Callable[[T], float] | None = None) -> T:
+    """The middle value of ``values`` once sorted (by ``key`` if given; the upper one of the
+    two for an even count, so it is always a measured sample). Every benchmark's "median"."""
+    return sorted(values, key=key)[len(values) // 2]  # type: ignore[type-var]
 
 
 def median_of(repeats: int, measure: Callable[[int], float]) -> tuple[float, list[float]]:
-    """Run ``measure(i)`` ``repeats`` times; the median and all samples."""
+    """Run ``measure(i)`` ``repeats`` times; the :func:`middle` sample and all samples."""
     samples = [measure(i) for i in range(repeats)]
-    return statistics.median(samples), samples
+    return middle(samples), samples

@@ -96,7 +96,7 @@ def run_realtime(repeats: int = 3) -> Figure:
         return TRIAL_S / on["wall_s"]
 
     rtf, samples = median_of(max(1, min(repeats, 3)), one)
-    mid = sorted(rows, key=lambda r: r["on_wall_s"])[len(rows) // 2]
+    mid = middle(rows, key=lambda r: r["on_wall_s"])
     on_s = mid["on_wall_s"]
     return Figure(
         "sim_realtime_factor_sensors", rtf, f">= {GOAL_RTF:g}", rtf >= GOAL_RTF, "sim s / wall s",
