@@ -74,7 +74,7 @@ def _parser() -> argparse.ArgumentParser:
         try:
             register(sub)
         except Exception as exc:  # a broken plug-in must not take the CLI down
-            print(f"athome: warning: command plug-in {name!r} failed: {exc!r}", file=sys.stderr)
+            _plugin_failed(name, exc)
     return p
 
 
@@ -91,8 +91,12 @@ def command_plugins() -> list[tuple[str, Callable[[Any], None]]]:
         try:
             out.append((ep.name, ep.load()))
         except Exception as exc:
-            print(f"athome: warning: command plug-in {ep.name!r} failed: {exc!r}", file=sys.stderr)
+            _plugin_failed(ep.name, exc)
     return out
+
+
+def _plugin_failed(name: str, exc: Exception) -> None:
+    print(f"athome: warning: command plug-in {name!r} failed: {exc!r}", file=sys.stderr)
 
 
 def _task(name: str) -> TaskDefinition:
@@ -150,8 +154,10 @@ def cmd_run(args: argparse.Namespace) -> int:
 
     task = _task(args.task)
     rules = _rules(task, args.rules)
-    if args.tick_hz <= 0:
-        raise CliError("--tick-hz must be positive", EXIT_USAGE)
+    try:  # RunConfig is the one place the tick rate is checked (it also refuses NaN)
+        config = RunConfig(tick_hz=args.tick_hz, record_dir=args.record)
+    except ValueError as exc:
+        raise CliError(f"--tick-hz must be positive, got {args.tick_hz}", EXIT_USAGE) from exc
     if args.record is not None and trace_path(args.record).exists():
         raise CliError(f"{args.record}: already holds a trace; refusing to overwrite", EXIT_USAGE)
     try:
@@ -176,7 +182,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     live = None if args.quiet else _LiveProgress()
     runner = Runner(
         task, session, rules=rules, seed=args.seed, scenario=scenario,
-        config=RunConfig(tick_hz=args.tick_hz, record_dir=args.record),
+        config=config,
         on_tick=None if live is None else live.update,
     )  # fmt: skip
     try:

@@ -109,6 +109,8 @@ def test_malformed_scenario_exits_2_with_one_line(tmp_path: Path) -> None:
         (("run", "inspection", "--rules", "1999"), "does not support rules"),
         (("run", "inspection", "--scenario", "no/such/file.yaml"), "file.yaml"),
         (("run", "inspection", "--seed", "x"), "invalid int"),
+        (("run", "inspection", "--tick-hz", "0"), "--tick-hz must be positive"),
+        (("run", "inspection", "--tick-hz", "nan"), "--tick-hz must be positive"),
     ],
 )
 def test_bad_arguments_exit_2(args: tuple[str, ...], needle: str) -> None:
