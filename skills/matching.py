@@ -1,4 +1,5 @@
-"""Matching recognised speech against expected words."""
+"""Matching spoken text against expected words: one notion of "says this phrase", shared by
+the robot's dialogue skills and the simulator's listeners (people, referee)."""
 
 from __future__ import annotations
 
@@ -14,6 +15,16 @@ def words(text: str) -> list[str]:
 
 
 def contains_any(text: str, keywords: Iterable[str]) -> bool:
-    """True if any keyword (a word or a multi-word phrase) occurs as whole words in ``text``."""
+    """True if any keyword (a word or a multi-word phrase) occurs as whole words in ``text``,
+    ignoring case and punctuation; an empty keyword matches nothing."""
     padded = " " + " ".join(words(text)) + " "
-    return any(" " + " ".join(words(k)) + " " in padded for k in keywords)
+    for keyword in keywords:
+        kw = words(keyword)
+        if kw and " " + " ".join(kw) + " " in padded:
+            return True
+    return False
+
+
+def contains_phrase(text: str, phrase: str) -> bool:
+    """Whether ``phrase`` occurs in ``text`` as whole words (see :func:`contains_any`)."""
+    return contains_any(text, (phrase,))

@@ -62,7 +62,7 @@ from sim_adapters.sim.social_force import (
     step_velocity,
     wall_force,
 )
-from sim_adapters.sim.speech import contains_phrase
+from skills.matching import contains_phrase
 
 PERSON_RADIUS_M = 0.25
 """A person's footprint as a circle [m] (for planning, collisions, door clearance)."""

@@ -24,7 +24,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 from executive.adapter import AdapterError
 from executive.events import SCORE, Event, EventSink, NullSink
 from executive.scoring import ScoreItem, ScoreSheet, ScoreSummary, first_error, summarise
-from sim_adapters.sim.speech import contains_phrase
+from skills.matching import contains_phrase
 from world_model.places import SemanticMap, UnknownPlace
 
 OUTSIDE = "outside"

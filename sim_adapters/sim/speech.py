@@ -16,6 +16,8 @@ from typing import Literal
 
 import numpy as np
 
+from skills.matching import words as matched_words
+
 Topic = Literal["name", "drink", "interest"]
 
 ROBOT = "robot"
@@ -122,21 +124,6 @@ def speech_duration_s(text: str, words_per_s: float) -> float:
     return max(word_count(text), 1) / words_per_s
 
 
-def normalised_words(text: str) -> tuple[str, ...]:
-    """Lower-case words of ``text`` without punctuation, for matching."""
-    return tuple(w.lower() for w in _WORD_RE.findall(text))
-
-
-def contains_phrase(text: str, phrase: str) -> bool:
-    """Whether ``phrase`` occurs in ``text`` as whole words, ignoring case and punctuation."""
-    words = normalised_words(phrase)
-    if not words:
-        return False
-    hay = normalised_words(text)
-    n = len(words)
-    return any(hay[i : i + n] == words for i in range(len(hay) - n + 1))
-
-
 # --------------------------------------------------------------------------- questions and answers
 
 _QUESTION_STARTS = frozenset(
@@ -164,7 +151,7 @@ def question_topic(sentence: str) -> Topic | None:
 
     A sentence is a question if it ends with ``?`` or starts like one ("What ...", "Could ...").
     """
-    words = normalised_words(sentence)
+    words = matched_words(sentence)
     if not words:
         return None
     if not (sentence.rstrip().endswith("?") or words[0] in _QUESTION_STARTS):

@@ -13,10 +13,10 @@ from sim_adapters.sim.speech import (
     SpeechBus,
     SpeechNoise,
     answer_sentence,
-    contains_phrase,
     question_topic,
     speech_duration_s,
 )
+from skills.matching import contains_any, contains_phrase
 
 
 def test_duration_is_words_over_rate() -> None:
@@ -52,6 +52,9 @@ def test_contains_phrase_needs_whole_words() -> None:
     assert contains_phrase("Please continue and LEAVE.", "leave")
     assert contains_phrase("you may go now", "may go")
     assert not contains_phrase("cleaver", "leave")
+    assert not contains_phrase("go to table 3", "table 2"), "digits are words too"
+    assert not contains_phrase("anything", "") and not contains_any("", [""])
+    assert contains_any("I may go now", ["stay", "may go"])
 
 
 def test_no_errors_at_rate_zero() -> None:
