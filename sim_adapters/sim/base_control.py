@@ -86,9 +86,8 @@ class BaseController:
         self._follower = None
 
     def _new_handle(self, kind: str) -> ActionHandle[None]:
-        box: list[ActionHandle[None]] = []
-        handle: ActionHandle[None] = ActionHandle(kind, on_cancel=lambda: self._cancelled(box[0]))
-        box.append(handle)
+        # The hook runs only on cancel, when ``handle`` is bound (closures bind late).
+        handle: ActionHandle[None] = ActionHandle(kind, on_cancel=lambda: self._cancelled(handle))
         return handle
 
     def _cancelled(self, handle: ActionHandle[None]) -> None:

@@ -550,12 +550,11 @@ class SimWorld:
     def point_at(self, x_m: float, y_m: float, z_m: float) -> ActionHandle[None]:
         if self._pointing is not None:
             self._pointing.handle.fail("preempted by a new pointing gesture")
-        box: list[_Pointing] = []
+        # The hook runs only on cancel, after ``pointing`` below is bound (closures bind late).
         handle: ActionHandle[None] = ActionHandle(
-            "point_at", on_cancel=lambda: self._cancel_point(box[0])
+            "point_at", on_cancel=lambda: self._cancel_point(pointing)
         )
         pointing = _Pointing(handle, x_m, y_m, z_m, self.t_s + self.config.point_duration_s)
-        box.append(pointing)
         self._pointing = pointing
         return handle
 
