@@ -117,3 +117,6 @@ def run(repeats: int = 5) -> Figure:
             "ticks_per_trial": ticks,
         },
     )  # fmt: skip
+
+
+BENCHMARKS = {"executive_overhead": run}

@@ -76,3 +76,6 @@ def run(repeats: int = 5) -> Figure:
          "ratio_vs_world_step": round(total / middle(parts["world_step_ms"]), 1),
          "beams": 772, "people": 5, "scenario": "apartment"},
     )  # fmt: skip
+
+
+BENCHMARKS = {"laser_scan": run}

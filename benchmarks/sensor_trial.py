@@ -155,3 +155,6 @@ def run_camera(repeats: int = 5) -> Figure:
         "camera_frame", ms, "< 10", ms < 10.0, "ms per RGB-D frame + keypoints (320x240)",
         {**detail, "ratio_vs_world_step": round(ms / step, 1), "people_detected": people},
     )  # fmt: skip
+
+
+BENCHMARKS = {"camera_frame": run_camera, "sim_realtime_factor_sensors": run_realtime}

@@ -48,3 +48,6 @@ def run(repeats: int = 5) -> Figure:
         {"samples": [round(s, 1) for s in samples], **detail,
          "includes": "session construction (scenario load, grids), runner, trace writing"},
     )  # fmt: skip
+
+
+BENCHMARKS = {"sim_realtime_factor": run}
