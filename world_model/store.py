@@ -1,10 +1,21 @@
 """What must outlive a run — known people (names, drinks, faces) and learned places — in SQLite.
 
 A store file is recognised by ``PRAGMA application_id`` == :data:`APPLICATION_ID` and its schema
-by ``PRAGMA user_version`` == :data:`SCHEMA_VERSION`. Opening never modifies a file that is not
-ours: it is inspected read-only first, and anything unexpected raises :class:`StoreError` with
-the file's bytes untouched. A new (or 0-byte) file is built in a temporary file beside it and
-renamed into place, so a crash during creation never leaves a half-made store.
+by ``PRAGMA user_version`` == :data:`SCHEMA_VERSION` and the columns of its tables. Opening never
+modifies a file that is not accepted (docs/store.md):
+
+- Only a missing path or a regular 0-byte file becomes a new store. Anything else at the path
+  that is not a regular file (a symbolic link to anything, a FIFO, a device, a socket, a
+  directory) is refused and never replaced. A new store is built in a temporary file beside
+  the path and linked (or renamed, for a 0-byte file) into place, so a crash during creation
+  never leaves a half-made store.
+- An existing file is inspected before any read-write connection exists: first its raw
+  SQLite header (magic, application_id, user_version) with a plain read, then through an
+  ``immutable`` read-only connection (no locks, no ``-wal``/``-shm`` files created), which
+  checks the tables' columns and runs ``PRAGMA quick_check``. Only a file that passes all of
+  that is opened read-write (and then switched to WAL). A store of ours left with a non-empty
+  ``-wal`` by a crash is inspected through a plain read-only connection instead, so the
+  committed pages in its WAL are checked too.
 
 Writes use WAL with ``synchronous=FULL``; every save is one ``BEGIN IMMEDIATE`` transaction, so
 a crash mid-save loses only that save (never a committed one) and never leaves a half-saved
@@ -14,9 +25,11 @@ and stored stripped of surrounding whitespace. A store is meant for one process 
 
 from __future__ import annotations
 
+import functools
 import math
 import os
 import sqlite3
+import stat
 import tempfile
 from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
@@ -144,44 +157,141 @@ def _checked_place(place: LearnedPlace) -> tuple[object, ...]:
     return (int(place.id), *pose, place.name, blob, dtype, shape, learned_at_s)
 
 
+_QUICK_CHECK_ERRORS_SHOWN = 3
+_NOT_REGULAR = (
+    (stat.S_ISFIFO, "a named pipe (FIFO)"),
+    (stat.S_ISCHR, "a character device"),
+    (stat.S_ISBLK, "a block device"),
+    (stat.S_ISSOCK, "a socket"),
+)
+
+
+def _kind_of(path: Path) -> str:
+    """``"missing"``, ``"empty"`` (a regular 0-byte file) or ``"file"`` (a regular file with
+    bytes); anything else at ``path`` raises StoreError. Never follows a final symlink."""
+    try:
+        st = os.lstat(path)
+    except FileNotFoundError:
+        if not path.parent.is_dir():
+            raise StoreError(f"{path}: directory {path.parent} does not exist") from None
+        return "missing"
+    except OSError as e:  # NotADirectoryError (a parent is a file), PermissionError, ...
+        raise StoreError(f"{path}: cannot open ({e.strerror or e})") from e
+    mode = st.st_mode
+    if stat.S_ISLNK(mode):
+        raise StoreError(
+            f"{path}: is a symbolic link; refusing to open or replace it (give the store's "
+            "real path)"
+        )
+    if stat.S_ISDIR(mode):
+        raise StoreError(f"{path}: is a directory, not an athome store file")
+    if not stat.S_ISREG(mode):
+        what = next((name for test, name in _NOT_REGULAR if test(mode)), "not a regular file")
+        raise StoreError(f"{path}: is {what}, not a regular file; refusing to open or replace it")
+    return "empty" if st.st_size == 0 else "file"
+
+
+def _read_header(path: Path) -> bytes:
+    """The first 100 bytes, read without following a symlink or blocking on a FIFO (the
+    path may have changed since :func:`_kind_of` looked)."""
+    flags = os.O_RDONLY | os.O_NOFOLLOW | os.O_NONBLOCK | os.O_CLOEXEC
+    try:
+        fd = os.open(path, flags)
+    except OSError as e:
+        raise StoreError(f"{path}: cannot open read-only for inspection ({e.strerror or e})") from e
+    try:
+        if not stat.S_ISREG(os.fstat(fd).st_mode):
+            raise StoreError(f"{path}: is not a regular file; refusing to open or replace it")
+        return os.read(fd, _SQLITE_HEADER_BYTES)
+    finally:
+        os.close(fd)
+
+
+@functools.cache
+def _expected_columns() -> dict[str, list[tuple[object, ...]]]:
+    """Each table's ``PRAGMA table_info`` (name, type, notnull, pk) as :data:`_SCHEMA` makes it."""
+    con = sqlite3.connect(":memory:")
+    try:
+        con.executescript(_SCHEMA)
+        return {t: _columns(con, t) for t in _TABLES}
+    finally:
+        con.close()
+
+
+def _columns(con: sqlite3.Connection, table: str) -> list[tuple[object, ...]]:
+    rows = con.execute(f"PRAGMA table_info({table})").fetchall()
+    return [(name, ctype.upper(), notnull, pk) for _, name, ctype, notnull, _, pk in rows]
+
+
+def _quick_check(con: sqlite3.Connection, path: Path) -> None:
+    """``PRAGMA quick_check`` (every page and b-tree well formed; O(file size), no index
+    cross-checks); StoreError with its first findings unless it says ok."""
+    try:
+        problems = [r[0] for r in con.execute("PRAGMA quick_check").fetchall()]
+    except sqlite3.DatabaseError as e:  # some damage stops the check itself
+        problems = [str(e)]
+    if problems != ["ok"]:
+        shown = "; ".join(problems[:_QUICK_CHECK_ERRORS_SHOWN])
+        more = len(problems) - _QUICK_CHECK_ERRORS_SHOWN
+        raise StoreError(
+            f"{path}: damaged athome store (quick_check: {shown}"
+            + (f"; and {more} more" if more > 0 else "")
+            + "); restore it from a backup or move it away"
+        )
+
+
 def _inspect(path: Path) -> None:
-    """Raise StoreError unless ``path`` (existing, non-empty) is one of our stores, reading
-    only: first the raw SQLite header, then a read-only connection."""
-    with path.open("rb") as f:
-        header = f.read(_SQLITE_HEADER_BYTES)
+    """Raise StoreError unless ``path`` (an existing, non-empty regular file) is one of our
+    stores, changing nothing: the raw header first, then a read-only connection that creates
+    no side files (see the module docstring)."""
+    header = _read_header(path)
     if len(header) < _SQLITE_HEADER_BYTES or not header.startswith(_SQLITE_MAGIC):
         raise StoreError(f"{path}: not an athome store (not an SQLite database)")
+    version = int.from_bytes(header[60:64], "big")
+    app_id = int.from_bytes(header[68:72], "big")
+    wal = path.with_name(path.name + "-wal")
+    recovering = app_id == APPLICATION_ID and wal.is_file() and wal.stat().st_size > 0
+    mode = "mode=ro" if recovering else "immutable=1"
     try:
-        con = sqlite3.connect(f"{path.resolve().as_uri()}?mode=ro", uri=True)
+        con = sqlite3.connect(f"{path.resolve().as_uri()}?{mode}", uri=True)
     except sqlite3.Error as e:
         raise StoreError(f"{path}: cannot open read-only for inspection ({e})") from e
     try:
-        app_id = con.execute("PRAGMA application_id").fetchone()[0]
-        version = con.execute("PRAGMA user_version").fetchone()[0]
         tables = {r[0] for r in con.execute("SELECT name FROM sqlite_master WHERE type = 'table'")}
+        if app_id != APPLICATION_ID:
+            raise StoreError(
+                f"{path}: not an athome store (foreign database: application_id "
+                f"{app_id:#010x}, expected {APPLICATION_ID:#010x}; tables: "
+                f"{', '.join(sorted(tables)) or 'none'})"
+            )
+        if version > SCHEMA_VERSION:
+            raise StoreError(
+                f"{path}: store schema version {version} is newer than this program supports "
+                f"({SCHEMA_VERSION}); upgrade athome"
+            )
+        if version < SCHEMA_VERSION:
+            raise StoreError(f"{path}: unsupported store schema version {version}")
+        missing = [t for t in _TABLES if t not in tables]
+        if missing:
+            raise StoreError(f"{path}: damaged athome store (missing tables: {', '.join(missing)})")
+        expected = _expected_columns()
+        wrong = [t for t in _TABLES if _columns(con, t) != expected[t]]
+        if wrong:
+            raise StoreError(
+                f"{path}: damaged athome store (unexpected columns in: {', '.join(wrong)})"
+            )
+        _quick_check(con, path)
     except sqlite3.DatabaseError as e:
-        raise StoreError(f"{path}: not an athome store (not an SQLite database: {e})") from e
+        raise StoreError(f"{path}: damaged or not an athome store ({e})") from e
     finally:
         con.close()
-    if app_id != APPLICATION_ID:
-        raise StoreError(
-            f"{path}: not an athome store (foreign database: application_id {app_id:#010x}, "
-            f"expected {APPLICATION_ID:#010x}; tables: {', '.join(sorted(tables)) or 'none'})"
-        )
-    if version > SCHEMA_VERSION:
-        raise StoreError(
-            f"{path}: store schema version {version} is newer than this program supports "
-            f"({SCHEMA_VERSION}); upgrade athome"
-        )
-    if version < SCHEMA_VERSION:
-        raise StoreError(f"{path}: unsupported store schema version {version}")
-    missing = [t for t in _TABLES if t not in tables]
-    if missing:
-        raise StoreError(f"{path}: damaged athome store (missing tables: {', '.join(missing)})")
 
 
-def _create(path: Path) -> None:
-    """Build an empty store in a temporary file beside ``path`` and rename it into place."""
+def _create(path: Path, replace_empty: bool) -> None:
+    """Build an empty store in a temporary file beside ``path`` and put it in place: linked
+    (never replacing anything) when ``path`` is missing, renamed over it when it is a regular
+    0-byte file (checked again just before the rename)."""
+    empty = os.lstat(path) if replace_empty else None
     fd, tmp_name = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".init", dir=path.parent)
     os.close(fd)
     tmp = Path(tmp_name)
@@ -200,7 +310,19 @@ def _create(path: Path) -> None:
             con.close()
         with tmp.open("rb+") as f:
             os.fsync(f.fileno())
-        os.replace(tmp, path)
+        if empty is None:
+            try:
+                os.link(tmp, path)  # fails if anything appeared at path meanwhile
+            except FileExistsError:
+                raise StoreError(f"{path}: appeared while the store was being created") from None
+            tmp.unlink()
+        else:
+            now = os.lstat(path)
+            if (now.st_dev, now.st_ino, now.st_mode, now.st_size) != (
+                empty.st_dev, empty.st_ino, empty.st_mode, 0,
+            ):  # fmt: skip
+                raise StoreError(f"{path}: changed while the store was being created")
+            os.replace(tmp, path)
         dir_fd = os.open(path.parent, os.O_RDONLY)
         try:
             os.fsync(dir_fd)
@@ -212,24 +334,20 @@ def _create(path: Path) -> None:
 
 
 class Store:
-    """The persistent store at ``path`` (created if missing or empty). Use as a context
-    manager or call :meth:`close`."""
+    """The persistent store at ``path`` (created if missing or a regular 0-byte file; see the
+    module docstring for what is refused). Use as a context manager or call :meth:`close`."""
 
     def __init__(self, path: Path | str) -> None:
         self.path = Path(path)
-        if self.path.is_dir():
-            raise StoreError(f"{self.path}: is a directory, not an athome store file")
         try:
-            fresh = not self.path.exists() or self.path.stat().st_size == 0
-            if fresh:
-                if not self.path.parent.is_dir():
-                    raise StoreError(f"{self.path}: directory {self.path.parent} does not exist")
-                _create(self.path)
-            else:
+            kind = _kind_of(self.path)
+            if kind == "file":
                 _inspect(self.path)
+            else:
+                _create(self.path, replace_empty=kind == "empty")
             self._con: sqlite3.Connection | None = sqlite3.connect(self.path, isolation_level=None)
         except OSError as e:
-            raise StoreError(f"{self.path}: cannot open ({e})") from e
+            raise StoreError(f"{self.path}: cannot open ({e.strerror or e})") from e
         except sqlite3.Error as e:
             raise StoreError(f"{self.path}: cannot open ({e})") from e
         try:

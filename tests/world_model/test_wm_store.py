@@ -263,14 +263,18 @@ def test_foreign_sqlite_database_is_refused_untouched(tmp_path: Path, make) -> N
     con.close()
 
 
-def test_newer_schema_version_is_refused_untouched(tmp_path: Path) -> None:
-    path = tmp_path / "future.db"
+def _ours_newer_in_wal_mode(path: Path) -> None:
     with Store(path) as store:
         store.save_person(person("Anna"))
     con = sqlite3.connect(path)
     con.execute("PRAGMA user_version = 2")
     con.commit()
     con.close()
+
+
+def test_newer_schema_version_is_refused_untouched(tmp_path: Path) -> None:
+    path = tmp_path / "future.db"
+    _ours_newer_in_wal_mode(path)
     before = sha256(path)
     with pytest.raises(StoreError, match=r"future\.db: store schema version 2 is newer"):
         Store(path)
@@ -390,3 +394,159 @@ def test_kill_inside_a_save_leaves_no_half_saved_person(tmp_path: Path) -> None:
     assert con.execute("PRAGMA integrity_check").fetchone()[0] == "ok"
     assert con.execute("SELECT COUNT(*) FROM people").fetchone()[0] == 2
     con.close()
+
+
+# what may become a store -------------------------------------------------------------------
+def listing(directory: Path) -> dict[str, tuple[int, int, int]]:
+    """Every entry of ``directory`` (not following links): name -> (mode, inode, size)."""
+    return {
+        p.name: (p.lstat().st_mode, p.lstat().st_ino, p.lstat().st_size)
+        for p in directory.iterdir()
+    }
+
+
+def _fifo(path: Path) -> None:
+    os.mkfifo(path)
+
+
+def _dangling_link(path: Path) -> None:
+    path.symlink_to(path.parent / "nowhere.db")
+
+
+def _link_to_empty(path: Path) -> None:
+    (path.parent / "empty_target.db").touch()
+    path.symlink_to(path.parent / "empty_target.db")
+
+
+def _link_to_store(path: Path) -> None:
+    Store(path.parent / "real.db").close()
+    path.symlink_to(path.parent / "real.db")
+
+
+def _socket(path: Path) -> None:
+    import socket
+
+    sock = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+    sock.bind(str(path))
+    sock.close()
+
+
+@pytest.mark.parametrize(
+    ("make", "message"),
+    [
+        (_fifo, "is a named pipe (FIFO), not a regular file; refusing to open or replace it"),
+        (_dangling_link, "is a symbolic link; refusing to open or replace it"),
+        (_link_to_empty, "is a symbolic link; refusing to open or replace it"),
+        (_link_to_store, "is a symbolic link; refusing to open or replace it"),
+        (_socket, "is a socket, not a regular file; refusing to open or replace it"),
+    ],
+)
+def test_only_missing_or_regular_files_become_stores(tmp_path: Path, make, message: str) -> None:  # type: ignore[no-untyped-def]
+    path = tmp_path / "s.db"
+    make(path)
+    before = listing(tmp_path)
+    targets = {p.name: sha256(p) for p in tmp_path.iterdir() if p.is_file()}
+    with pytest.raises(StoreError) as err:
+        Store(path)
+    assert str(err.value).startswith(f"{path}: {message}")
+    assert listing(tmp_path) == before  # nothing replaced, no temporary or -wal/-shm files
+    assert {p.name: sha256(p) for p in tmp_path.iterdir() if p.is_file()} == targets
+
+
+def test_a_character_device_is_refused_and_kept() -> None:
+    dev = Path("/dev/null")
+    before = dev.lstat()
+    with pytest.raises(StoreError, match=r"^/dev/null: is a character device, not a regular"):
+        Store(dev)
+    after = dev.lstat()
+    assert (after.st_mode, after.st_ino, after.st_rdev) == (
+        before.st_mode,
+        before.st_ino,
+        before.st_rdev,
+    )
+
+
+def test_a_file_appearing_during_creation_is_not_replaced(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """A missing path is linked into place, which fails rather than replace what appeared."""
+    path = tmp_path / "s.db"
+    real_fsync = os.fsync
+
+    def fsync_then_someone_writes(fd: int) -> None:
+        real_fsync(fd)
+        if not path.exists():
+            path.write_text("someone else's data")
+
+    monkeypatch.setattr(os, "fsync", fsync_then_someone_writes)
+    with pytest.raises(StoreError, match="appeared while the store was being created"):
+        Store(path)
+    assert path.read_text() == "someone else's data"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["s.db"]
+
+
+# refused files stay untouched --------------------------------------------------------------
+def _ours_wrong_columns(path: Path, wal: bool) -> None:
+    con = sqlite3.connect(path)
+    if wal:
+        con.execute("PRAGMA journal_mode = WAL")
+    con.execute(f"PRAGMA application_id = {APPLICATION_ID}")
+    con.execute("PRAGMA user_version = 1")
+    con.execute("CREATE TABLE people (id INTEGER PRIMARY KEY, nickname TEXT)")
+    con.execute("CREATE TABLE face_embeddings (person_id INTEGER, data BLOB)")
+    con.execute("CREATE TABLE places (id INTEGER PRIMARY KEY)")
+    con.execute("INSERT INTO people VALUES (1, 'Zed')")
+    con.commit()
+    con.close()
+
+
+@pytest.mark.parametrize(
+    ("make", "message"),
+    [
+        (lambda p: _ours_wrong_columns(p, wal=False), "unexpected columns in: people, face_emb"),
+        (lambda p: _ours_wrong_columns(p, wal=True), "unexpected columns in: people, face_emb"),
+        (_ours_newer_in_wal_mode, "store schema version 2 is newer"),
+        (_foreign_wal, "not an athome store"),
+    ],
+    ids=["wrong-columns", "wrong-columns-wal", "newer-wal", "foreign-wal"],
+)
+def test_refused_files_are_never_touched(tmp_path: Path, make, message: str) -> None:  # type: ignore[no-untyped-def]
+    """Neither converted to WAL nor given -wal/-shm files: same bytes, same directory."""
+    path = tmp_path / "s.db"
+    make(path)
+    before, names = sha256(path), sorted(p.name for p in tmp_path.iterdir())
+    assert names == ["s.db"]
+    with pytest.raises(StoreError, match=message):
+        Store(path)
+    assert sha256(path) == before
+    assert sorted(p.name for p in tmp_path.iterdir()) == names
+
+
+def _page_of(path: Path, table: str) -> tuple[int, int]:
+    """(offset, size) in bytes of ``table``'s root page."""
+    con = sqlite3.connect(path)
+    page_size = con.execute("PRAGMA page_size").fetchone()[0]
+    root = con.execute("SELECT rootpage FROM sqlite_master WHERE name = ?", (table,)).fetchone()
+    con.close()
+    return (root[0] - 1) * page_size, page_size
+
+
+def test_a_damaged_page_is_refused_untouched(tmp_path: Path) -> None:
+    """Random bytes over the embeddings' page: without quick_check the store opened and the
+    people silently had no embeddings."""
+    path = tmp_path / "s.db"
+    with Store(path) as store:
+        store.save_people([person(f"p{i}", 2, seed=i) for i in range(20)])
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["s.db"]  # checkpointed on close
+    offset, size = _page_of(path, "face_embeddings")
+    data = bytearray(path.read_bytes())
+    data[offset : offset + size] = np.random.default_rng(7).bytes(size)
+    path.write_bytes(bytes(data))
+    before = sha256(path)
+    with pytest.raises(StoreError) as err:
+        Store(path)
+    msg = str(err.value)
+    assert msg.startswith(f"{path}: damaged athome store (quick_check: ")
+    assert msg.endswith("); restore it from a backup or move it away") and "\n" not in msg
+    assert sha256(path) == before
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["s.db"]
