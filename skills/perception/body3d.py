@@ -1,0 +1,117 @@
+"""3D body parts from depth and the body centre (seed 001, section 2.2.1).
+
+Each detected keypoint is looked up in the registered depth image and back-projected through
+the pinhole intrinsics into the map frame with the camera pose. Seed 001 reads the point of
+the dense cloud at the keypoint's pixel; here a small window is read instead, keeping its
+nearest surface (keypoints lie on the body, in front of whatever is behind it, and thin limbs
+sit on depth edges whose readings are missing). The body centre is the mean of the body parts
+(seed 001), over the parts whose depth lies within :data:`MAX_PART_OFFSET_M` of the median
+part depth (a keypoint whose window saw only the wall behind is not part of the body).
+"""
+
+from __future__ import annotations
+
+import warnings
+from dataclasses import dataclass
+
+import numpy as np
+
+from executive.port import CameraIntrinsics, Pose3D
+from skills.perception.coco import N_KEYPOINTS
+
+WINDOW_HALF_PX = 2
+"""Half size of the depth window read around each keypoint [px] (5 x 5)."""
+SURFACE_BAND_M = 0.15
+"""Depths within this of the window's nearest reading belong to the same surface [m]."""
+MAX_PART_OFFSET_M = 1.0
+"""A part whose depth is further than this from the median part depth is an outlier [m]."""
+
+
+@dataclass(frozen=True, slots=True)
+class Body3D:
+    """One person's body parts in 3D.
+
+    ``parts_m`` ``(18, 3)`` map-frame points [m] (``nan`` where the keypoint is missing or has
+    no depth); ``optical_m`` the same points in the camera's optical frame (x right, y down,
+    z forward); ``inliers`` ``(18,)`` the parts used for the centre; ``centre_m`` ``(3,)`` the
+    body centre in the map frame, ``None`` without any inlier.
+    """
+
+    parts_m: np.ndarray
+    optical_m: np.ndarray
+    inliers: np.ndarray
+    centre_m: np.ndarray | None
+
+    @property
+    def n_parts(self) -> int:
+        return int(self.inliers.sum())
+
+    @property
+    def range_m(self) -> float:
+        """Median optical depth of the inlier parts [m] (``nan`` without any)."""
+        z = self.optical_m[self.inliers, 2]
+        return float(np.median(z)) if z.size else float("nan")
+
+
+def keypoint_depths(
+    keypoints: np.ndarray, depth_m: np.ndarray, half_px: int = WINDOW_HALF_PX
+) -> np.ndarray:
+    """Depth [m] ``(18,)`` at each visible keypoint of ``keypoints`` ``(18, 3)``: the median of
+    the window readings within :data:`SURFACE_BAND_M` of the nearest one; ``nan`` for a
+    missing keypoint or a window without readings."""
+    h, w = depth_m.shape
+    out = np.full(keypoints.shape[0], np.nan)
+    seen = np.flatnonzero(keypoints[:, 2] > 0)
+    if seen.size == 0:
+        return out
+    u = np.clip(np.rint(keypoints[seen, 0]).astype(np.int64), 0, w - 1)
+    v = np.clip(np.rint(keypoints[seen, 1]).astype(np.int64), 0, h - 1)
+    offs = np.arange(-half_px, half_px + 1)
+    uu = np.clip(u[:, None, None] + offs[None, None, :], 0, w - 1)
+    vv = np.clip(v[:, None, None] + offs[None, :, None], 0, h - 1)
+    win = depth_m[vv, uu].reshape(seen.size, -1).astype(np.float64)
+    with warnings.catch_warnings():  # an all-NaN window (no reading) is expected
+        warnings.simplefilter("ignore", RuntimeWarning)
+        near = np.nanmin(win, axis=1)
+        band = np.where(win <= near[:, None] + SURFACE_BAND_M, win, np.nan)
+        out[seen] = np.nanmedian(band, axis=1)
+    return out
+
+
+def back_project(uv_px: np.ndarray, z_m: np.ndarray, intrinsics: CameraIntrinsics) -> np.ndarray:
+    """Optical-frame points ``(N, 3)`` [m] of pixels ``(N, 2)`` at optical depths ``(N,)``."""
+    k = intrinsics
+    x = (uv_px[:, 0] - k.cx_px) / k.fx_px * z_m
+    y = (uv_px[:, 1] - k.cy_px) / k.fy_px * z_m
+    return np.stack([x, y, z_m], axis=1)
+
+
+def to_map(optical_m: np.ndarray, camera_pose: Pose3D) -> np.ndarray:
+    """Optical-frame points ``(N, 3)`` in the map frame."""
+    m = camera_pose.matrix()
+    return optical_m @ m[:3, :3].T + m[:3, 3]
+
+
+def body_parts_3d(
+    keypoints: np.ndarray,
+    depth_m: np.ndarray,
+    intrinsics: CameraIntrinsics,
+    camera_pose: Pose3D,
+    half_px: int = WINDOW_HALF_PX,
+) -> Body3D:
+    """The 3D body parts and centre of one detection ``(18, 3)`` from the registered depth
+    image ``(H, W)`` [m] (``nan`` = no reading)."""
+    if keypoints.shape != (N_KEYPOINTS, 3):
+        raise ValueError(f"keypoints must have shape ({N_KEYPOINTS}, 3), got {keypoints.shape}")
+    if depth_m.ndim != 2 or depth_m.size == 0:
+        raise ValueError(f"depth image must be a non-empty (H, W) array, got {depth_m.shape}")
+    z = keypoint_depths(keypoints, depth_m, half_px)
+    optical = back_project(keypoints[:, :2].astype(np.float64), z, intrinsics)
+    parts = to_map(optical, camera_pose)
+    finite = np.isfinite(z)
+    inliers = finite.copy()
+    if finite.any():
+        med = float(np.median(z[finite]))
+        inliers &= np.abs(np.where(finite, z, med) - med) <= MAX_PART_OFFSET_M
+    centre = parts[inliers].mean(axis=0) if inliers.any() else None
+    return Body3D(parts, optical, inliers, centre)

@@ -1,0 +1,73 @@
+"""The flat-"person" test (seed 001, section 2.2.1): pictures and TVs have no depth relief.
+
+Seed 001 computes the variance of the depth values of a candidate's body parts and rejects
+candidates below a minimum: a photograph, a painting or a person on a TV is detected by the
+pose network like anyone else, but its parts all lie on one plane. Here the relief is the
+standard deviation of the parts' depths about the best plane ``z = a + b x + c y`` through
+them (optical frame), with the plane's slopes limited to :data:`MAX_TILT_DEG` from
+frontal, so that a picture seen obliquely (whose plain depth spread grows with the angle) is
+still flat, while a person seen from the side (whose parts are nearly coplanar with the line
+of sight, not with a picture's plane) is not. The minimum relief grows with the sensor's depth
+noise at the candidate's range: ``min_relief_m + noise_ratio * depth_noise_per_m * z^2``
+(the ratio is below 1 because each part's depth is the median of a window, which averages the
+per-pixel noise down).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from skills.perception.body3d import Body3D
+
+MAX_TILT_DEG = 60.0
+"""Steepest display plane considered (angle from facing the camera) [deg]."""
+DEPTH_NOISE_PER_M = 1.5e-3
+"""Depth noise of a structured-light RGB-D sensor, sigma = k z^2 [m / m^2]."""
+
+
+@dataclass(frozen=True, slots=True)
+class FlatFilter:
+    """Thresholds of the relief test: a candidate is flat when its relief is below
+    ``min_relief_m + noise_ratio * depth_noise_per_m * z^2`` at its range ``z`` [m]."""
+
+    min_relief_m: float = 0.005
+    noise_ratio: float = 0.3
+    depth_noise_per_m: float = DEPTH_NOISE_PER_M
+    min_parts: int = 4
+
+    def threshold_m(self, range_m: float) -> float:
+        return self.min_relief_m + self.noise_ratio * self.depth_noise_per_m * range_m**2
+
+    def is_flat(self, body: Body3D) -> bool:
+        """True if ``body`` looks like a picture (too little relief); a candidate with fewer
+        than ``min_parts`` parts with depth cannot be told and is not called flat."""
+        relief = depth_relief_m(body)
+        if math.isnan(relief) or body.n_parts < self.min_parts:
+            return False
+        return relief < self.threshold_m(body.range_m)
+
+
+def depth_spread_m(body: Body3D) -> float:
+    """Seed 001's plain statistic: the standard deviation of the parts' depths [m]."""
+    z = body.optical_m[body.inliers, 2]
+    return float(np.std(z)) if z.size >= 2 else float("nan")
+
+
+def depth_relief_m(body: Body3D, max_tilt_deg: float = MAX_TILT_DEG) -> float:
+    """Standard deviation [m] of the inlier parts' depths about their best plane with slopes
+    ``|dz/dx|, |dz/dy| <= tan(max_tilt_deg)`` (``nan`` with fewer than 3 parts)."""
+    pts = body.optical_m[body.inliers]
+    if pts.shape[0] < 3:
+        return float("nan")
+    x, y, z = pts[:, 0] - pts[:, 0].mean(), pts[:, 1] - pts[:, 1].mean(), pts[:, 2]
+    a = np.stack([x, y], axis=1)
+    zc = z - z.mean()
+    slopes, *_ = np.linalg.lstsq(a, zc, rcond=None)
+    limit = math.tan(math.radians(max_tilt_deg))
+    if np.any(np.abs(slopes) > limit):
+        slopes = np.clip(slopes, -limit, limit)
+    resid = zc - a @ slopes
+    return float(np.sqrt(np.mean((resid - resid.mean()) ** 2)))

@@ -1,0 +1,131 @@
+"""A person's orientation from 2D keypoints: seed 001's four-way head rule and seed 000's
+continuous estimate (eq. 1).
+
+Both give the heading relative to the *line of sight*: 0 = facing away from the camera
+(looking where the camera looks), ``pi`` = facing the camera, ``+pi/2`` = turned to the
+camera's left (showing their left side), ``-pi/2`` = to its right. :func:`heading_in_map`
+turns it into a map-frame heading with the bearing from the camera to the person.
+
+- **Four-way** (seed 001, 2.2.2): from the presence of the eyes and ears only. Both eyes:
+  looking toward the robot; only left-side features (eye and/or ear): looking left (the right
+  ones are hidden behind the head); only right-side ones: looking right; none of the four
+  (but a person was detected): looking backward. Mixed evidence (both ears and no eye, one
+  eye and the opposite ear) is settled by the summed confidences; both ears and no eye is the
+  back of the head.
+- **Continuous** (seed 000, eq. 1): ``psi = (sum conf_right - sum conf_left) / (sum conf_right
+  + sum conf_left)`` over the face parts (eyes, ears) and the shoulders, and the heading
+  ``alpha * psi + beta`` with ``alpha = +pi/2, beta = pi`` when the person's front is seen
+  and ``alpha = -pi/2, beta = 0`` for the back. The front is seen when the nose is detected,
+  else when the right shoulder appears left of the left shoulder in the image (seed 000:
+  "front or back side are defined by shoulder sides and/or nose presence").
+"""
+
+from __future__ import annotations
+
+import math
+from enum import StrEnum
+
+import numpy as np
+
+from skills.perception.coco import L_EAR, L_EYE, L_SHOULDER, NOSE, R_EAR, R_EYE, R_SHOULDER
+
+PRESENT_CONFIDENCE = 0.3
+"""A head keypoint counts as present for the four-way rule above this confidence."""
+NOSE_CONFIDENCE = 0.2
+"""The nose counts as seen (front side) above this confidence."""
+_RIGHT = (R_EYE, R_EAR, R_SHOULDER)
+_LEFT = (L_EYE, L_EAR, L_SHOULDER)
+
+
+class FourWay(StrEnum):
+    """Seed 001's four orientations, relative to the robot."""
+
+    TOWARD = "toward"
+    LEFT = "left"
+    RIGHT = "right"
+    BACKWARD = "backward"
+
+    @property
+    def relative_rad(self) -> float:
+        """The heading relative to the line of sight this class stands for [rad]."""
+        return _RELATIVE[self]
+
+
+_RELATIVE = {
+    FourWay.TOWARD: math.pi,
+    FourWay.LEFT: math.pi / 2,
+    FourWay.RIGHT: -math.pi / 2,
+    FourWay.BACKWARD: 0.0,
+}
+
+
+def wrap_rad(a: float) -> float:
+    """``a`` wrapped to ``(-pi, pi]``."""
+    w = math.remainder(a, 2.0 * math.pi)
+    return math.pi if w == -math.pi else w
+
+
+def four_way(keypoints: np.ndarray, present: float = PRESENT_CONFIDENCE) -> FourWay:
+    """Seed 001's rule on one detection ``(18, 3)``."""
+    c = keypoints[:, 2]
+    r_eye, l_eye, r_ear, l_ear = (bool(c[i] > present) for i in (R_EYE, L_EYE, R_EAR, L_EAR))
+    if r_eye and l_eye:
+        return FourWay.TOWARD
+    right, left = r_eye or r_ear, l_eye or l_ear
+    if not right and not left:
+        return FourWay.BACKWARD
+    if left and not right:
+        return FourWay.LEFT
+    if right and not left:
+        return FourWay.RIGHT
+    if not (r_eye or l_eye):  # both ears, no eye: the back of the head
+        return FourWay.BACKWARD
+    sr = float(c[R_EYE] + c[R_EAR])
+    sl = float(c[L_EYE] + c[L_EAR])
+    return FourWay.RIGHT if sr > sl else FourWay.LEFT
+
+
+def four_way_of(relative_rad: float) -> FourWay:
+    """The four-way class whose sector (90 deg wide) contains a relative heading."""
+    a = wrap_rad(relative_rad)
+    if abs(a) <= math.pi / 4:
+        return FourWay.BACKWARD
+    if abs(a) >= 3 * math.pi / 4:
+        return FourWay.TOWARD
+    return FourWay.LEFT if a > 0 else FourWay.RIGHT
+
+
+def side_balance(keypoints: np.ndarray) -> float:
+    """Seed 000's eq. 1, ``psi`` in [-1, 1] (0 if no face or shoulder part is seen)."""
+    c = keypoints[:, 2]
+    r = float(c[list(_RIGHT)].sum())
+    lft = float(c[list(_LEFT)].sum())
+    return (r - lft) / (r + lft) if r + lft > 0 else 0.0
+
+
+def front_seen(keypoints: np.ndarray, nose: float = NOSE_CONFIDENCE) -> bool:
+    """Seed 000's front/back decision: the nose, else the shoulders' order in the image."""
+    c = keypoints[:, 2]
+    if c[NOSE] > nose:
+        return True
+    if c[R_SHOULDER] > 0 and c[L_SHOULDER] > 0:
+        return bool(keypoints[R_SHOULDER, 0] < keypoints[L_SHOULDER, 0])
+    return False
+
+
+def continuous_relative_rad(keypoints: np.ndarray) -> float:
+    """Seed 000's orientation ``alpha * psi + beta`` relative to the line of sight, wrapped
+    to ``(-pi, pi]``."""
+    psi = side_balance(keypoints)
+    alpha, beta = (math.pi / 2, math.pi) if front_seen(keypoints) else (-math.pi / 2, 0.0)
+    return wrap_rad(alpha * psi + beta)
+
+
+def line_of_sight_rad(camera_xy_m: tuple[float, float], person_xy_m: tuple[float, float]) -> float:
+    """Bearing [rad] in the map frame from the camera to the person."""
+    return math.atan2(person_xy_m[1] - camera_xy_m[1], person_xy_m[0] - camera_xy_m[0])
+
+
+def heading_in_map(relative_rad: float, line_of_sight: float) -> float:
+    """A relative heading turned into the map frame, wrapped to ``(-pi, pi]``."""
+    return wrap_rad(line_of_sight + relative_rad)

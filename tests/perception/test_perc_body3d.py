@@ -1,0 +1,117 @@
+"""3D body parts from depth, the body centre and the flat-"person" test."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from perception_helpers import IDENTITY, K, depth_of, keypoints_at, level_camera, project
+
+from skills.perception.body3d import body_parts_3d, keypoint_depths
+from skills.perception.flat_filter import FlatFilter, depth_relief_m, depth_spread_m
+
+
+def grid_points(z_m: np.ndarray) -> np.ndarray:
+    """18 optical-frame points on a 3 x 6 grid (0.15 m apart) at depths ``z_m``."""
+    x = np.tile([-0.15, 0.0, 0.15], 6)
+    y = np.repeat(np.linspace(-0.6, 0.6, 6), 3)
+    return np.stack([x, y, z_m], axis=1)
+
+
+def test_parts_back_project_onto_a_wall_and_the_centre_is_their_mean() -> None:
+    depth = depth_of(lambda u, v: np.full_like(u, 2.0))
+    pts = grid_points(np.full(18, 2.0))
+    kp = keypoints_at(project(pts))
+    body = body_parts_3d(kp, depth, K, IDENTITY)
+    assert np.allclose(body.parts_m, pts, atol=0.01)
+    assert np.allclose(body.centre_m, pts.mean(axis=0), atol=0.005)
+    assert body.n_parts == 18 and body.range_m == pytest.approx(2.0)
+
+
+def test_parts_go_into_the_map_frame_with_the_camera_pose() -> None:
+    # A camera 1.25 m up at (1, 2) looking along +y: a point 3 m ahead on the optical axis
+    # is at (1, 5, 1.25) in the map.
+    depth = depth_of(lambda u, v: np.full_like(u, 3.0))
+    kp = keypoints_at(np.tile([[K.cx_px, K.cy_px]], (18, 1)))
+    body = body_parts_3d(kp, depth, K, level_camera(1.0, 2.0, math.pi / 2))
+    assert body.centre_m == pytest.approx([1.0, 5.0, 1.25], abs=1e-6)
+
+
+def test_missing_keypoints_and_holes_and_background_are_left_out() -> None:
+    # The body at 2 m covers the left half of the image; the wall behind at 4 m.
+    depth = depth_of(lambda u, v: np.where(u < 160, 2.0, 4.0))
+    depth[50:60, 50:60] = np.nan  # a hole the size of a window
+    uv = np.full((18, 2), 100.0)
+    uv[0] = (55, 55)  # in the hole
+    uv[1] = (250, 120)  # on the wall: an outlier more than 1 m behind
+    kp = keypoints_at(uv)
+    kp[2, 2] = 0.0  # not detected
+    body = body_parts_3d(kp, depth, K, IDENTITY)
+    assert math.isnan(body.parts_m[0, 0]) and math.isnan(body.parts_m[2, 0])
+    assert not body.inliers[[0, 1, 2]].any() and body.n_parts == 15
+    assert body.centre_m[2] == pytest.approx(2.0)
+
+
+def test_a_keypoint_on_a_depth_edge_reads_the_nearer_surface() -> None:
+    depth = depth_of(lambda u, v: np.where(u < 101, 2.0, 3.5))
+    kp = keypoints_at(np.tile([[100.0, 120.0]], (18, 1)))  # 2 of the 5 columns are the body
+    assert keypoint_depths(kp, depth) == pytest.approx(np.full(18, 2.0))
+
+
+def test_bad_arrays_are_refused() -> None:
+    with pytest.raises(ValueError, match="keypoints"):
+        body_parts_3d(np.zeros((17, 3)), np.ones((240, 320)), K, IDENTITY)
+    with pytest.raises(ValueError, match="depth image"):
+        body_parts_3d(np.zeros((18, 3)), np.ones((0, 0)), K, IDENTITY)
+
+
+def relief_case(z_m: np.ndarray, noise_m: float = 0.0, seed: int = 0):  # type: ignore[no-untyped-def]
+    pts = grid_points(z_m)
+    depth = np.full((240, 320), np.nan, dtype=np.float32)
+    uv = project(pts)
+    rng = np.random.default_rng(seed)
+    for (u, v), z in zip(uv, z_m, strict=True):
+        ui, vi = round(u), round(v)
+        depth[vi - 2 : vi + 3, ui - 2 : ui + 3] = z + noise_m * rng.standard_normal((5, 5))
+    return body_parts_3d(keypoints_at(uv), depth, K, IDENTITY)
+
+
+def test_a_frontal_picture_is_flat_and_a_body_is_not() -> None:
+    flt = FlatFilter()
+    picture = relief_case(np.full(18, 3.0), noise_m=0.004)
+    assert depth_relief_m(picture) < 0.003 and flt.is_flat(picture)
+    # A body: nose and chest 8-10 cm nearer than the shoulders and hips (made-up relief).
+    relief = np.tile([0.0, -0.09, 0.0], 6) + np.repeat([0.0, 0.04, 0.0, 0.03, 0.0, -0.03], 3)
+    person = relief_case(3.0 + relief, noise_m=0.004)
+    assert depth_relief_m(person) > 0.03 and not flt.is_flat(person)
+
+
+def test_an_oblique_picture_is_flat_though_its_depths_spread() -> None:
+    pts_x = np.tile([-0.15, 0.0, 0.15], 6)
+    picture = relief_case(3.0 + pts_x * math.tan(math.radians(50)))  # turned 50 deg
+    assert depth_spread_m(picture) > 0.1  # seed 001's plain variance would call it a body
+    assert depth_relief_m(picture) < 0.005 and FlatFilter().is_flat(picture)
+
+
+def test_a_body_along_the_line_of_sight_is_not_flat() -> None:
+    # Parts stacked along the optical axis (a profile seen end-on): no display plane fits.
+    z = 3.0 + np.tile([-0.12, 0.0, 0.12], 6)
+    pts = grid_points(z)
+    pts[:, 0] = 0.002 * np.arange(18)  # nearly one image column
+    depth = np.full((240, 320), np.nan, dtype=np.float32)
+    uv = project(pts)
+    for (u, v), zz in zip(uv, z, strict=True):
+        depth[round(v), round(u)] = zz
+    body = body_parts_3d(keypoints_at(uv), depth, K, IDENTITY, half_px=0)
+    assert depth_relief_m(body) > 0.05 and not FlatFilter().is_flat(body)
+
+
+def test_too_few_parts_are_not_called_flat_and_the_threshold_grows_with_range() -> None:
+    pts = grid_points(np.full(18, 2.0))
+    kp = keypoints_at(project(pts))
+    kp[3:, 2] = 0.0
+    body = body_parts_3d(kp, depth_of(lambda u, v: np.full_like(u, 2.0)), K, IDENTITY)
+    assert body.n_parts == 3 and not FlatFilter().is_flat(body)
+    f = FlatFilter(min_relief_m=0.01, noise_ratio=1.0, depth_noise_per_m=1e-3)
+    assert f.threshold_m(0.0) == pytest.approx(0.01) and f.threshold_m(4.0) == pytest.approx(0.026)
