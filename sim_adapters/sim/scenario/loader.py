@@ -8,6 +8,7 @@ Every problem is an :class:`executive.adapter.ScenarioError` whose message is on
 from __future__ import annotations
 
 import re
+import reprlib
 import types
 import typing
 from pathlib import Path
@@ -25,6 +26,14 @@ from sim_adapters.sim.scenario.steps import STEP_KINDS
 REPO_ROOT = Path(__file__).resolve().parents[3]
 SCENARIO_DIR = REPO_ROOT / "scenarios"
 """Where shipped scenarios live; a bare name ``x`` means ``SCENARIO_DIR / "x.yaml"``."""
+
+MAX_FILE_BYTES = 1_000_000
+"""A scenario file larger than this is refused unread (the shipped apartment is ~9 kB)."""
+MAX_NESTING = 64
+"""Deepest nesting of YAML lists and mappings accepted (a scenario needs under 10)."""
+ALIAS_BUDGET_NODES = 10_000
+"""How many YAML nodes the aliases (``*name``) of one file may add in all when expanded;
+more is refused before anything is built (a "billion laughs" file expands to 10^9)."""
 
 
 # --------------------------------------------------------------------------- names
@@ -93,7 +102,13 @@ _StrictLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _c
 
 def _read_text(path: Path) -> str:
     try:
-        return path.read_text(encoding="utf-8")
+        with path.open("rb") as f:
+            data = f.read(MAX_FILE_BYTES + 1)
+        if len(data) > MAX_FILE_BYTES:
+            raise ScenarioError(
+                f"{path}: file too large (over {MAX_FILE_BYTES:,} bytes; a scenario needs a few kB)"
+            )
+        return data.decode("utf-8")
     except FileNotFoundError:
         raise ScenarioError(f"{path}: no such scenario file") from None
     except UnicodeDecodeError as exc:
@@ -102,8 +117,52 @@ def _read_text(path: Path) -> str:
         raise ScenarioError(f"{path}: cannot read: {exc.strerror or exc}") from None
 
 
+def _check_shape(text: str, source: str) -> None:
+    """Refuse, from the event stream alone (nothing built, no recursion), a file too large,
+    nested deeper than :data:`MAX_NESTING` or whose aliases expand past
+    :data:`ALIAS_BUDGET_NODES`."""
+    if len(text) > MAX_FILE_BYTES:
+        raise ScenarioError(f"{source}: file too large (over {MAX_FILE_BYTES:,} characters)")
+    sizes: dict[str, int] = {}  # anchor -> nodes in its expansion
+    stack: list[list[Any]] = []  # open collections: [anchor, nodes so far]
+    added = 0
+    for event in yaml.parse(text, Loader=_StrictLoader):
+        if isinstance(event, yaml.CollectionStartEvent):
+            if len(stack) >= MAX_NESTING:
+                mark = event.start_mark
+                raise ScenarioError(
+                    f"{source}: line {mark.line + 1}, column {mark.column + 1}: nested deeper "
+                    f"than {MAX_NESTING} levels"
+                )
+            stack.append([event.anchor, 1])
+            continue
+        if isinstance(event, yaml.CollectionEndEvent):
+            anchor, size = stack.pop()
+        elif isinstance(event, yaml.AliasEvent):
+            mark = event.start_mark
+            where = f"{source}: line {mark.line + 1}, column {mark.column + 1}"
+            if any(open_anchor == event.anchor for open_anchor, _ in stack):
+                raise ScenarioError(f"{where}: alias *{event.anchor} refers to itself")
+            anchor, size = None, sizes.get(event.anchor, 1)
+            added += size
+            if added > ALIAS_BUDGET_NODES:
+                raise ScenarioError(
+                    f"{where}: aliases expand to more than {ALIAS_BUDGET_NODES:,} nodes "
+                    "(an alias bomb?)"
+                )
+        elif isinstance(event, yaml.ScalarEvent):
+            anchor, size = event.anchor, 1
+        else:
+            continue
+        if anchor is not None:
+            sizes[anchor] = size
+        if stack:
+            stack[-1][1] += size
+
+
 def _parse_yaml(text: str, source: str) -> dict[str, Any]:
     try:
+        _check_shape(text, source)
         data = yaml.load(text, Loader=_StrictLoader)  # a SafeLoader subclass
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
@@ -148,7 +207,7 @@ def _extended(data: dict[str, Any], source: str, chain: tuple[Path, ...]) -> dic
     parent_name = data["extends"]
     if not isinstance(parent_name, str) or not parent_name:
         raise ScenarioError(
-            f"{source}: extends: must be a scenario name or path, got {parent_name!r}"
+            f"{source}: extends: must be a scenario name or path, got {_short(parent_name)}"
         )
     here = Path(source).parent if chain else Path.cwd()
     if _is_bare_name(parent_name):
@@ -223,8 +282,14 @@ def _yaml_type(value: Any) -> str:
     }.get(type(value), type(value).__name__)
 
 
+_REPR = reprlib.Repr()
+_REPR.maxlevel, _REPR.maxdict, _REPR.maxlist, _REPR.maxtuple = 2, 4, 4, 4
+_REPR.maxstring = _REPR.maxother = 60
+
+
 def _short(value: Any, limit: int = 60) -> str:
-    text = repr(value)
+    """A bounded ``repr`` (at most ``limit`` characters, however large or deep ``value``)."""
+    text = _REPR.repr(value)
     return text if len(text) <= limit else text[: limit - 3] + "..."
 
 
@@ -278,6 +343,15 @@ def _allowed_fields(loc: tuple[int | str, ...]) -> list[str] | None:
     return [info.alias or name for name, info in models[0].model_fields.items()]
 
 
+_TYPE_WANTED = {
+    "float_type": "a number",
+    "int_type": "a whole number",
+    "int_from_float": "a whole number",
+    "bool_type": "true or false",
+    "string_type": "text",
+}
+
+
 def format_error(error: ErrorDetails) -> str:
     """``"<field path>: <problem>"`` for one pydantic error."""
     loc = tuple(error["loc"])
@@ -298,6 +372,9 @@ def format_error(error: ErrorDetails) -> str:
         return f"{path}: must be a finite number, got {_short(value)}"
     if kind in ("model_type", "model_attributes_type", "dict_type"):
         return f"{path}: must be a mapping, got {_yaml_type(value)}"
+    if kind in _TYPE_WANTED:
+        shown = str(value).lower() if isinstance(value, bool) else _short(value)
+        return f"{path}: must be {_TYPE_WANTED[kind]}, got {_yaml_type(value)} {shown}"
     if kind in ("tuple_type", "list_type"):
         return f"{path}: must be a list, got {_yaml_type(value)}"
     if kind == "string_pattern_mismatch":

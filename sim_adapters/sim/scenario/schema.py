@@ -26,6 +26,7 @@ from sim_adapters.sim.scenario.checks import check_scenario
 from sim_adapters.sim.scenario.colours import HAIR_COLOURS, SKIN_COLOURS, check_colour
 from sim_adapters.sim.scenario.shapes import box_polygon, cut_doors, polygon_area_m2
 from sim_adapters.sim.scenario.steps import Step
+from sim_adapters.sim.scenario.strict import Bool, Float, Int
 from world_model.geometry import Pose2D
 from world_model.places import (
     Door,
@@ -37,9 +38,9 @@ from world_model.places import (
     point_in_polygon,
 )
 
-Point = tuple[float, float]
+Point = tuple[Float, Float]
 """``[x, y]`` in the map frame [m]."""
-PoseXYT = tuple[float, float, float]
+PoseXYT = tuple[Float, Float, Float]
 """``[x, y, theta]``: position [m] and heading [rad]."""
 Polygon = tuple[Point, ...]
 
@@ -99,7 +100,7 @@ class WallSpec(Spec):
 
     from_: Point = Field(alias="from")
     to: Point
-    thickness_m: float = Field(default=0.12, gt=0, le=1.0)
+    thickness_m: Float = Field(default=0.12, gt=0, le=1.0)
 
     @model_validator(mode="after")
     def _not_a_point(self) -> WallSpec:
@@ -109,9 +110,9 @@ class WallSpec(Spec):
 
 
 class LightingSpec(Spec):
-    brightness: float = Field(default=1.0, ge=0, le=2)
+    brightness: Float = Field(default=1.0, ge=0, le=2)
     """Relative brightness: 0 dark, 1 normal, 2 very bright."""
-    colour_temperature_k: float = Field(default=4000.0, ge=2000, le=10000)
+    colour_temperature_k: Float = Field(default=4000.0, ge=2000, le=10000)
 
 
 class RoomSpec(Spec):
@@ -127,7 +128,7 @@ class DoorSpec(Spec):
     from_: Point = Field(alias="from")
     to: Point
     rooms: tuple[Slug, Slug]
-    open: bool = True
+    open: Bool = True
 
     @model_validator(mode="after")
     def _shape(self) -> DoorSpec:
@@ -146,8 +147,8 @@ class FootprintSpec(Spec):
     """Either a box (``centre``, ``size = [width, depth]``, ``yaw_rad``) or a ``polygon``."""
 
     centre: Point | None = None
-    size: tuple[Annotated[float, Field(gt=0)], Annotated[float, Field(gt=0)]] | None = None
-    yaw_rad: float = 0.0
+    size: tuple[Annotated[Float, Field(gt=0)], Annotated[Float, Field(gt=0)]] | None = None
+    yaw_rad: Float = 0.0
     polygon: PolygonField | None = None
 
     @model_validator(mode="after")
@@ -172,7 +173,7 @@ class SeatSpec(Spec):
 
     id: Slug
     at: Point
-    facing_rad: float
+    facing_rad: Float
 
 
 class FurnitureSpec(Spec):
@@ -180,8 +181,8 @@ class FurnitureSpec(Spec):
     kind: FurnitureKind
     room: Slug
     footprint: FootprintSpec
-    height_m: float = Field(gt=0, le=3.0)
-    legs: bool = False
+    height_m: Float = Field(gt=0, le=3.0)
+    legs: Bool = False
     """True: stands on legs (a laser 30 cm above the floor sees 4 legs); false: solid."""
     seats: tuple[SeatSpec, ...] = ()
 
@@ -202,11 +203,11 @@ class DisplaySpec(Spec):
     name: Slug
     kind: Literal["picture", "tv"]
     at: Point
-    facing_rad: float
-    width_m: float = Field(gt=0)
-    height_m: float = Field(gt=0)
-    bottom_m: float = Field(ge=0)
-    people_shown: int = Field(ge=0)
+    facing_rad: Float
+    width_m: Float = Field(gt=0)
+    height_m: Float = Field(gt=0)
+    bottom_m: Float = Field(ge=0)
+    people_shown: Int = Field(ge=0)
 
 
 class LocationSpec(Spec):
@@ -252,37 +253,37 @@ def _capability(value: Any) -> Capability:
 
 
 class HeadSpec(Spec):
-    max_pan_rad: float = Field(default=2.0, gt=0, le=math.pi)
-    max_tilt_rad: float = Field(default=0.6, gt=0, le=math.pi / 2)
-    speed_radps: float = Field(default=1.5, gt=0)
+    max_pan_rad: Float = Field(default=2.0, gt=0, le=math.pi)
+    max_tilt_rad: Float = Field(default=0.6, gt=0, le=math.pi / 2)
+    speed_radps: Float = Field(default=1.5, gt=0)
 
 
 class LaserSpec(Spec):
     """A planar laser scanner on the base (defaults: a typical 270 deg indoor scanner)."""
 
-    fov_deg: float = Field(default=270.0, gt=0, le=360)
-    resolution_deg: float = Field(default=0.35, gt=0, le=10)
-    rate_hz: float = Field(default=10.0, gt=0, le=100)
-    range_min_m: float = Field(default=0.05, ge=0)
-    range_max_m: float = Field(default=11.0, gt=0)
-    height_m: float = Field(default=0.30, gt=0, le=2.0)
+    fov_deg: Float = Field(default=270.0, gt=0, le=360)
+    resolution_deg: Float = Field(default=0.35, gt=0, le=10)
+    rate_hz: Float = Field(default=10.0, gt=0, le=100)
+    range_min_m: Float = Field(default=0.05, ge=0)
+    range_max_m: Float = Field(default=11.0, gt=0)
+    height_m: Float = Field(default=0.30, gt=0, le=2.0)
     """Mounting height of the scan plane above the floor [m]."""
-    mount_x_m: float = Field(default=0.15)
+    mount_x_m: Float = Field(default=0.15)
     """Forward offset of the scanner from the base centre [m]."""
-    range_sigma_m: float = Field(default=0.01, ge=0, le=1.0)
+    range_sigma_m: Float = Field(default=0.01, ge=0, le=1.0)
     """Range noise: constant part of the Gaussian standard deviation [m]."""
-    range_sigma_fraction: float = Field(default=0.005, ge=0, le=0.2)
+    range_sigma_fraction: Float = Field(default=0.005, ge=0, le=0.2)
     """Range noise: part of the standard deviation proportional to the range [m per m]."""
-    dropout_prob: float = Field(default=0.002, ge=0, le=1)
+    dropout_prob: Float = Field(default=0.002, ge=0, le=1)
     """Probability that a beam returns nothing (reported as +inf, like a real driver)."""
-    mixed_pixel_prob: float = Field(default=0.03, ge=0, le=1)
+    mixed_pixel_prob: Float = Field(default=0.03, ge=0, le=1)
     """Probability that a beam whose footprint straddles a depth edge returns a range between
     the foreground and the background."""
-    beam_divergence_deg: float = Field(default=0.6, ge=0, le=10)
+    beam_divergence_deg: Float = Field(default=0.6, ge=0, le=10)
     """Full divergence angle of the beam [deg]; with the exit diameter it sets the footprint."""
-    beam_exit_diameter_m: float = Field(default=0.008, ge=0, le=0.1)
+    beam_exit_diameter_m: Float = Field(default=0.008, ge=0, le=0.1)
     """Diameter of the beam where it leaves the scanner [m]."""
-    range_resolution_m: float = Field(default=0.001, ge=0, le=0.1)
+    range_resolution_m: Float = Field(default=0.001, ge=0, le=0.1)
     """Ranges are reported in steps of this size (drivers report mm) [m]; 0: unquantised."""
 
     @model_validator(mode="after")
@@ -297,38 +298,38 @@ class LaserSpec(Spec):
 class CameraSpec(Spec):
     """An RGB-D camera on the pan/tilt head (defaults: a typical structured-light sensor)."""
 
-    width_px: int = Field(default=320, ge=16, le=1920)
-    height_px: int = Field(default=240, ge=12, le=1080)
-    hfov_deg: float = Field(default=58.0, gt=10, lt=170)
-    rate_hz: float = Field(default=10.0, gt=0, le=60)
-    height_m: float = Field(default=1.25, gt=0, le=2.5)
+    width_px: Int = Field(default=320, ge=16, le=1920)
+    height_px: Int = Field(default=240, ge=12, le=1080)
+    hfov_deg: Float = Field(default=58.0, gt=10, lt=170)
+    rate_hz: Float = Field(default=10.0, gt=0, le=60)
+    height_m: Float = Field(default=1.25, gt=0, le=2.5)
     """Height of the optical centre above the floor at zero tilt [m]."""
-    depth_min_m: float = Field(default=0.4, ge=0)
-    depth_max_m: float = Field(default=6.0, gt=0)
-    fx_px: float | None = Field(default=None, gt=0)
+    depth_min_m: Float = Field(default=0.4, ge=0)
+    depth_max_m: Float = Field(default=6.0, gt=0)
+    fx_px: Float | None = Field(default=None, gt=0)
     """Intrinsics [px]; all four or none (then square pixels from ``hfov_deg``, centred)."""
-    fy_px: float | None = Field(default=None, gt=0)
-    cx_px: float | None = None
-    cy_px: float | None = None
-    depth_noise_per_m: float = Field(default=1.5e-3, ge=0, le=0.1)
+    fy_px: Float | None = Field(default=None, gt=0)
+    cx_px: Float | None = None
+    cy_px: Float | None = None
+    depth_noise_per_m: Float = Field(default=1.5e-3, ge=0, le=0.1)
     """Depth noise standard deviation ``k z^2`` [m] at depth ``z`` [m] (structured light)."""
-    depth_edge_holes_px: int = Field(default=2, ge=0, le=10)
+    depth_edge_holes_px: Int = Field(default=2, ge=0, le=10)
     """Depth readings missing this many pixels around depth discontinuities."""
-    depth_hole_fraction: float = Field(default=0.005, ge=0, le=0.5)
+    depth_hole_fraction: Float = Field(default=0.005, ge=0, le=0.5)
     """Fraction of pixels with no depth reading at random."""
-    rgb_noise: float = Field(default=2.0, ge=0, le=50)
+    rgb_noise: Float = Field(default=2.0, ge=0, le=50)
     """Colour noise standard deviation in normal light [0..255 levels]; grows in the dark."""
-    white_balance: float = Field(default=0.6, ge=0, le=1)
+    white_balance: Float = Field(default=0.6, ge=0, le=1)
     """Fraction of a light's colour cast the camera's white balance removes."""
-    auto_exposure: float = Field(default=0.5, ge=0, le=1)
+    auto_exposure: Float = Field(default=0.5, ge=0, le=1)
     """Fraction of a room's brightness difference the camera's exposure removes."""
-    keypoint_confidence: float = Field(default=0.85, gt=0, le=1)
+    keypoint_confidence: Float = Field(default=0.85, gt=0, le=1)
     """Pose detector: confidence of a clearly seen keypoint."""
-    keypoint_min_confidence: float = Field(default=0.1, ge=0, lt=1)
+    keypoint_min_confidence: Float = Field(default=0.1, ge=0, lt=1)
     """Pose detector: keypoints below this confidence are reported missing."""
-    keypoint_noise_px: float = Field(default=1.0, ge=0, le=20)
+    keypoint_noise_px: Float = Field(default=1.0, ge=0, le=20)
     """Pose detector: pixel noise of a keypoint on a 100 px tall person [px]."""
-    spurious_rate: float = Field(default=0.03, ge=0, le=1)
+    spurious_rate: Float = Field(default=0.03, ge=0, le=1)
     """Pose detector: probability per frame of a spurious detection on clutter."""
 
     @model_validator(mode="after")
@@ -345,17 +346,17 @@ class CameraSpec(Spec):
 
 class RobotSpec(Spec):
     start: PoseXYT
-    radius_m: float = Field(default=0.25, gt=0, le=1.0)
-    max_linear_mps: float = Field(default=0.6, gt=0)
-    max_angular_radps: float = Field(default=1.2, gt=0)
-    max_linear_accel_mps2: float = Field(default=0.8, gt=0)
+    radius_m: Float = Field(default=0.25, gt=0, le=1.0)
+    max_linear_mps: Float = Field(default=0.6, gt=0)
+    max_angular_radps: Float = Field(default=1.2, gt=0)
+    max_linear_accel_mps2: Float = Field(default=0.8, gt=0)
     capabilities: tuple[Annotated[Capability, BeforeValidator(_capability)], ...] = (
         DEFAULT_CAPABILITIES
     )
     head: HeadSpec = HeadSpec()
     laser: LaserSpec = LaserSpec()
     camera: CameraSpec = CameraSpec()
-    voice_wps: float = Field(default=2.5, gt=0)
+    voice_wps: Float = Field(default=2.5, gt=0)
     """Speaking speed [words/s]: how long the robot's sentences take."""
 
     @field_validator("capabilities")
@@ -375,9 +376,9 @@ class RobotSpec(Spec):
 class ErrorMixSpec(Spec):
     """Relative weights of the ways an utterance gets corrupted (normalised on use)."""
 
-    similar_word: float = Field(default=0.5, ge=0)
-    dropped_words: float = Field(default=0.3, ge=0)
-    silence: float = Field(default=0.2, ge=0)
+    similar_word: Float = Field(default=0.5, ge=0)
+    dropped_words: Float = Field(default=0.3, ge=0)
+    silence: Float = Field(default=0.2, ge=0)
 
     @model_validator(mode="after")
     def _not_all_zero(self) -> ErrorMixSpec:
@@ -396,12 +397,12 @@ class ErrorMixSpec(Spec):
 
 
 class SpeechSpec(Spec):
-    earshot_m: float = Field(default=4.0, gt=0)
+    earshot_m: Float = Field(default=4.0, gt=0)
     """People farther than this [m] neither hear the robot nor are heard by it."""
-    error_rate: float = Field(default=0.1, ge=0, le=1)
+    error_rate: Float = Field(default=0.1, ge=0, le=1)
     """Probability that an utterance reaching the robot is corrupted."""
     error_mix: ErrorMixSpec = ErrorMixSpec()
-    confidence_mean: float = Field(default=0.8, ge=0, le=1)
+    confidence_mean: Float = Field(default=0.8, ge=0, le=1)
 
 
 # --------------------------------------------------------------------------- people
@@ -431,16 +432,16 @@ class PersonSpec(Spec):
     drink: Text | None = None
     interest: Text | None = None
     clothing: ClothingSpec
-    height_m: float = Field(ge=1.0, le=2.2)
-    age_range: tuple[Annotated[int, Field(ge=0, le=120)], Annotated[int, Field(ge=0, le=120)]]
+    height_m: Float = Field(ge=1.0, le=2.2)
+    age_range: tuple[Annotated[Int, Field(ge=0, le=120)], Annotated[Int, Field(ge=0, le=120)]]
     hair_colour: HairColour
-    glasses: bool = False
+    glasses: Bool = False
     walking_aid: WalkingAid = "none"
     gender: Gender | None = None
     skin_colour: SkinColour = "medium"
-    shoulder_width_m: float | None = Field(default=None, ge=0.25, le=0.7)
+    shoulder_width_m: Float | None = Field(default=None, ge=0.25, le=0.7)
     """Shoulder (biacromial) width [m]; None: 0.25 x height."""
-    leg_radius_m: float | None = Field(default=None, ge=0.03, le=0.12)
+    leg_radius_m: Float | None = Field(default=None, ge=0.03, le=0.12)
     """Shin radius [m] (what a laser sees of a leg); None: 0.06."""
     start: PoseXYT | None
     """Where the person stands at t = 0, or ``None``: not in the arena until ``arrive``."""
@@ -468,7 +469,7 @@ class TrialSpec(Spec):
 
     rules: Annotated[Text | None, BeforeValidator(_year_as_text)] = None
     """Rulebook version, e.g. ``"2025"`` (a bare number is read as text)."""
-    time_limit_s: float | None = Field(default=None, gt=0)
+    time_limit_s: Float | None = Field(default=None, gt=0)
 
 
 class Scenario(Spec):

@@ -11,7 +11,9 @@ from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, PlainValidator, model_validator
 
-Point = tuple[float, float]
+from sim_adapters.sim.scenario.strict import Float, Int
+
+Point = tuple[Float, Float]
 
 
 class StepModel(BaseModel):
@@ -44,14 +46,14 @@ class WaitStep(StepModel):
     """Do nothing for ``duration_s`` [s]."""
 
     do: Literal["wait"]
-    duration_s: float = Field(ge=0)
+    duration_s: Float = Field(ge=0)
 
 
 class WaitUntilStep(StepModel):
     """Do nothing until the trial clock reads ``t_s`` [s] (no-op if already past)."""
 
     do: Literal["wait_until"]
-    t_s: float = Field(ge=0)
+    t_s: Float = Field(ge=0)
 
 
 class ArriveStep(StepModel):
@@ -61,7 +63,7 @@ class ArriveStep(StepModel):
 
     do: Literal["arrive"]
     at: Name
-    t_s: float | None = Field(default=None, ge=0)
+    t_s: Float | None = Field(default=None, ge=0)
 
 
 class RingBellStep(StepModel):
@@ -81,7 +83,7 @@ class GoToStep(StepModel):
 
     do: Literal["go_to"]
     target: Target
-    speed_mps: float = Field(default=1.0, gt=0, le=3.0)
+    speed_mps: Float = Field(default=1.0, gt=0, le=3.0)
 
 
 class OpenDoorStep(StepModel):
@@ -104,8 +106,8 @@ class WaitForRobotStep(StepModel):
 
     do: Literal["wait_for_robot"]
     near: Name
-    within_m: float = Field(default=1.0, gt=0)
-    still_for_s: float = Field(default=0.0, ge=0)
+    within_m: Float = Field(default=1.0, gt=0)
+    still_for_s: Float = Field(default=0.0, ge=0)
 
 
 class WaitForRobotToSayStep(StepModel):
@@ -115,7 +117,7 @@ class WaitForRobotToSayStep(StepModel):
 
     do: Literal["wait_for_robot_to_say"]
     any_of: tuple[Name, ...] = Field(min_length=1)
-    within_m: float | None = Field(default=None, gt=0)
+    within_m: Float | None = Field(default=None, gt=0)
 
 
 class SayStep(StepModel):
@@ -124,8 +126,8 @@ class SayStep(StepModel):
 
     do: Literal["say"]
     text: Name
-    repeat_every_s: float | None = Field(default=None, gt=0)
-    max_times: int = Field(default=1, ge=1)
+    repeat_every_s: Float | None = Field(default=None, gt=0)
+    max_times: Int = Field(default=1, ge=1)
 
     @model_validator(mode="after")
     def _repeat_needs_period(self) -> SayStep:
@@ -155,9 +157,9 @@ class PaceStep(StepModel):
     period ``period_s`` [s], for ``duration_s`` [s]."""
 
     do: Literal["pace"]
-    amplitude_m: float = Field(default=0.5, gt=0)
-    period_s: float = Field(default=6.0, gt=0)
-    duration_s: float = Field(gt=0)
+    amplitude_m: Float = Field(default=0.5, gt=0)
+    period_s: Float = Field(default=6.0, gt=0)
+    duration_s: Float = Field(gt=0)
 
 
 class SwapSeatsStep(StepModel):
@@ -175,7 +177,7 @@ class GestureStep(StepModel):
 
     do: Literal["gesture"]
     arm: Literal["down", "raised_hand", "waving", "pointing"]
-    duration_s: float | None = Field(default=None, gt=0)
+    duration_s: Float | None = Field(default=None, gt=0)
 
 
 class LieDownStep(StepModel):
