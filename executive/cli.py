@@ -32,6 +32,7 @@ if TYPE_CHECKING:
 EXIT_ERROR = 1
 EXIT_USAGE = 2
 COMMAND_GROUP = "athome.commands"
+MAX_SEED = 2**63 - 1
 
 
 class CliError(Exception):
@@ -149,7 +150,7 @@ def cmd_tree(args: argparse.Namespace) -> int:
 
 
 def cmd_run(args: argparse.Namespace) -> int:
-    from executive.runner import RunConfig, Runner
+    from executive.runner import MAX_TICK_HZ, MIN_TICK_HZ, RunConfig, Runner
     from executive.trace import trace_path
 
     task = _task(args.task)
@@ -157,7 +158,13 @@ def cmd_run(args: argparse.Namespace) -> int:
     try:  # RunConfig is the one place the tick rate is checked (it also refuses NaN)
         config = RunConfig(tick_hz=args.tick_hz, record_dir=args.record)
     except ValueError as exc:
-        raise CliError(f"--tick-hz must be positive, got {args.tick_hz}", EXIT_USAGE) from exc
+        raise CliError(
+            f"--tick-hz must be between {MIN_TICK_HZ:g} and {MAX_TICK_HZ:g} (Hz), "
+            f"got {args.tick_hz:g}",
+            EXIT_USAGE,
+        ) from exc
+    if not 0 <= args.seed <= MAX_SEED:
+        raise CliError(f"--seed must be between 0 and {MAX_SEED}, got {args.seed}", EXIT_USAGE)
     if args.record is not None and trace_path(args.record).exists():
         raise CliError(f"{args.record}: already holds a trace; refusing to overwrite", EXIT_USAGE)
     try:

@@ -48,6 +48,10 @@ _UNKNOWN = object()
 
 PROGRESS_REPORT_PERIOD_S = 0.2
 """``on_tick`` is called at most once per this much simulated time [s]."""
+MIN_TICK_HZ = 1.0
+MAX_TICK_HZ = 1000.0
+"""The tick rates a trial may run at [Hz] (docs/trace.md): slower trees miss the rulebook's
+reaction times (and a sim trial at 1e-9 Hz never ends), faster ones only burn CPU."""
 
 
 class Outcome(enum.Enum):
@@ -60,6 +64,7 @@ class Outcome(enum.Enum):
 class RunConfig:
     """How to run a trial.
 
+    ``tick_hz`` must be within [:data:`MIN_TICK_HZ`, :data:`MAX_TICK_HZ`];
     ``time_limit_s`` None takes the score sheet's; ``record_dir`` None records no trace;
     ``setup_timeout_s`` bounds ``tree.setup()`` (py_trees enforces it with a signal, so only
     when running in the main thread; None: no bound); ``overwrite`` allows replacing a trace.
@@ -74,7 +79,12 @@ class RunConfig:
     overwrite: bool = False
 
     def __post_init__(self) -> None:
-        for what in ("tick_hz", "no_progress_s", "pose_sample_hz"):
+        if not MIN_TICK_HZ <= self.tick_hz <= MAX_TICK_HZ:  # also refuses NaN and inf
+            raise ValueError(
+                f"RunConfig.tick_hz must be between {MIN_TICK_HZ:g} and {MAX_TICK_HZ:g} Hz, "
+                f"got {self.tick_hz!r}"
+            )
+        for what in ("no_progress_s", "pose_sample_hz"):
             v = getattr(self, what)
             if not v > 0:
                 raise ValueError(f"RunConfig.{what} must be > 0, got {v!r}")

@@ -25,6 +25,9 @@ from executive.scoring import ScoreSheet, first_error
 from executive.trace import OUTCOMES, STATUS_CODES, TRACE_FILE, TRACE_VERSION
 
 SUPPORTED_VERSIONS = (TRACE_VERSION,)
+MAX_NESTING = 64
+"""Deepest nesting of JSON arrays and objects a trace line may have (athome writes at most
+about 6); deeper lines are refused before anything recurses into them."""
 
 
 class TraceError(ValueError):
@@ -520,7 +523,7 @@ class _Builder:
         if self.meta is not None:
             raise self.fail("second 'meta' record")
         version = rec.get("version")
-        if version not in SUPPORTED_VERSIONS:
+        if not _is_int(version) or version not in SUPPORTED_VERSIONS:  # not true, not 1.0
             raise self.fail(
                 f"meta: unsupported trace version {version!r} (this reader knows "
                 f"{', '.join(map(str, SUPPORTED_VERSIONS))})"
@@ -659,6 +662,23 @@ class _Builder:
         self.end = rec
 
 
+_TOO_DEEP = object()
+
+
+def _too_deep(value: Any) -> bool:
+    """Whether ``value`` nests lists and dicts deeper than :data:`MAX_NESTING` (no recursion)."""
+    stack = [(value, 1)]
+    while stack:
+        v, depth = stack.pop()
+        children = v.values() if isinstance(v, dict) else v if isinstance(v, list) else None
+        if children is None:
+            continue
+        if depth > MAX_NESTING:
+            return True
+        stack.extend((c, depth + 1) for c in children if isinstance(c, list | dict))
+    return False
+
+
 def load_trace(path: Path) -> Trace:
     """Read ``trace.jsonl`` (``path`` is the record dir or the file itself).
 
@@ -686,6 +706,15 @@ def load_trace(path: Path) -> Trace:
             except ValueError as exc:  # JSONDecodeError, UnicodeDecodeError
                 bad = (lineno, str(exc))
                 continue
+            except RecursionError:  # far deeper than MAX_NESTING: never a truncated record
+                rec = _TOO_DEEP
+            if rec is _TOO_DEEP or (
+                raw.count(b"[") + raw.count(b"{") > MAX_NESTING and _too_deep(rec)
+            ):
+                raise TraceError(
+                    f"{file}:{lineno}: JSON nested deeper than {MAX_NESTING} levels "
+                    "(not a trace athome wrote)"
+                )
             b.add(lineno, rec)
     warnings = []
     if bad is not None:

@@ -109,8 +109,8 @@ def test_malformed_scenario_exits_2_with_one_line(tmp_path: Path) -> None:
         (("run", "inspection", "--rules", "1999"), "does not support rules"),
         (("run", "inspection", "--scenario", "no/such/file.yaml"), "file.yaml"),
         (("run", "inspection", "--seed", "x"), "invalid int"),
-        (("run", "inspection", "--tick-hz", "0"), "--tick-hz must be positive"),
-        (("run", "inspection", "--tick-hz", "nan"), "--tick-hz must be positive"),
+        (("run", "inspection", "--tick-hz", "0"), "--tick-hz must be between 1 and 1000 (Hz)"),
+        (("run", "inspection", "--tick-hz", "nan"), "--tick-hz must be between 1 and 1000"),
     ],
 )
 def test_bad_arguments_exit_2(args: tuple[str, ...], needle: str) -> None:
@@ -118,3 +118,20 @@ def test_bad_arguments_exit_2(args: tuple[str, ...], needle: str) -> None:
     assert out.returncode == 2, out
     assert needle in out.stderr
     assert "Traceback" not in out.stderr
+
+
+@pytest.mark.parametrize(
+    ("args", "line"),
+    [
+        (("--tick-hz", "inf"), "--tick-hz must be between 1 and 1000 (Hz), got inf"),
+        (("--tick-hz", "1e-9"), "--tick-hz must be between 1 and 1000 (Hz), got 1e-09"),
+        (("--tick-hz", "5000"), "--tick-hz must be between 1 and 1000 (Hz), got 5000"),
+        (("--seed", "-1"), f"--seed must be between 0 and {2**63 - 1}, got -1"),
+        (("--seed", str(2**64)), f"--seed must be between 0 and {2**63 - 1}, got {2**64}"),
+    ],
+)
+def test_out_of_range_numbers_are_one_line_and_exit_2(args: tuple[str, ...], line: str) -> None:
+    """inf was a ZeroDivisionError, 1e-9 Hz hung, a negative seed exited 1."""
+    out = athome("run", "inspection", "--quiet", *args, timeout_s=30)
+    assert out.returncode == 2, out
+    assert out.stderr.splitlines() == [f"athome: error: {line}"]

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import math
 from pathlib import Path
 from typing import Any
 
@@ -370,8 +371,10 @@ def test_rules_and_config_are_checked() -> None:
     with pytest.raises(ValueError, match="supports rules 2026, not '1999'"):
         Runner(task(lambda ctx: Idle(ctx)), FakeSession(FakeRobot()), rules="1999", seed=0,
                scenario="s")  # fmt: skip
-    with pytest.raises(ValueError, match="tick_hz must be > 0"):
-        RunConfig(tick_hz=0.0)
+    for bad in (0.0, 1e-9, 0.99, 1000.5, math.inf, math.nan):
+        with pytest.raises(ValueError, match=r"tick_hz must be between 1 and 1000 Hz, got"):
+            RunConfig(tick_hz=bad)
+    assert RunConfig(tick_hz=1.0).tick_hz == 1.0 and RunConfig(tick_hz=1000.0).tick_hz == 1000
     with pytest.raises(ValueError, match="time_limit_s must be > 0 or None"):
         RunConfig(time_limit_s=-1.0)
 

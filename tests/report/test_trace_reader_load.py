@@ -8,9 +8,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from report_trace_fixtures import ARENA, END, robot_at, trial_records, write_lines
+from report_trace_fixtures import ARENA, END, event, robot_at, trial_records, write_lines
 
-from executive.trace_reader import TraceError, load_trace
+from executive.trace_reader import MAX_NESTING, TraceError, load_trace
 
 
 def test_round_trip_records(trial_dir: Path) -> None:
@@ -187,11 +187,40 @@ def test_missing_meta(tmp_path: Path) -> None:
         load_trace(write_lines(tmp_path / "empty", []))
 
 
-def test_unknown_meta_version(tmp_path: Path) -> None:
+@pytest.mark.parametrize(("version", "shown"), [(99, "99"), (True, "True"), (1.0, "1.0")])
+def test_unknown_meta_version(tmp_path: Path, version: object, shown: str) -> None:
+    """Only the integer 1: true and 1.0 compare equal to 1 in Python but are not version 1."""
     recs = trial_records()
-    recs[0] = {**recs[0], "version": 99}
-    with pytest.raises(TraceError, match=r":1: meta: unsupported trace version 99"):
+    recs[0] = {**recs[0], "version": version}
+    with pytest.raises(TraceError, match=rf":1: meta: unsupported trace version {shown} "):
         load_trace(write_lines(tmp_path, recs))
+
+
+@pytest.mark.parametrize("depth", [100_000, 65])
+@pytest.mark.parametrize("where", ["middle", "last"])
+def test_deeply_nested_line_is_one_clear_error(tmp_path: Path, depth: int, where: str) -> None:
+    """Deeper than MAX_NESTING: refused naming the line (100,000 deep was a RecursionError),
+    also as the last line, where a truncated record would only be a warning."""
+    recs = trial_records()
+    deep = {"k": "event", "t": 1.0, "e": "custom", "d": {"x": 0}}
+    line = json.dumps(deep).replace("0}}", "[" * depth + "]" * depth + "}}")
+    file = write_lines(tmp_path, recs)
+    lines = file.read_text(encoding="utf-8").splitlines()
+    at = 5 if where == "middle" else len(lines)
+    lines.insert(at, line)
+    file.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    with pytest.raises(TraceError) as err:
+        load_trace(file)
+    assert str(err.value) == (
+        f"{file}:{at + 1}: JSON nested deeper than {MAX_NESTING} levels (not a trace athome wrote)"
+    )
+
+
+def test_nesting_up_to_the_limit_is_read(tmp_path: Path) -> None:
+    recs = trial_records()
+    recs.insert(5, event(1.0, "custom", x=json.loads("[" * 62 + "]" * 62)))
+    trace = load_trace(write_lines(tmp_path, recs))
+    assert len(trace.events_of("custom")) == 1
 
 
 def test_bad_score_sheet_in_meta(tmp_path: Path) -> None:
