@@ -148,7 +148,9 @@ class LaserScan:
     ``ranges_m[i]`` is the range of the beam at ``angle_min_rad + i *
     angle_increment_rad`` in the sensor frame. Following REP 117, a beam with
     no return within ``range_max_m`` is ``+inf``, one closer than
-    ``range_min_m`` is ``-inf`` and an invalid reading is ``nan``.
+    ``range_min_m`` is ``-inf`` and an invalid reading is ``nan``; drivers of older
+    scanners (Hokuyo's, and the simulator's profiles of them) report no return as ``0`` and
+    errors as codes below ``range_min_m``. Use only :meth:`valid_mask` readings.
     """
 
     stamp_s: float
@@ -166,6 +168,12 @@ class LaserScan:
     def angles_rad(self) -> np.ndarray:
         """Beam angles in the sensor frame [rad], shape (N,)."""
         return self.angle_min_rad + self.angle_increment_rad * np.arange(self.ranges_m.shape[0])
+
+    def valid_mask(self) -> np.ndarray:
+        """Beams with a measured range, ``range_min_m <= r <= range_max_m`` (N,) bool."""
+        r = self.ranges_m
+        with np.errstate(invalid="ignore"):
+            return (r >= self.range_min_m) & (r <= self.range_max_m)
 
 
 @dataclass(frozen=True, slots=True)
