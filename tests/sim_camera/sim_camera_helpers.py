@@ -8,8 +8,8 @@ from typing import Any
 import numpy as np
 
 from executive.port import CameraFrame
-from sim_adapters.sim.body import Aid, ArmPose, Body, BodyParams, BodyState, Posture
-from sim_adapters.sim.scenario.colours import COLOURS
+from sim_adapters.sim.body import Aid, ArmPose, Body, Posture
+from sim_adapters.sim.perception_scenes import still_body
 from sim_adapters.sim.scenario.schema import Scenario
 from sim_adapters.sim.sensors.camera import CameraSensor, camera_view
 from sim_adapters.sim.world import SimWorld
@@ -67,20 +67,8 @@ def body(
     name: str = "p",
 ) -> Body:
     """A person's body standing still (no gait, no sway)."""
-    params = BodyParams(
-        height_m=height_m,
-        shoulder_width_m=0.25 * height_m,
-        leg_radius_m=0.06,
-        aid=aid,
-        skin_rgb=(216, 163, 124),
-        hair_rgb=(100, 65, 35),
-        upper_rgb=COLOURS[upper],
-        lower_rgb=COLOURS[lower],
-        shoes_rgb=COLOURS["black"],
-        glasses=False,
-    )
-    state = BodyState(x_m, y_m, facing_rad, posture, arm, 0.0, 0.0, (0.0, 0.0), 0.0)
-    return Body(name, params, state)
+    return still_body(x_m, y_m, facing_rad, height_m=height_m, upper=upper, lower=lower,
+                      posture=posture, arm=arm, aid=aid, name=name)  # fmt: skip
 
 
 def camera_of(scenario: Scenario, seed: int = 1) -> CameraSensor:
