@@ -8,7 +8,8 @@ A robot is a :class:`RobotPort`: a clock plus optional parts (base, head,
 laser, camera, speech, gestures, signals). A part the robot lacks is ``None``
 and its :class:`Capability` is absent from :attr:`RobotPort.capabilities`;
 adapters never fake a part. Skills call :func:`require` in ``setup()`` to fail
-early with a clear reason.
+early with a clear reason, and reach a part they require through :class:`Parts`
+(typed, never ``None``).
 
 Long-running commands (navigation, speech, gaze, pointing, listening) are
 non-blocking: they return an :class:`ActionHandle` that the caller polls from
@@ -385,3 +386,56 @@ def require(robot: RobotPort, *needed: Capability) -> None:
     ]
     if missing:
         raise CapabilityMissing(f"robot {robot.name!r} lacks: {', '.join(missing)}")
+
+
+def _present(robot: RobotPort, part: T | None, attr: str) -> T:
+    if part is None:
+        caps = [c.value for c, a in _PART_OF.items() if a == attr]
+        raise CapabilityMissing(f"robot {robot.name!r} lacks: {' or '.join(caps)}")
+    return part
+
+
+class Parts:
+    """Typed access to a robot's parts for code that requires them.
+
+    ``Parts(robot).base`` is a :class:`Base`, never ``None``: a part the robot lacks raises
+    :class:`CapabilityMissing` naming it. Skills reach it as ``self.parts`` (see
+    :class:`executive.skill.SkillBehaviour`), having declared the part in ``requires``.
+    """
+
+    __slots__ = ("robot",)
+
+    def __init__(self, robot: RobotPort) -> None:
+        self.robot = robot
+
+    @property
+    def base(self) -> Base:
+        return _present(self.robot, self.robot.base, "base")
+
+    @property
+    def head(self) -> Head:
+        return _present(self.robot, self.robot.head, "head")
+
+    @property
+    def laser(self) -> Laser:
+        return _present(self.robot, self.robot.laser, "laser")
+
+    @property
+    def camera(self) -> Camera:
+        return _present(self.robot, self.robot.camera, "camera")
+
+    @property
+    def speech_out(self) -> SpeechOut:
+        return _present(self.robot, self.robot.speech_out, "speech_out")
+
+    @property
+    def speech_in(self) -> SpeechIn:
+        return _present(self.robot, self.robot.speech_in, "speech_in")
+
+    @property
+    def gestures(self) -> Gestures:
+        return _present(self.robot, self.robot.gestures, "gestures")
+
+    @property
+    def signals(self) -> Signals:
+        return _present(self.robot, self.robot.signals, "signals")

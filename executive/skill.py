@@ -12,6 +12,7 @@ Every skill is a :class:`SkillBehaviour`. Its lifecycle is py_trees':
 - ``terminate()``: cancels the skill's tracked :class:`~executive.port.ActionHandle` s that are
   still active; when the skill was pre-empted while running, also calls ``on_preempt()``.
 
+Skills reach the robot's parts through ``self.parts`` (typed, never ``None``).
 Subclasses implement the hooks ``on_setup()``, ``start()``, ``step()``, ``on_preempt()`` and
 ``timeout_reason()``; :class:`HandleSkill` covers the common case of one port command.
 """
@@ -24,7 +25,7 @@ from typing import Any, ClassVar, Literal
 import py_trees
 from py_trees.common import Status
 
-from executive.port import ActionHandle, Capability, GoalStatus, require
+from executive.port import ActionHandle, Capability, GoalStatus, Parts, require
 from executive.task import TaskContext
 
 _RUNNING = Status.RUNNING
@@ -135,6 +136,12 @@ class SkillBehaviour(py_trees.behaviour.Behaviour):
     def feedback(self, msg: str) -> None:
         """Say what the skill is doing (shown while running, used in the timeout reason)."""
         self.feedback_message = msg
+
+    @property
+    def parts(self) -> Parts:
+        """The robot's parts, typed: ``self.parts.base`` is a Base, never None (a part the robot
+        lacks raises CapabilityMissing; declare what the skill needs in ``requires``)."""
+        return Parts(self.ctx.robot)
 
     @property
     def elapsed_s(self) -> float:

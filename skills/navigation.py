@@ -52,7 +52,7 @@ class NavigateTo(HandleSkill):
             {"x_m": goal.x_m, "y_m": goal.y_m, "theta_rad": goal.theta_rad, "kind": "navigate",
              "target": self.target if isinstance(self.target, str) else None},
         )  # fmt: skip
-        return self.ctx.robot.base.navigate_to(goal, self.tolerance_m, self.tolerance_rad)  # type: ignore[union-attr]
+        return self.parts.base.navigate_to(goal, self.tolerance_m, self.tolerance_rad)
 
     def on_result(self, handle: ActionHandle[None]) -> ExecutionResult:
         self.ctx.emit(events.NAV_RESULT, {"status": handle.status.value, "message": handle.message})

@@ -10,7 +10,7 @@ from collections.abc import Sequence
 from typing import ClassVar
 
 from executive import events
-from executive.port import ActionHandle, Capability, GoalStatus, Utterance
+from executive.port import ActionHandle, Capability, GoalStatus, Parts, Utterance
 from executive.skill import ExecutionResult, HandleSkill, SkillBehaviour
 from executive.task import TaskContext
 from skills.matching import contains_any
@@ -24,7 +24,7 @@ def speaking_time_s(text: str, words_per_s: float = 2.5) -> float:
 def _speak(ctx: TaskContext, text: str) -> ActionHandle[None]:
     """Record a SAID event and start saying ``text`` (the robot must have speech output)."""
     ctx.emit(events.SAID, {"text": text})
-    return ctx.robot.speech_out.say(text)  # type: ignore[union-attr]
+    return Parts(ctx.robot).speech_out.say(text)
 
 
 class Say(HandleSkill):
@@ -91,7 +91,7 @@ class WaitForCommand(SkillBehaviour):
         self._listen()
 
     def _listen(self) -> None:
-        self._listening = self.track(self.ctx.robot.speech_in.listen(self.listen_s))  # type: ignore[union-attr]
+        self._listening = self.track(self.parts.speech_in.listen(self.listen_s))
         self.feedback("listening for: " + ", ".join(self.keywords))
 
     def step(self) -> ExecutionResult | None:
