@@ -18,7 +18,7 @@ from executive.idioms import retry, sequence
 from executive.scoring import ScoreSheet, load_score_sheet
 from executive.task import TaskContext, TaskDefinition
 from skills.door import WaitForDoorOpen
-from skills.navigation import NavigateTo
+from skills.navigate import NavigateTo
 from skills.speech import Say, WaitForCommand
 
 SHEET = Path(__file__).with_name("scoresheets") / "inspection.yaml"

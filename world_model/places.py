@@ -1,4 +1,4 @@
-"""The semantic map of the arena: rooms, furniture with seats, doors, named locations.
+"""The semantic map of the arena: rooms, furniture with seats, doors, named locations, walls.
 
 All coordinates are in the map frame [m]. Polygons are tuples of ``(x_m, y_m)``
 vertices in order (either winding). The map is prior knowledge a team builds
@@ -103,6 +103,18 @@ class Door:
 
 
 @dataclass(frozen=True, slots=True)
+class Wall:
+    """A straight piece of wall from ``a_m`` to ``b_m`` (its centre line) ``thickness_m`` thick.
+
+    Doorways are gaps between pieces: the map says where a door is, never whether it is open.
+    """
+
+    a_m: tuple[float, float]
+    b_m: tuple[float, float]
+    thickness_m: float = 0.12
+
+
+@dataclass(frozen=True, slots=True)
 class NamedLocation:
     """A named pose such as ``entrance``, ``beverage_table`` or ``inspection_point``."""
 
@@ -160,7 +172,7 @@ class LearnedPlaces:
 
 
 class SemanticMap:
-    """Rooms, furniture, doors and named locations, queried by name and by point."""
+    """Rooms, furniture, doors, named locations and the walls, queried by name and by point."""
 
     def __init__(
         self,
@@ -168,6 +180,7 @@ class SemanticMap:
         furniture: Iterable[Furniture] = (),
         doors: Iterable[Door] = (),
         locations: Iterable[NamedLocation] = (),
+        walls: Iterable[Wall] = (),
     ) -> None:
         self.rooms: dict[str, Room] = {}
         self.furniture: dict[str, Furniture] = {}
@@ -183,6 +196,7 @@ class SemanticMap:
                 if item.name in table:
                     raise ValueError(f"duplicate name in semantic map: {item.name!r}")
                 table[item.name] = item  # type: ignore[index]
+        self.walls: tuple[Wall, ...] = tuple(walls)
         self.learned = LearnedPlaces()
 
     # by name ------------------------------------------------------------------

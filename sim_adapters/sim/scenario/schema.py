@@ -35,6 +35,7 @@ from world_model.places import (
     Room,
     Seat,
     SemanticMap,
+    Wall,
     point_in_polygon,
 )
 
@@ -505,7 +506,8 @@ class Scenario(Spec):
 
     # views ----------------------------------------------------------------------
     def semantic_map(self) -> SemanticMap:
-        """The arena as prior knowledge: rooms, furniture with seats, doors, locations."""
+        """The arena as prior knowledge: rooms, furniture with seats, doors, locations, walls
+        (doorways cut out; whether a door is open is not prior knowledge)."""
         arena = self.arena
         return SemanticMap(
             rooms=[Room(r.name, r.polygon) for r in arena.rooms],
@@ -525,6 +527,7 @@ class Scenario(Spec):
                 NamedLocation(loc.name, Pose2D(*loc.pose), loc.room or arena.room_at(*loc.pose[:2]))
                 for loc in arena.locations
             ],
+            walls=[Wall(a, b, t) for a, b, t in arena.wall_segments()],
         )
 
     def describe(self) -> dict[str, Any]:
