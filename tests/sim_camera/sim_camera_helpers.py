@@ -71,11 +71,16 @@ def body(
                       posture=posture, arm=arm, aid=aid, name=name)  # fmt: skip
 
 
-def camera_of(scenario: Scenario, seed: int = 1) -> CameraSensor:
+def camera_of(scenario: Scenario, seed: int = 1, *, mistakes: bool = True) -> CameraSensor:
+    """The scenario's camera; ``mistakes=False``: its pose detector without the network's
+    mistakes (swaps, merges, false people...; tests/sim_camera/test_keypoint_errors.py pins
+    those), for tests of the geometry."""
     world = SimWorld(scenario, seed)
     assert world.camera is not None, "the scenario's robot has no camera"
     sensor = world.camera.sensor
     assert isinstance(sensor, CameraSensor)
+    if not mistakes:
+        sensor.detector.config = sensor.detector.config.without_mistakes()
     return sensor
 
 

@@ -24,13 +24,13 @@ def one_person(frame_kp: np.ndarray) -> np.ndarray:
 
 def detections_of(facing_rad: float, distance_m: float = 2.5, frames: int = 1) -> np.ndarray:
     """Detections (F, 18, 3) of one person ``distance_m`` ahead, facing ``facing_rad``."""
-    cam = camera_of(room(6.0, 6.0, camera={"spurious_rate": 0.0}))
+    cam = camera_of(room(6.0, 6.0, camera={"spurious_rate": 0.0}), mistakes=False)
     person = body(1.0 + distance_m, 3.0, facing_rad)
     return np.stack([one_person(shoot(cam, [person]).keypoints) for _ in range(frames)])
 
 
 def test_person_straight_ahead_projects_to_the_centre_column_at_its_distance() -> None:
-    cam = camera_of(room(6.0, 6.0, camera={"spurious_rate": 0.0}))
+    cam = camera_of(room(6.0, 6.0, camera={"spurious_rate": 0.0}), mistakes=False)
     person = body(3.0, 3.0, math.pi)  # 2 m ahead, facing the camera
     frame = shoot(cam, [person])
     kp = one_person(frame.keypoints)
@@ -107,10 +107,14 @@ def test_seed_000_left_right_balance_follows_orientation() -> None:
 
 def test_confidence_falls_with_distance_and_darkness() -> None:
     near = detections_of(math.pi, 2.0, frames=10)[:, :, 2]
-    cam = camera_of(room(14.0, 6.0, camera={"spurious_rate": 0.0, "depth_max_m": 15.0}))
+    cam = camera_of(
+        room(14.0, 6.0, camera={"spurious_rate": 0.0, "depth_max_m": 15.0}), mistakes=False
+    )
     far = np.stack([shoot(cam, [body(11.0, 3.0, math.pi)]).keypoints[0] for _ in range(10)])
     assert far[:, :, 2][far[:, :, 2] > 0].mean() < near[near > 0].mean() - 0.15
-    dark = camera_of(room(6.0, 6.0, lighting={"brightness": 0.2}, camera={"spurious_rate": 0.0}))
+    dark = camera_of(
+        room(6.0, 6.0, lighting={"brightness": 0.2}, camera={"spurious_rate": 0.0}), mistakes=False
+    )
     dim = [shoot(dark, [body(3.0, 3.0, math.pi)]).keypoints for _ in range(10)]
     dim_conf = np.concatenate([d[:, :, 2].ravel() for d in dim])
     assert dim_conf[dim_conf > 0].mean() < near[near > 0].mean() - 0.2
@@ -126,7 +130,9 @@ def test_keypoints_outside_the_image_are_missing() -> None:
 def test_keypoints_hidden_behind_furniture() -> None:
     cabinet = {"name": "cabinet", "kind": "cabinet", "room": "room", "height_m": 1.15,
                "footprint": {"centre": [2.4, 3.0], "size": [0.4, 1.2]}}  # fmt: skip
-    cam = camera_of(room(6.0, 6.0, furniture=[cabinet], camera={"spurious_rate": 0.0}))
+    cam = camera_of(
+        room(6.0, 6.0, furniture=[cabinet], camera={"spurious_rate": 0.0}), mistakes=False
+    )
     person = body(3.2, 3.0, math.pi)
     kp = one_person(shoot(cam, [person]).keypoints)
     lower = [KP[n] for n in ("r_hip", "l_hip", "r_knee", "l_knee")]
@@ -135,7 +141,7 @@ def test_keypoints_hidden_behind_furniture() -> None:
 
 
 def test_person_behind_another_person_is_occluded() -> None:
-    cam = camera_of(room(6.0, 6.0, camera={"spurious_rate": 0.0}))
+    cam = camera_of(room(6.0, 6.0, camera={"spurious_rate": 0.0}), mistakes=False)
     front = body(2.8, 3.0, math.pi, name="front")
     behind = body(4.3, 3.0, math.pi, height_m=1.6, name="behind")
     both = shoot(cam, [front, behind]).keypoints
@@ -149,7 +155,9 @@ def test_person_behind_another_person_is_occluded() -> None:
 def test_picture_people_have_keypoints_but_flat_depth() -> None:
     picture = {"name": "portrait", "kind": "picture", "at": [5.94, 2.2], "facing_rad": math.pi,
                "width_m": 0.6, "height_m": 0.8, "bottom_m": 0.9, "people_shown": 1}  # fmt: skip
-    cam = camera_of(room(6.0, 6.0, displays=[picture], camera={"spurious_rate": 0.0}))
+    cam = camera_of(
+        room(6.0, 6.0, displays=[picture], camera={"spurious_rate": 0.0}), mistakes=False
+    )
     real = body(4.0, 3.2, math.pi)
     flat, real_ = [], []  # (std of the keypoints' depths / the depth noise there)
     for _ in range(10):
@@ -181,8 +189,8 @@ def test_spurious_detections_are_rare_and_weak() -> None:
 
 
 def test_detections_carry_no_identity_and_are_ordered_left_to_right() -> None:
-    cam_a = camera_of(room(6.0, 6.0, camera={"spurious_rate": 0.0}), seed=3)
-    cam_b = camera_of(room(6.0, 6.0, camera={"spurious_rate": 0.0}), seed=3)
+    cam_a = camera_of(room(6.0, 6.0, camera={"spurious_rate": 0.0}), seed=3, mistakes=False)
+    cam_b = camera_of(room(6.0, 6.0, camera={"spurious_rate": 0.0}), seed=3, mistakes=False)
     left = body(3.5, 3.8, math.pi, name="anna")
     right = body(3.5, 2.2, math.pi, upper="green", name="bert")
     a = shoot(cam_a, [left, right]).keypoints

@@ -33,6 +33,7 @@ from sim_adapters.sim.body import Body, capsules_and_keypoints
 from sim_adapters.sim.doors import DoorState
 from sim_adapters.sim.head import HEAD_HEIGHT_M
 from sim_adapters.sim.scenario.schema import ArenaSpec, CameraSpec
+from sim_adapters.sim.sensors.false_positives import anchors
 from sim_adapters.sim.sensors.keypoints import (
     KeypointConfig,
     KeypointDetector,
@@ -130,6 +131,7 @@ class CameraSensor:
                 spurious_rate=spec.spurious_rate,
             ),
             rng,
+            anchors(arena),
         )
         # Holes around depth edges: the 3x3 gradient marks one pixel each side; wider ones
         # grow, more to the right (the IR projector sits beside the camera: its shadow).
@@ -155,11 +157,11 @@ class CameraSensor:
         rendered = self.renderer.render(view, closed_doors, capsules)
         subjects += self._picture_subjects
         clutter = ~rendered.person & np.isfinite(rendered.depth_m)
-        keypoints = self.detector.detect(
-            subjects, view.position_m, view.rotation, rendered.depth_m, clutter
-        )
         brightness = self.renderer.brightness_at(
             float(view.position_m[0]), float(view.position_m[1])
+        )
+        keypoints = self.detector.detect(
+            subjects, view.position_m, view.rotation, rendered.depth_m, clutter, t_s, brightness
         )
         rgb = self._rgb(rendered, brightness)
         depth = self._depth(rendered, brightness)
@@ -196,9 +198,8 @@ class CameraSensor:
             caps, kp = capsules_and_keypoints(body)
             rows += [(*c.a_m, *c.b_m, c.radius_m, *c.rgb) for c in caps]
             gains.append(np.broadcast_to(gain, (len(caps), 3)))
-            subjects.append(
-                Subject(kp, body_normals(kp, st.theta_rad), body.params.height_m, light)
-            )
+            normals = body_normals(kp, st.theta_rad)
+            subjects.append(Subject(kp, normals, body.params.height_m, light, key=body.id))
         arr = np.array(rows, dtype=np.float64)
         rgb = (arr[:, 7:10] * np.concatenate(gains, axis=0)).astype(np.float32)
         return Capsules(arr[:, 0:3], arr[:, 3:6], arr[:, 6], rgb), subjects

@@ -19,18 +19,34 @@ and given a confidence, the product of
 and keypoints outside the image or below :attr:`KeypointConfig.min_confidence` are reported
 as ``(0, 0, 0)`` like OpenPose. Visible keypoints get pixel noise. A person with too few
 keypoints is not detected at all. Pictures and TVs show people too: their keypoints come
-from the flat figures drawn on them. Occasionally a spurious low-confidence detection
-appears on clutter. Detections are ordered left to right and carry no identity.
+from the flat figures drawn on them. Detections are ordered left to right and carry no
+identity.
+
+Then the network's mistakes (:mod:`.keypoint_errors`): left/right swaps (more from behind
+and from the side), losses at the image border, weak guesses of hidden joints, limbs merged
+between overlapping people and people split in two, confidence lost to motion blur, false
+people on chairs, coats, plants and pictures (:mod:`.false_positives`) and partial
+skeletons on clutter.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from executive.port import COCO18_KEYPOINTS, CameraIntrinsics
+from sim_adapters.sim.sensors.false_positives import CONFIDENCE_FACTOR, PERSISTENCE, Anchor
+from sim_adapters.sim.sensors.false_positives import RATES as FP_RATES
+from sim_adapters.sim.sensors.keypoint_errors import (
+    blur_factor,
+    border_factor,
+    exposure_s,
+    merge_and_split,
+    swap_left_right,
+    swap_probability,
+)
 
 N_KEYPOINTS = len(COCO18_KEYPOINTS)
 (NOSE, NECK, R_SH, R_EL, R_WR, L_SH, L_EL, L_WR, R_HIP, R_KNEE, R_ANK, L_HIP, L_KNEE, L_ANK,
@@ -112,8 +128,51 @@ class KeypointConfig:
     picture_factor: float = 0.9
     """Confidence factor of a person drawn in a picture or on a TV."""
     spurious_rate: float = 0.03
-    """Probability per frame of one spurious detection on clutter."""
+    """Probability per frame of one spurious partial skeleton on clutter (walls, floor)."""
     spurious_confidence: tuple[float, float] = (0.1, 0.4)
+    # ---- the network's mistakes (:mod:`.keypoint_errors`, :mod:`.false_positives`)
+    swap_front: float = 0.02
+    swap_side: float = 0.10
+    swap_back: float = 0.30
+    """Probability per frame of a left/right swap, facing the camera (up to 30 deg), in
+    profile (90 deg) and from behind (180 deg); linear between."""
+    swap_legs_only: float = 0.4
+    """Share of the swaps that exchange only the legs."""
+    border_margin_frac: float = 0.03
+    """Keypoints closer to the image border than this fraction of the image width lose
+    confidence, down to ``border_floor`` on the border itself."""
+    border_floor: float = 0.35
+    occluded_guess: float = 0.3
+    """Probability that a hidden keypoint is still reported (a guess) ..."""
+    occluded_guess_confidence: tuple[float, float] = (0.1, 0.35)
+    """... with a confidence in this range and ``occluded_guess_noise`` times the noise."""
+    occluded_guess_noise: float = 3.0
+    merge_rate: float = 0.3
+    """Probability per frame, at full overlap (times the overlap), that a limb of the person
+    behind is grouped into the person in front."""
+    merge_min_overlap: float = 0.15
+    """Boxes overlapping less than this (of the smaller box) are never merged."""
+    split_base: float = 0.01
+    split_overlap: float = 0.15
+    """Probability per frame that a person is split into upper body and legs:
+    ``split_base + split_overlap * overlap`` (largest overlap with another detection)."""
+    false_positive_rates: tuple[tuple[str, float], ...] = ()
+    """Overrides of :data:`.false_positives.RATES` per object kind (0 removes a kind)."""
+    exposure_s: float = 0.01
+    """Exposure in normal light [s]; inversely longer in the dark, at most ``max_exposure_s``."""
+    max_exposure_s: float = 0.04
+    blur_reference_px: float = 5.0
+    """Motion blur (image speed x exposure) that halves a keypoint's confidence [px]."""
+
+    def without_mistakes(self) -> KeypointConfig:
+        """This detector without the network's mistakes (no swaps, border losses, guesses,
+        merges, splits, false people or motion blur): the geometry alone, for tests."""
+        return replace(
+            self, swap_front=0.0, swap_side=0.0, swap_back=0.0, border_floor=1.0,
+            occluded_guess=0.0, merge_rate=0.0, split_base=0.0, split_overlap=0.0,
+            false_positive_rates=tuple((k, 0.0) for k in FP_RATES), blur_reference_px=0.0,
+            spurious_rate=0.0,
+        )  # fmt: skip
 
     def __post_init__(self) -> None:
         if not 0.0 <= self.min_confidence < 1.0:
@@ -138,6 +197,9 @@ class Subject:
     height_m: float
     light: float
     factor: float = 1.0
+    key: str = ""
+    """Ground truth for the motion-blur memory only (which subject moved how far since the
+    last frame); empty: static."""
 
 
 def body_normals(keypoints_m: np.ndarray, facing_rad: float) -> np.ndarray:
@@ -197,11 +259,25 @@ class KeypointDetector:
     """Keypoints ``(P, 18, 3)`` ``(u_px, v_px, confidence)`` for the subjects in a frame."""
 
     def __init__(
-        self, intrinsics: CameraIntrinsics, config: KeypointConfig, rng: np.random.Generator
+        self,
+        intrinsics: CameraIntrinsics,
+        config: KeypointConfig,
+        rng: np.random.Generator,
+        anchors: list[Anchor] | None = None,
     ) -> None:
         self.k = intrinsics
         self.config = config
         self._rng = rng
+        self.anchors = anchors or []
+        self._anchor_on = np.zeros(len(self.anchors), dtype=bool)
+        self._anchor_subjects = [
+            Subject(a.keypoints_m, body_normals(a.keypoints_m, a.facing_rad), a.height_m, 1.0)
+            for a in self.anchors
+        ]
+        self._last: dict[str, tuple[float, np.ndarray]] = {}
+        """Per moving subject: the time and pixels (2, 18) of its last frame (motion blur)."""
+        self.last_errors: dict[str, int] = {}
+        """What went wrong in the last frame (for tests): swaps, merges, splits, false."""
 
     def detect(
         self,
@@ -210,17 +286,39 @@ class KeypointDetector:
         rotation: np.ndarray,
         depth_m: np.ndarray,
         clutter: np.ndarray,
+        t_s: float = 0.0,
+        brightness: float = 1.0,
     ) -> np.ndarray:
         """Detections for ``subjects`` seen from the camera (position (3,), rotation
-        optical->map (3, 3)) against the noise-free ``depth_m`` (H, W); ``clutter`` (H, W)
-        bool marks pixels where a spurious detection may appear."""
-        cfg = self.config
-        found = self._subjects(subjects, camera_position_m, rotation, depth_m)
-        out = [found] if found.shape[0] else []
-        if cfg.spurious_rate > 0.0 and self._rng.random() < cfg.spurious_rate:
-            fake = self._spurious(clutter)
+        optical->map (3, 3)) against the noise-free ``depth_m`` (H, W) at time ``t_s`` in a
+        room of ``brightness`` (the exposure, for motion blur); ``clutter`` (H, W) bool marks
+        pixels where a spurious detection may appear."""
+        cfg, rng = self.config, self._rng
+        exposure = exposure_s(brightness, cfg.exposure_s, cfg.max_exposure_s)
+        found, z, view = self._subjects(subjects, camera_position_m, rotation, depth_m, t_s,
+                                        exposure)  # fmt: skip
+        p_swap = swap_probability(view, cfg.swap_front, cfg.swap_side, cfg.swap_back)
+        found, swapped = swap_left_right(found, p_swap, cfg.swap_legs_only, rng)
+        found, merges, splits = merge_and_split(
+            found, z, merge_rate=cfg.merge_rate, split_base=cfg.split_base,
+            split_overlap=cfg.split_overlap, min_overlap=cfg.merge_min_overlap,
+            keeps=(cfg.min_keypoints, cfg.min_total_confidence), rng=rng,
+        )  # fmt: skip
+        ghosts = self._ghosts(camera_position_m, rotation, depth_m, exposure)
+        out = [d for d in (found, ghosts) if d.shape[0]]
+        spurious = 0
+        if cfg.spurious_rate > 0.0 and rng.random() < cfg.spurious_rate:
+            fake = self._spurious(clutter, depth_m)
             if fake is not None:
                 out.append(fake[None])
+                spurious = 1
+        self.last_errors = {
+            "swaps": int((swapped > 0).sum()),
+            "merges": merges,
+            "splits": splits,
+            "false": ghosts.shape[0],
+            "spurious": spurious,
+        }
         if not out:
             return np.zeros((0, N_KEYPOINTS, 3), dtype=np.float32)
         arr = np.concatenate(out, axis=0).astype(np.float32)
@@ -228,14 +326,49 @@ class KeypointDetector:
         mean_u = np.where(seen, arr[:, :, 0], 0.0).sum(axis=1) / np.maximum(seen.sum(axis=1), 1)
         return arr[np.argsort(mean_u, kind="stable")]
 
-    def _subjects(
-        self, subjects: list[Subject], cam: np.ndarray, rotation: np.ndarray, depth_m: np.ndarray
+    def _ghosts(
+        self, cam: np.ndarray, rotation: np.ndarray, depth_m: np.ndarray, exposure: float
     ) -> np.ndarray:
-        """Detections (D, 18, 3) of the subjects that are detected, all at once."""
-        cfg, k = self.config, self.k
-        n = len(subjects)
+        """False people on the anchors that fire this frame (a two-state chain each)."""
+        n = len(self.anchors)
         if n == 0:
             return np.zeros((0, N_KEYPOINTS, 3))
+        rng = self._rng
+        override = dict(self.config.false_positive_rates)
+        rate = np.array([override.get(a.kind, a.rate) for a in self.anchors])
+        start = rate * (1.0 - PERSISTENCE) / np.maximum(1.0 - rate, 1e-9)
+        self._anchor_on = rng.random(n) < np.where(self._anchor_on, PERSISTENCE, start)
+        on = np.flatnonzero(self._anchor_on)
+        if on.size == 0:
+            return np.zeros((0, N_KEYPOINTS, 3))
+        lo, hi = CONFIDENCE_FACTOR
+        subs = [replace(self._anchor_subjects[i], factor=float(rng.uniform(lo, hi))) for i in on]
+        allowed = np.zeros((on.size, N_KEYPOINTS), dtype=bool)
+        for row, i in enumerate(on.tolist()):
+            idx = self.anchors[i].keypoints
+            size = int(rng.integers(min(4, idx.size), idx.size + 1))
+            allowed[row, rng.choice(idx, size=size, replace=False)] = True
+        det, _, _ = self._subjects(subs, cam, rotation, depth_m, 0.0, exposure, allowed)
+        return det
+
+    def _subjects(
+        self,
+        subjects: list[Subject],
+        cam: np.ndarray,
+        rotation: np.ndarray,
+        depth_m: np.ndarray,
+        t_s: float,
+        exposure: float,
+        allowed: np.ndarray | None = None,
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Detections (D, 18, 3) of the subjects that are detected, all at once, with their
+        median optical depth (D,) and how far their face turns from the camera (D,) [deg].
+        ``allowed`` (S, 18) bool: only these keypoints may be reported."""
+        cfg, k, rng = self.config, self.k, self._rng
+        empty = (np.zeros((0, N_KEYPOINTS, 3)), np.zeros(0), np.zeros(0))
+        n = len(subjects)
+        if n == 0:
+            return empty
         kp = np.stack([s.keypoints_m for s in subjects])
         rel = kp - cam[None, None, :]
         pc = rel @ rotation  # optical frame (S, 18, 3)
@@ -248,15 +381,18 @@ class KeypointDetector:
         in_view = (front & (u > -0.5) & (u < w - 0.5) & (v > -0.5) & (v < h - 0.5)).any(axis=1)
         if not in_view.all():
             if not in_view.any():
-                return np.zeros((0, N_KEYPOINTS, 3))
+                return empty
             keep = np.flatnonzero(in_view)
             subjects = [subjects[i] for i in keep]
             n = len(subjects)
             rel, pc, z, zs, u, v = rel[keep], pc[keep], z[keep], zs[keep], u[keep], v[keep]
+            if allowed is not None:
+                allowed = allowed[keep]
         normals = np.stack([s.normals for s in subjects])
         height = np.array([s.height_m for s in subjects])
         factor = np.array([s.factor * s.light for s in subjects])
-        size_px = k.fy_px * height / np.maximum(np.median(zs, axis=1), 1e-3)
+        z_med = np.maximum(np.median(zs, axis=1), 1e-3)
+        size_px = k.fy_px * height / z_med
         span = cfg.full_size_px - cfg.min_size_px
         size = np.sqrt(np.clip((size_px - cfg.min_size_px) / span, 0.0, 1.0))
         # Side factor: angle between each keypoint's outward normal and the way to the camera.
@@ -272,9 +408,18 @@ class KeypointDetector:
         inside = (z > 0.1) & (ui >= 0) & (ui < w) & (vi >= 0) & (vi < h)
         buf = np.take(depth_m.reshape(-1), np.where(inside, vi * w + ui, 0))
         hidden = inside & (buf < z - cfg.occlusion_tolerance_m)
+        guess = hidden & (rng.random(hidden.shape) < cfg.occluded_guess)
         occ = np.where(hidden, cfg.occluded_factor, 1.0)
-        jitter = 1.0 + cfg.jitter * self._rng.standard_normal((n, N_KEYPOINTS))
+        border = border_factor(u, v, w, h, cfg.border_margin_frac * w, cfg.border_floor)
+        blur_px = self._motion_blur_px(subjects, u, v, t_s, exposure)
+        jitter = 1.0 + cfg.jitter * rng.standard_normal((n, N_KEYPOINTS))
         conf = (cfg.base_confidence * factor * size)[:, None] * side * occ * jitter
+        conf *= border * blur_factor(blur_px, cfg.blur_reference_px)
+        lo, hi = cfg.occluded_guess_confidence
+        guessed = rng.uniform(lo, hi, size=guess.shape) * np.minimum(factor, 1.0)[:, None]
+        conf = np.where(guess, np.maximum(conf, guessed), conf)
+        if allowed is not None:
+            conf = np.where(allowed, conf, 0.0)
         conf = np.where(inside, np.clip(conf, 0.0, 1.0), 0.0)
         seen = conf >= cfg.min_confidence
         total = np.where(seen, conf, 0.0).sum(axis=1)
@@ -284,16 +429,39 @@ class KeypointDetector:
             & (size_px >= cfg.min_size_px)
         )
         sigma = cfg.noise_px * (size_px / 100.0)[:, None] * (1.5 - conf)
-        noise = self._rng.standard_normal((n, N_KEYPOINTS, 2)) * sigma[:, :, None]
+        sigma = np.where(guess, sigma * cfg.occluded_guess_noise, sigma) + 0.3 * blur_px
+        noise = rng.standard_normal((n, N_KEYPOINTS, 2)) * sigma[:, :, None]
         det = np.zeros((n, N_KEYPOINTS, 3))
         det[:, :, 0] = np.where(seen, np.clip(u + noise[:, :, 0], 0.0, w - 1.0), 0.0)
         det[:, :, 1] = np.where(seen, np.clip(v + noise[:, :, 1], 0.0, h - 1.0), 0.0)
         det[:, :, 2] = np.where(seen, conf, 0.0)
-        return det[detected]
+        view_deg = np.degrees(np.arccos(np.clip(cosang[:, NOSE], -1.0, 1.0)))
+        return det[detected], z_med[detected], view_deg[detected]
 
-    def _spurious(self, clutter: np.ndarray) -> np.ndarray | None:
-        """A few low-confidence keypoints on a random clutter pixel."""
-        rng, cfg = self._rng, self.config
+    def _motion_blur_px(
+        self, subjects: list[Subject], u: np.ndarray, v: np.ndarray, t_s: float, exposure: float
+    ) -> np.ndarray:
+        """Motion blur [px] of every keypoint (S, 18): its image speed since the subject's
+        last frame (camera and person motion alike) times the exposure."""
+        out = np.zeros_like(u)
+        for i, s in enumerate(subjects):
+            if not s.key:
+                continue
+            uv = np.stack([u[i], v[i]])
+            last = self._last.get(s.key)
+            self._last[s.key] = (t_s, uv)
+            if last is None:
+                continue
+            dt = t_s - last[0]
+            if 0.0 < dt <= 0.25:
+                d = uv - last[1]
+                out[i] = np.hypot(d[0], d[1]) * (exposure / dt)
+        return out
+
+    def _spurious(self, clutter: np.ndarray, depth_m: np.ndarray) -> np.ndarray | None:
+        """A partial skeleton (a limb chain or a head and shoulders) on a random clutter pixel,
+        as large as a person at that depth would be."""
+        rng, cfg, k = self._rng, self.config, self.k
         h, w = clutter.shape
         for _ in range(4):  # a few tries to land on clutter
             u0, v0 = int(rng.integers(w)), int(rng.integers(h))
@@ -301,12 +469,29 @@ class KeypointDetector:
                 break
         else:
             return None
-        n = int(rng.integers(3, 7))
-        idx = rng.choice(N_KEYPOINTS, size=n, replace=False)
+        chain = _SPURIOUS_CHAINS[int(rng.integers(len(_SPURIOUS_CHAINS)))]
+        z = float(min(max(depth_m[v0, u0], 0.5), 8.0))
+        scale = k.fy_px * float(rng.uniform(0.8, 1.8)) / z  # px per unit figure height
+        fig = FIGURE_KEYPOINTS[list(chain)]
+        ang = float(rng.normal(0.0, 0.4))
+        ca, sa = math.cos(ang), math.sin(ang)
+        ds, dz = fig[:, 0] - fig[:, 0].mean(), fig[:, 1] - fig[:, 1].mean()
         det = np.zeros((N_KEYPOINTS, 3))
-        spread = float(rng.uniform(8.0, 25.0))
-        det[idx, 0] = np.clip(u0 + spread * rng.standard_normal(n), 0.0, w - 1.0)
-        det[idx, 1] = np.clip(v0 + spread * rng.standard_normal(n), 0.0, h - 1.0)
+        idx = np.array(chain)
+        det[idx, 0] = np.clip(u0 + scale * (ca * ds + sa * dz), 0.0, w - 1.0)
+        det[idx, 1] = np.clip(v0 - scale * (-sa * ds + ca * dz), 0.0, h - 1.0)
         lo, hi = cfg.spurious_confidence
-        det[idx, 2] = rng.uniform(lo, hi, size=n)
+        det[idx, 2] = rng.uniform(lo, hi, size=idx.size)
         return det
+
+
+_SPURIOUS_CHAINS: tuple[tuple[int, ...], ...] = (
+    (NECK, R_SH, R_EL, R_WR),
+    (NECK, L_SH, L_EL, L_WR),
+    (R_HIP, R_KNEE, R_ANK),
+    (L_HIP, L_KNEE, L_ANK),
+    (NOSE, NECK, R_SH, L_SH),
+    (NECK, R_SH, L_SH, R_HIP, L_HIP),
+    (NOSE, R_EYE, L_EYE, R_EAR, L_EAR, NECK),
+)
+"""Partial skeletons a network finds in clutter: a limb, head and shoulders, a torso."""
