@@ -60,6 +60,8 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--record", type=Path, default=None, metavar="DIR",
                      help="write trace.jsonl and the report into DIR")  # fmt: skip
     run.add_argument("--tick-hz", type=float, default=10.0)
+    run.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
+                     help="a task parameter (repeatable; overrides the scenario's)")  # fmt: skip
     run.add_argument("--json", action="store_true", help="end stdout with one JSON line")
     run.add_argument("--quiet", action="store_true", help="no live progress")
 
@@ -150,11 +152,16 @@ def cmd_tree(args: argparse.Namespace) -> int:
 
 
 def cmd_run(args: argparse.Namespace) -> int:
+    from executive.params import ParamsError, parse_param_args
     from executive.runner import MAX_TICK_HZ, MIN_TICK_HZ, RunConfig, Runner
     from executive.trace import trace_path
 
     task = _task(args.task)
     rules = _rules(task, args.rules)
+    try:
+        params = parse_param_args(args.param)
+    except ParamsError as exc:
+        raise CliError(str(exc), EXIT_USAGE) from exc
     try:  # RunConfig is the one place the tick rate is checked (it also refuses NaN)
         config = RunConfig(tick_hz=args.tick_hz, record_dir=args.record)
     except ValueError as exc:
@@ -186,12 +193,16 @@ def cmd_run(args: argparse.Namespace) -> int:
         raise CliError(str(exc)) from exc
 
     scenario = str(args.scenario) if args.scenario is not None else task.default_scenario
+    try:
+        runner = Runner(
+            task, session, rules=rules, seed=args.seed, scenario=scenario,
+            config=config, params=params,
+        )  # fmt: skip
+    except ParamsError as exc:
+        session.close()
+        raise CliError(str(exc), EXIT_USAGE) from exc
     live = None if args.quiet else _LiveProgress()
-    runner = Runner(
-        task, session, rules=rules, seed=args.seed, scenario=scenario,
-        config=config,
-        on_tick=None if live is None else live.update,
-    )  # fmt: skip
+    runner.on_tick = None if live is None else live.update
     try:
         result = runner.run()
     finally:

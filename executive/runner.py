@@ -17,7 +17,7 @@ import logging
 import math
 import threading
 import time
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -28,6 +28,7 @@ from py_trees.common import Duration, Status
 
 from executive.adapter import AdapterSession
 from executive.events import PERCEPTION, ROBOT_POSE, STEP, Event, EventSink, FanOut
+from executive.params import params_json, validate_params
 from executive.port import CapabilityMissing
 from executive.progress import ProgressMonitor
 from executive.scoring import ScoreSheet, ScoreSummary, summarise
@@ -363,7 +364,9 @@ class Runner:
     :meth:`run` is :meth:`start`, then :meth:`tick_once` and ``clock.sleep_until`` until an
     outcome, then :meth:`finish`; the three are public so a benchmark can time the per-tick
     path. ``on_tick`` gets a :class:`Progress` at most every 0.2 s of simulated time.
-    ``adapter`` names the adapter in the trace (default: the session's class).
+    ``adapter`` names the adapter in the trace (default: the session's class). ``params``
+    override the scenario's task parameters (the session's optional ``task_params()``) by
+    name; :class:`~executive.params.ParamsError` here if they do not fit the task's model.
     """
 
     def __init__(
@@ -377,6 +380,7 @@ class Runner:
         config: RunConfig | None = None,
         on_tick: Callable[[Progress], None] | None = None,
         adapter: str | None = None,
+        params: Mapping[str, Any] | None = None,
     ) -> None:
         if rules not in task.rules:
             raise ValueError(
@@ -390,6 +394,10 @@ class Runner:
         self.config = config or RunConfig()
         self.on_tick = on_tick
         self.adapter = adapter or f"{type(session).__module__}.{type(session).__qualname__}"
+        from_scenario = getattr(session, "task_params", None)
+        self.params = validate_params(
+            task, from_scenario() if callable(from_scenario) else None, params
+        )
         self.ticks = 0
         self.tree: py_trees.trees.BehaviourTree | None = None
         self.ticker: TreeTicker | None = None
@@ -457,7 +465,7 @@ class Runner:
                     t0_s=t0, task=self.task.name, rules=self.rules, seed=self.seed,
                     scenario=self.scenario, adapter=self.adapter, tick_hz=cfg.tick_hz,
                     time_limit_s=self.time_limit_s, no_progress_s=cfg.no_progress_s,
-                    score_sheet=self.sheet,
+                    score_sheet=self.sheet, params=params_json(self.params),
                 )  # fmt: skip
                 self.writer.arena(self.session.describe())
             self.session.attach(self.sink)
@@ -477,7 +485,7 @@ class Runner:
             raise
 
     def _setup_tree(self, robot: Any, world: WorldModel) -> None:
-        ctx = TaskContext(self.task.name, self.rules)
+        ctx = TaskContext(self.task.name, self.rules, self.params)
         try:
             root = self.task.build_tree(ctx)
             ctx.bind(robot, world, self.sink)

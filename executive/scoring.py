@@ -10,7 +10,9 @@ scored; the executive never reads it.
 
 from __future__ import annotations
 
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from functools import cache
 from pathlib import Path
 from typing import Any, Literal, Protocol
 
@@ -84,6 +86,23 @@ def load_score_sheet(path: Path) -> ScoreSheet:
     except ValidationError as exc:
         where, msg = first_error(exc)
         raise ScoreSheetError(f"{path}: field {where}: {msg}") from exc
+
+
+def sheet_loader(path: Path, rules: Sequence[str]) -> Callable[[str], ScoreSheet]:
+    """A ``TaskDefinition.score_sheet`` for one sheet file valid under every rule set in
+    ``rules``: the file is read once, on first use, and the sheet's ``rules`` set to the one
+    asked for (ValueError for one not in ``rules``)."""
+    known = tuple(rules)
+    load = cache(lambda: load_score_sheet(Path(path)))
+
+    def score_sheet(rule_set: str) -> ScoreSheet:
+        if rule_set not in known:
+            raise ValueError(
+                f"{Path(path).name} supports rules {', '.join(known)}, not {rule_set!r}"
+            )
+        return load().model_copy(update={"rules": rule_set})
+
+    return score_sheet
 
 
 def first_error(exc: ValidationError, top: str = "(top level)") -> tuple[str, str]:

@@ -11,9 +11,10 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, TypeVar
 
 from executive.events import Event, EventSink, NullSink
+from executive.params import ParamsError, TaskParams
 from executive.scoring import ScoreSheet
 
 if TYPE_CHECKING:
@@ -23,6 +24,9 @@ if TYPE_CHECKING:
     from world_model import WorldModel
 
 
+P = TypeVar("P", bound=TaskParams)
+
+
 class ContextNotBound(RuntimeError):
     """A skill touched the robot before the runner bound one (e.g. while rendering)."""
 
@@ -30,9 +34,11 @@ class ContextNotBound(RuntimeError):
 class TaskContext:
     """Late-bound dependencies of a task's skills."""
 
-    def __init__(self, task: str, rules: str) -> None:
+    def __init__(self, task: str, rules: str, params: TaskParams | None = None) -> None:
         self.task = task
         self.rules = rules
+        self.params = params
+        """The trial's validated parameters (None: the task has none, or the defaults)."""
         self._robot: RobotPort | None = None
         self._world: WorldModel | None = None
         self._sink: EventSink = NullSink()
@@ -56,6 +62,26 @@ class TaskContext:
             raise ContextNotBound("no world model bound to the task context")
         return self._world
 
+    def params_of(self, model: type[P]) -> P:
+        """The parameters as ``model`` (the task's :class:`TaskParams` subclass), typed.
+
+        Without given parameters (a tree built offline, e.g. ``athome tree``) the model's
+        defaults; :class:`~executive.params.ParamsError` if it has required fields.
+        """
+        if self.params is None:
+            try:
+                return model()
+            except ValueError as exc:
+                raise ParamsError(
+                    f"task {self.task!r} needs parameters ({model.__name__}): {exc}"
+                ) from None
+        if not isinstance(self.params, model):
+            raise TypeError(
+                f"task {self.task!r}: parameters are {type(self.params).__name__}, "
+                f"not {model.__name__}"
+            )
+        return self.params
+
     def now_s(self) -> float:
         return self.robot.clock.now_s()
 
@@ -75,6 +101,8 @@ class TaskDefinition:
     default_scenario: str  # scenario name resolved by the adapter
     build_tree: Callable[[TaskContext], py_trees.behaviour.Behaviour]
     score_sheet: Callable[[str], ScoreSheet]  # rules -> sheet
+    params: type[TaskParams] | None = None
+    """The task's run-time parameters (see :mod:`executive.params`); None: it takes none."""
 
     @property
     def default_rules(self) -> str:

@@ -160,11 +160,14 @@ class TraceWriter:
         no_progress_s: float,
         score_sheet: ScoreSheet,
         started_at: datetime | None = None,
+        params: Mapping[str, Any] | None = None,
     ) -> None:
         """The first record. ``t0_s`` is the trial's start on the adapter's clock: every
-        later time is written relative to it."""
+        later time is written relative to it. ``params``: the task's parameters (written
+        only when given)."""
         self._t0 = t0_s
         when = started_at or datetime.now(UTC)
+        extra = {} if params is None else {"params": _clean(params, "meta.params")}
         self._write(
             {
                 "k": K_META,
@@ -180,6 +183,7 @@ class TraceWriter:
                 "no_progress_s": _clean(float(no_progress_s), "meta.no_progress_s"),
                 "score_sheet": _clean(score_sheet.model_dump(mode="json"), "meta.score_sheet"),
                 "started_at": when.isoformat(timespec="seconds"),
+                **extra,
             }
         )
 

@@ -9,13 +9,12 @@ inspection point, left; 5 minutes.
 
 from __future__ import annotations
 
-from functools import cache
 from pathlib import Path
 
 import py_trees
 
 from executive.idioms import retry, sequence
-from executive.scoring import ScoreSheet, load_score_sheet
+from executive.scoring import sheet_loader
 from executive.task import TaskContext, TaskDefinition
 from skills.door import WaitForDoorOpen
 from skills.navigate import NavigateTo
@@ -47,16 +46,8 @@ def build_tree(ctx: TaskContext) -> py_trees.behaviour.Behaviour:
     )
 
 
-@cache
-def _sheet() -> ScoreSheet:
-    return load_score_sheet(SHEET)
-
-
-def score_sheet(rules: str) -> ScoreSheet:
-    """The inspection sheet is the same in every rulebook year."""
-    if rules not in RULES:
-        raise ValueError(f"inspection supports rules {', '.join(RULES)}, not {rules!r}")
-    return _sheet().model_copy(update={"rules": rules})
+score_sheet = sheet_loader(SHEET, RULES)
+"""The inspection sheet is the same in every rulebook year."""
 
 
 TASK = TaskDefinition(

@@ -1,7 +1,9 @@
-"""The layering rule: world_model <- executive <- skills <- tasks <- sim_adapters.
+"""The layering rule: world_model <- executive <- skills <- tasks <- sim_adapters <- athome.
 
 No module may import a package of a higher layer (not even lazily inside a
 function): the CLI reaches tasks and adapters only through entry points.
+``athome`` is the public facade for teams (docs/composing.md): it re-exports skills and its
+testing module drives the simulator adapter, so it sits above every layer.
 """
 
 from __future__ import annotations
@@ -12,7 +14,7 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-LAYERS = ["world_model", "executive", "skills", "tasks", "sim_adapters"]
+LAYERS = ["world_model", "executive", "skills", "tasks", "sim_adapters", "athome"]
 RANK = {name: i for i, name in enumerate(LAYERS)}
 
 

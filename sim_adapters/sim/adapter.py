@@ -53,6 +53,10 @@ class SimSession:
             out["trial"] = self.scenario.trial.model_dump(exclude_none=True)
         return out
 
+    def task_params(self) -> dict[str, Any]:
+        """The scenario's ``trial.params`` (the runner validates them with the task's model)."""
+        return {} if self.scenario.trial is None else dict(self.scenario.trial.params)
+
     def close(self) -> None:
         self._closed = True
 

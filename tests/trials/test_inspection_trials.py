@@ -1,8 +1,8 @@
-"""Scripted trial replays of Robot Inspection in the embedded simulator.
+"""Scripted trial replays of Robot Inspection in the embedded simulator, on the public
+testing API (athome.testing; docs/testing.md).
 
-Each test runs a whole trial from a shipped scenario and a seed, records its
-trace, and asserts what happened from the trace alone: the order of the task's
-events, the referee's score events and the outcome.
+Each test runs a whole trial from a shipped or derived scenario and a seed, and asserts what
+happened from its trace: the order of the task's events, the referee's score and the outcome.
 """
 
 from __future__ import annotations
@@ -12,105 +12,98 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from executive.adapter import AdapterOptions
-from executive.runner import Outcome, RunConfig, Runner, TrialResult
-from executive.trace_reader import Trace, load_trace
-from sim_adapters.sim.adapter import create_session
-from tasks.inspection import TASK
+from athome.testing import (
+    door_stays_closed,
+    event,
+    heard,
+    load,
+    never_speaks,
+    run_trial,
+    said,
+    scored,
+    status,
+)
 
-ROOT = Path(__file__).resolve().parents[2]
-
-
-def run_trial(scenario: str | Path, seed: int, record: Path) -> tuple[TrialResult, Trace]:
-    rules = TASK.default_rules
-    session = create_session(
-        AdapterOptions(
-            task=TASK.name,
-            rules=rules,
-            score_sheet=TASK.score_sheet(rules),
-            scenario=scenario
-            if isinstance(scenario, Path)
-            else ROOT / "scenarios" / f"{scenario}.yaml",
-            default_scenario=TASK.default_scenario,
-            seed=seed,
-        )
-    )
-    try:
-        result = Runner(
-            TASK, session, rules=rules, seed=seed, scenario=str(scenario),
-            config=RunConfig(record_dir=record),
-        ).run()  # fmt: skip
-    finally:
-        session.close()
-    return result, load_trace(record)
-
-
-def first_time(trace: Trace, kind: str, pred=lambda d: True) -> float:  # type: ignore[no-untyped-def]
-    times = [e.t for e in trace.events_of(kind) if pred(e.data)]
-    assert times, f"no {kind} event matching"
-    return times[0]
+NOISY = Path(__file__).with_name("data") / "noisy_inspection.yaml"
 
 
 @pytest.mark.parametrize("seed", [1, 2, 7])
 def test_inspection_succeeds_in_order(seed: int, tmp_path: Path) -> None:
-    result, trace = run_trial("apartment_inspection", seed, tmp_path)
-    assert result.outcome is Outcome.SUCCESS, result.reason
-    assert result.summary.score == result.summary.max_score == 300
-    assert trace.end is not None and trace.end["outcome"] == "SUCCESS"
+    trial = run_trial("inspection", "apartment_inspection", seed=seed, record=tmp_path)
+    trial.assert_succeeded()
+    trial.assert_score(300)
+    assert trial.max_score == 300
 
-    door_open = first_time(trace, "door", lambda d: d["door"] == "entrance" and d["open"])
-    first_goal = first_time(trace, "nav_goal")
-    assert door_open < first_goal, "the robot must not start before the door opens"
-    assert first_goal - door_open < 5.0, "the robot reacts to the door opening at once"
-
-    intro = first_time(trace, "said", lambda d: "my name is" in d["text"].lower())
-    arrived = first_time(trace, "nav_result", lambda d: d["status"] == "SUCCEEDED")
-    assert arrived <= intro
-    go = first_time(trace, "heard", lambda d: d["text"] and "continue" in d["text"].lower())
-    assert intro < go
-    exit_goal = first_time(trace, "nav_goal", lambda d: d.get("target") == "exit")
-    assert go < exit_goal
-
-    scored = [(e.t, e.data["item"]) for e in trace.events_of("score")]
-    assert [item for _, item in scored] == [
+    door, goal, intro, go, leave = trial.assert_in_order(
+        event("door", door="entrance", open=True),
+        event("nav_goal", target="inspection_point"),
+        said("my name is"),
+        heard("continue"),
+        event("nav_goal", target="exit"),
+    )
+    assert goal.t - door.t < 5.0, "the robot reacts to the door opening at once"
+    arrived = trial.first("nav_result", status="SUCCEEDED")
+    assert arrived is not None and arrived.t <= intro.t
+    trial.assert_in_order(scored("enter_arena"), scored("stop_at_inspection_point"))
+    assert [e.data["item"] for e in trial.events("score")] == [
         "enter_arena", "stop_at_inspection_point", "leave_arena",
     ]  # fmt: skip
-    assert not trace.events_of("collision")
-
-    path = trace.robot_path()
-    exit_loc = next(loc for loc in trace.arena["locations"] if loc["name"] == "exit")
-    assert np.hypot(path[-1, 0] - exit_loc["x"], path[-1, 1] - exit_loc["y"]) < 0.4
-    assert result.sim_time_s < TASK.score_sheet(TASK.default_rules).time_limit_s
+    trial.assert_no_collision()
+    trial.assert_never_entered("kitchen")
+    trial.assert_never_entered("bedroom")
+    trial.assert_reached("inspection_point", tolerance_m=0.3)
+    trial.assert_reached("exit", within_s=trial.duration_s, tolerance_m=0.4)
+    assert trial.distance_to("exit")[-1] < 0.4, "the trial ends at the exit"
+    assert trial.duration_s < 300
 
 
 def test_door_never_opens_is_a_clean_failure(tmp_path: Path) -> None:
-    result, trace = run_trial("apartment_inspection_door_closed", 1, tmp_path)
-    limit = TASK.score_sheet(TASK.default_rules).time_limit_s
-    assert result.outcome is Outcome.FAILURE
-    assert "door did not open" in result.reason
-    assert result.sim_time_s < limit
-    assert result.summary.score == 0
-    assert not trace.events_of("nav_goal")
-    assert trace.end is not None and trace.end["outcome"] == "FAILURE"
-    path = trace.robot_path()
-    assert np.ptp(path[:, 0]) < 0.05 and np.ptp(path[:, 1]) < 0.05, "the robot stayed put"
+    trial = run_trial("inspection", "apartment_inspection_door_closed", seed=1, record=tmp_path)
+    trial.assert_outcome("FAILURE")
+    assert "door did not open" in trial.reason
+    assert trial.duration_s < 300
+    trial.assert_score(0)
+    assert not trial.events("nav_goal")
+    trial.assert_in_order(status("Wait for the door to open", "FAILURE"))
+    poses = trial.path.poses
+    assert np.ptp(poses[:, 0]) < 0.05 and np.ptp(poses[:, 1]) < 0.05, "the robot stayed put"
+
+
+def test_a_derived_closed_door_fails_like_the_shipped_file(tmp_path: Path) -> None:
+    """The Python override and the hand-written scenario file tell the same story."""
+    closed = door_stays_closed(load("apartment_inspection"), "entrance")
+    trial = run_trial("inspection", closed, seed=1, record=tmp_path)
+    trial.assert_outcome("FAILURE")
+    assert "door did not open" in trial.reason
+    assert (tmp_path / "scenario.yaml").is_file()
+    assert "scenario.yaml" in trial.rerun_command
+
+
+def test_a_referee_who_never_says_continue_keeps_the_robot_waiting(tmp_path: Path) -> None:
+    silent = never_speaks(load("apartment_inspection"), "referee")
+    trial = run_trial("inspection", silent, seed=1, record=tmp_path)
+    trial.assert_outcome("FAILURE")
+    trial.assert_in_order(said("my name is"), said("tell me when i may continue"))
+    assert not trial.heard
+    trial.assert_scored("stop_at_inspection_point")
+    assert trial.items["leave_arena"] == 0
+    trial.assert_never_said("leaving")
 
 
 def test_same_seed_same_trace_events(tmp_path: Path) -> None:
-    _, a = run_trial("apartment_inspection", 5, tmp_path / "a")
-    _, b = run_trial("apartment_inspection", 5, tmp_path / "b")
-    strip = lambda tr: [(e.t, e.kind, dict(e.data)) for e in tr.events]  # noqa: E731
+    a = run_trial("inspection", seed=5, record=tmp_path / "a")
+    b = run_trial("inspection", seed=5, record=tmp_path / "b")
+    strip = lambda tr: [(e.t, e.kind, dict(e.data)) for e in tr.events()]  # noqa: E731
     assert strip(a) == strip(b)
 
 
 def test_a_noisy_recogniser_makes_the_robot_listen_again(tmp_path: Path) -> None:
     """With 70% of utterances corrupted the robot still leaves, after listening again."""
-    noisy = Path(__file__).with_name("data") / "noisy_inspection.yaml"
     listens = []
     for seed in range(1, 7):
-        result, trace = run_trial(noisy, seed, tmp_path / str(seed))
-        assert result.outcome is Outcome.SUCCESS, (seed, result.reason)
-        heard = trace.events_of("heard")
-        assert heard[-1].data["text"] is not None
-        listens.append(len(heard))
+        trial = run_trial("inspection", NOISY, seed=seed, record=tmp_path / str(seed))
+        trial.assert_succeeded()
+        heard_events = trial.events("heard")
+        assert heard_events[-1].data["text"] is not None
+        listens.append(len(heard_events))
     assert max(listens) > 1, "some trial must have needed a second listening window"

@@ -471,6 +471,9 @@ class TrialSpec(Spec):
     rules: Annotated[Text | None, BeforeValidator(_year_as_text)] = None
     """Rulebook version, e.g. ``"2025"`` (a bare number is read as text)."""
     time_limit_s: Float | None = Field(default=None, gt=0)
+    params: dict[Slug, Any] = {}
+    """Task parameters for trials on this scenario (what the team tells the robot; the
+    task's model validates them, ``--param`` overrides them)."""
 
 
 class Scenario(Spec):

@@ -1,0 +1,67 @@
+"""athome's public testing API: run a task on a scenario and seed, query and assert.
+
+::
+
+    from athome.testing import run_trial, said, heard, event
+
+    def test_inspection():
+        trial = run_trial("inspection", "apartment_inspection", seed=1)
+        trial.assert_succeeded()
+        trial.assert_in_order(event("door", door="entrance", open=True), said("my name is"),
+                              heard("continue"))
+        trial.assert_never_entered("kitchen")
+
+The pytest plugin (:mod:`athome.pytest_plugin`, registered through ``pytest11``) adds the
+``athome_trial`` fixture, seed sweeps (``--athome-seeds``) and golden traces. See
+``docs/testing.md``.
+"""
+
+from athome.testing.assertions import (
+    Expect,
+    Occurrence,
+    TrialAssertionError,
+    event,
+    heard,
+    said,
+    scored,
+    status,
+    step,
+)
+from athome.testing.scenarios import (
+    Scenario,
+    ScenarioError,
+    derive,
+    door_stays_closed,
+    load,
+    never_speaks,
+    scenario_data,
+    without_person,
+    write_scenario,
+)
+from athome.testing.trial import Line, NodeStatus, Trial, rerun_command, run_trial
+
+__all__ = [
+    "Expect",
+    "Line",
+    "NodeStatus",
+    "Occurrence",
+    "Scenario",
+    "ScenarioError",
+    "Trial",
+    "TrialAssertionError",
+    "derive",
+    "door_stays_closed",
+    "event",
+    "heard",
+    "load",
+    "never_speaks",
+    "rerun_command",
+    "run_trial",
+    "said",
+    "scenario_data",
+    "scored",
+    "status",
+    "step",
+    "without_person",
+    "write_scenario",
+]
