@@ -6,8 +6,14 @@ Kept tiny so that every ``athome`` start stays fast; the work is in :mod:`sim_ad
 from __future__ import annotations
 
 import argparse
+import math
+import tempfile
 from pathlib import Path
 from typing import Any
+
+MAX_AT_S = 600.0
+"""The latest ``--at`` accepted [s]: the longest @Home task time limit (Stage II, 10 min); about
+a minute of wall time for five people."""
 
 
 def register(subparsers: Any) -> None:
@@ -17,7 +23,8 @@ def register(subparsers: Any) -> None:
     )
     p.add_argument("scenario", help="scenario file or shipped name")
     p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--at", type=float, default=0.0, metavar="SECONDS", help="simulated time")
+    p.add_argument("--at", type=float, default=0.0, metavar="SECONDS",
+                   help=f"simulated time, 0 to {MAX_AT_S:g} s")  # fmt: skip
     p.add_argument("--out", type=Path, required=True, metavar="DIR")
     p.set_defaults(handler=_handle)
 
@@ -27,14 +34,32 @@ def _handle(args: argparse.Namespace) -> int:
     from executive.cli import EXIT_USAGE, CliError
     from sim_adapters.sim.view import write_views
 
-    if args.at < 0:
-        raise CliError("--at must be >= 0", EXIT_USAGE)
+    if not (math.isfinite(args.at) and 0.0 <= args.at <= MAX_AT_S):
+        raise CliError(f"--at must be a time from 0 to {MAX_AT_S:g} s, got {args.at}", EXIT_USAGE)
+    problem = _unwritable(args.out)
+    if problem is not None:
+        raise CliError(f"--out {args.out}: {problem}", EXIT_USAGE)
     try:
         paths = write_views(args.scenario, seed=args.seed, at_s=args.at, out_dir=args.out)
     except ScenarioError as exc:
         raise CliError(str(exc), EXIT_USAGE) from exc
+    except OSError as exc:
+        raise CliError(f"--out {args.out}: cannot write: {exc.strerror or exc}") from exc
     except (AdapterError, ValueError) as exc:
         raise CliError(str(exc)) from exc
     for p in paths:
         print(p)
     return 0
+
+
+def _unwritable(out: Path) -> str | None:
+    """Why pictures cannot be written into directory ``out`` (created if missing), or None."""
+    if out.exists() and not out.is_dir():
+        return "not a directory"
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        with tempfile.TemporaryFile(dir=out):
+            pass
+    except OSError as exc:
+        return f"cannot write there: {exc.strerror or exc}"
+    return None

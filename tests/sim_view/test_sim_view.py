@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -54,3 +55,31 @@ def test_bad_input_exits_2_with_one_line(tmp_path: Path) -> None:
     assert len(out.stderr.strip().splitlines()) == 1
     out = sim_view(str(SCENE), "--at", "-1", "--out", str(tmp_path))
     assert out.returncode == 2 and "--at" in out.stderr
+
+
+def _one_line_exit_2(out: subprocess.CompletedProcess[str], *needles: str) -> None:
+    assert out.returncode == 2, (out.returncode, out.stderr)
+    lines = out.stderr.strip().splitlines()
+    assert len(lines) == 1, lines
+    assert all(n in lines[0] for n in needles), lines[0]
+
+
+def test_at_is_bounded(tmp_path: Path) -> None:
+    for at in ("nan", "inf", "-inf", "3000", "600.5"):
+        out = sim_view(str(SCENE), f"--at={at}", "--out", str(tmp_path))
+        _one_line_exit_2(out, "--at must be a time from 0 to 600 s")
+    assert not list(tmp_path.iterdir()), "nothing is written for a refused --at"
+
+
+def test_out_that_cannot_be_written_is_one_line(tmp_path: Path) -> None:
+    file = tmp_path / "file"
+    file.write_text("x", encoding="utf-8")
+    _one_line_exit_2(sim_view(str(SCENE), "--out", str(file)), "not a directory")
+    _one_line_exit_2(sim_view(str(SCENE), "--out", str(file / "sub")), "cannot write there")
+    assert file.read_text(encoding="utf-8") == "x"
+    read_only = tmp_path / "ro"
+    read_only.mkdir()
+    read_only.chmod(0o555)
+    if os.access(read_only, os.W_OK):  # root ignores the mode; sysfs refuses even root
+        read_only = Path("/sys")
+    _one_line_exit_2(sim_view(str(SCENE), "--out", str(read_only)), "cannot write there")
