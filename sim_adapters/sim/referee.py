@@ -15,6 +15,7 @@ built-in ones.
 from __future__ import annotations
 
 import math
+import re
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
 from typing import Any, ClassVar, Literal, Protocol
@@ -24,7 +25,6 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 from executive.adapter import AdapterError
 from executive.events import SCORE, Event, EventSink, NullSink
 from executive.scoring import ScoreItem, ScoreSheet, ScoreSummary, first_error, summarise
-from skills.matching import contains_phrase
 from world_model.places import SemanticMap, UnknownPlace
 
 OUTSIDE = "outside"
@@ -263,8 +263,32 @@ class CollisionJudge(Judge):
         return f"touched {with_what}"
 
 
+_CLAUSE_BREAK = re.compile(r"[.!?;:,\n]")
+_REFEREE_WORD = re.compile(r"[a-z0-9]+(?:'[a-z]+)*")
+
+
+def _referee_words(text: str) -> tuple[str, ...]:
+    return tuple(_REFEREE_WORD.findall(text.lower()))
+
+
+def referee_heard(text: str, phrase: str) -> bool:
+    """The referee's own judge of speech: the phrase's words occur in order, adjacent and
+    whole, inside one clause of ``text`` (no match across ``. ! ? ; : ,``); case is ignored,
+    nothing else is forgiven. Deliberately independent of the robot's ``skills.matching``, so
+    that loosening what the robot accepts cannot loosen what the referee awards."""
+    wanted = _referee_words(phrase)
+    if not wanted:
+        return False
+    n = len(wanted)
+    for clause in _CLAUSE_BREAK.split(text):
+        said = _referee_words(clause)
+        if any(said[i : i + n] == wanted for i in range(len(said) - n + 1)):
+            return True
+    return False
+
+
 class SaidContains(Judge):
-    """The robot finished a sentence containing any of the phrases (whole words, any case)."""
+    """The robot finished a sentence containing any of the phrases (:func:`referee_heard`)."""
 
     class Params(JudgeParams):
         any_of: list[str] = Field(min_length=1)
@@ -274,7 +298,7 @@ class SaidContains(Judge):
 
     def on_robot_said(self, truth: TruthView, text: str) -> str | None:
         for phrase in self._phrases:
-            if contains_phrase(text, phrase):
+            if referee_heard(text, phrase):
                 return f'said "{phrase}"'
         return None
 

@@ -16,6 +16,7 @@ from sim_adapters.sim.referee import (
     JudgeRegistry,
     SimReferee,
     default_registry,
+    referee_heard,
 )
 from world_model.geometry import Pose2D
 from world_model.places import Door, NamedLocation, Room, SemanticMap
@@ -243,3 +244,50 @@ def test_registry_accepts_new_judge_types() -> None:
     s = sheet({"id": "x", "kind": "bonus", "points": 7, "what": "x", "judge": {"type": "always"}})
     assert SimReferee(s, arena(), registry=reg).finish(1.0, "SUCCESS").score == 7
     assert "always" not in JudgeRegistry().names()
+
+
+@pytest.mark.parametrize(
+    ("text", "phrase", "heard"),
+    [
+        ("Well, Good Morning everyone!", "good morning", True),
+        ("Hello.", "hello", True),
+        ("I'm Tiago", "i'm tiago", True),
+        ("othello", "hello", False),
+        ("Good. Morning", "good morning", False),  # across a sentence break
+        ("my, name is", "my name", False),
+        ("hello", "", False),
+        ("hello", "...", False),
+    ],
+)
+def test_referee_heard_is_strict(text: str, phrase: str, heard: bool) -> None:
+    assert referee_heard(text, phrase) is heard
+
+
+def test_loosening_the_robots_matching_does_not_loosen_the_referee(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    import sim_adapters.sim.referee as referee_module
+    import skills.matching
+
+    loose = {
+        "contains_any": lambda text, keywords: True,
+        "contains_phrase": lambda text, phrase: True,
+        "words": lambda text: ["hello"],
+    }
+    for name, fn in loose.items():  # the robot's matcher, wherever it is bound
+        original = getattr(skills.matching, name)
+        monkeypatch.setattr(skills.matching, name, fn)
+        for attr in dir(referee_module):
+            if getattr(referee_module, attr) is original:
+                monkeypatch.setattr(referee_module, attr, fn)
+    assert skills.matching.contains_phrase("nothing", "hello")  # the robot now accepts anything
+    s = sheet(
+        {"id": "greet", "kind": "main", "points": 5, "times": 2, "what": "greet",
+         "judge": {"type": "said_contains", "any_of": ["hello"]}},
+    )  # fmt: skip
+    ref = SimReferee(s, arena())
+    ref.on_robot_said(Truth(), "nothing to see")
+    ref.on_robot_said(Truth(), "othello, hell oh")
+    assert ref.counts["greet"] == 0
+    ref.on_robot_said(Truth(), "Hello!")
+    assert ref.counts["greet"] == 1
