@@ -54,10 +54,10 @@ class SimBase:
     def navigate_to(
         self, goal: Pose2D, tolerance_m: float = 0.15, tolerance_rad: float = 0.3
     ) -> ActionHandle[None]:
-        return self._world.base.navigate(self._world, goal, tolerance_m, tolerance_rad)
+        return self._world.base.navigate(self._world.nav, goal, tolerance_m, tolerance_rad)
 
     def follow_path(self, path: Sequence[Pose2D]) -> ActionHandle[None]:
-        return self._world.base.follow(self._world, path)
+        return self._world.base.follow(self._world.nav, path)
 
     def set_velocity(self, cmd: Twist2D) -> None:
         self._world.base.set_velocity(cmd.linear_mps, cmd.angular_radps)
@@ -112,7 +112,7 @@ class SimSpeechOut:
         self._world = world
 
     def say(self, text: str) -> ActionHandle[None]:
-        return self._world.robot_say(text)
+        return self._world.speech.say(text)
 
 
 class SimSpeechIn:
@@ -120,7 +120,7 @@ class SimSpeechIn:
         self._world = world
 
     def listen(self, timeout_s: float) -> ActionHandle[Utterance]:
-        return self._world.listen(timeout_s)
+        return self._world.speech.listen(timeout_s)
 
 
 class SimGestures:
@@ -128,7 +128,7 @@ class SimGestures:
         self._world = world
 
     def point_at(self, target: Point3D) -> ActionHandle[None]:
-        return self._world.point_at(target.x_m, target.y_m, target.z_m)
+        return self._world.gestures.point_at(target.x_m, target.y_m, target.z_m)
 
 
 class SimSignals:

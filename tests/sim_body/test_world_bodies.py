@@ -138,7 +138,7 @@ def test_lie_down_on_the_sofa_and_stand_up() -> None:
     assert run_until(world, lambda: ann.finished, 10.0)
     b = body_of(world, "ann")
     assert b.state.posture is Posture.STANDING
-    assert world.walkable(b.state.x_m, b.state.y_m), "back on the floor beside the sofa"
+    assert world.house.walkable(b.state.x_m, b.state.y_m), "back on the floor beside the sofa"
 
 
 def test_lie_down_on_the_floor_and_walking_stands_up() -> None:

@@ -167,8 +167,8 @@ def test_pointing_takes_time_and_is_recorded() -> None:
     assert handle.status is GoalStatus.ACTIVE
     world.run_for(0.55)
     assert handle.status is GoalStatus.SUCCEEDED
-    assert world.pointed == [(1.5, 2.0, 2.0, 0.5)]
+    assert world.gestures.pointed == [(1.5, 2.0, 2.0, 0.5)]
     cancelled = gestures.point_at(Point3D(3.0, 2.0, 0.5))
     cancelled.cancel()
     world.run_for(2.0)
-    assert len(world.pointed) == 1
+    assert len(world.gestures.pointed) == 1

@@ -42,7 +42,7 @@ def test_closed_door_makes_the_goal_unreachable_with_a_reason() -> None:
         for d in doors
     ]  # fmt: skip
     world = empty_apartment(arena={"doors": closed})
-    handle = world.base.navigate(world, LIVING_ROOM, 0.15, 0.3)
+    handle = world.base.navigate(world.nav, LIVING_ROOM, 0.15, 0.3)
     assert handle.status is GoalStatus.FAILED
     assert "no path" in handle.message
     assert "entrance" in handle.message and "hallway_living_room" in handle.message
@@ -50,7 +50,7 @@ def test_closed_door_makes_the_goal_unreachable_with_a_reason() -> None:
 
 def test_a_door_closing_on_the_way_makes_the_robot_replan_or_fail() -> None:
     world = empty_apartment()
-    handle = world.base.navigate(world, LIVING_ROOM, 0.15, 0.3)
+    handle = world.base.navigate(world.nav, LIVING_ROOM, 0.15, 0.3)
     world.run_for(1.0)
     world.set_door("entrance", False, by="test")
     world.set_door("hallway_living_room", False, by="test")
@@ -61,7 +61,7 @@ def test_a_door_closing_on_the_way_makes_the_robot_replan_or_fail() -> None:
 
 def test_a_door_closing_leads_to_a_detour() -> None:
     world = empty_apartment()
-    handle = world.base.navigate(world, LIVING_ROOM, 0.15, 0.3)
+    handle = world.base.navigate(world.nav, LIVING_ROOM, 0.15, 0.3)
     world.run_for(0.5)
     world.set_door("hallway_living_room", False, by="test")
     wait(world, handle, 120.0)
@@ -89,7 +89,7 @@ def test_cancel_stops_the_robot() -> None:
 
 def test_stop_cancels_the_goal() -> None:
     world = empty_apartment()
-    handle = world.base.navigate(world, LIVING_ROOM, 0.15, 0.3)
+    handle = world.base.navigate(world.nav, LIVING_ROOM, 0.15, 0.3)
     world.run_for(2.0)
     SimRobot(world).base.stop()  # type: ignore[union-attr]
     assert handle.status is GoalStatus.CANCELLED
@@ -97,8 +97,8 @@ def test_stop_cancels_the_goal() -> None:
 
 def test_new_goal_preempts_the_old_one() -> None:
     world = empty_apartment()
-    first = world.base.navigate(world, LIVING_ROOM, 0.15, 0.3)
-    second = world.base.navigate(world, Pose2D(1.55, 2.5, 0.0), 0.15, 0.3)
+    first = world.base.navigate(world.nav, LIVING_ROOM, 0.15, 0.3)
+    second = world.base.navigate(world.nav, Pose2D(1.55, 2.5, 0.0), 0.15, 0.3)
     assert first.status is GoalStatus.FAILED and "preempted" in first.message
     wait(world, second, 30.0)
     assert second.status is GoalStatus.SUCCEEDED
@@ -133,9 +133,10 @@ def test_speed_limits_come_from_the_scenario() -> None:
 
 def test_bad_goals_fail_at_once() -> None:
     world = empty_apartment()
-    assert world.base.navigate(world, Pose2D(math.nan, 0.0), 0.1, 0.1).status is GoalStatus.FAILED
-    assert world.base.navigate(world, LIVING_ROOM, 0.0, 0.1).status is GoalStatus.FAILED
-    assert world.base.follow(world, []).status is GoalStatus.FAILED
-    inside_sofa = world.base.navigate(world, Pose2D(6.5, 3.95, 0.0), 0.15, 0.3)
+    nan_goal = world.base.navigate(world.nav, Pose2D(math.nan, 0.0), 0.1, 0.1)
+    assert nan_goal.status is GoalStatus.FAILED
+    assert world.base.navigate(world.nav, LIVING_ROOM, 0.0, 0.1).status is GoalStatus.FAILED
+    assert world.base.follow(world.nav, []).status is GoalStatus.FAILED
+    inside_sofa = world.base.navigate(world.nav, Pose2D(6.5, 3.95, 0.0), 0.15, 0.3)
     assert inside_sofa.status is GoalStatus.FAILED
     assert "inside an obstacle" in inside_sofa.message

@@ -45,15 +45,15 @@ def test_referee_script_runs_through() -> None:
     world = inspection(ListSink())
     world.run_for(3.5)
     goal = world.place_xyth("inspection_point")
-    nav = wait(world, world.base.navigate(world, Pose2D(*goal), 0.15, 0.3), 30.0)
+    nav = wait(world, world.base.navigate(world.nav, Pose2D(*goal), 0.15, 0.3), 30.0)
     assert nav.status is GoalStatus.SUCCEEDED
-    wait(world, world.robot_say("Hello, my name is Athome."), 10.0)
+    wait(world, world.speech.say("Hello, my name is Athome."), 10.0)
     said_at = world.t_s
-    first = wait(world, world.listen(8.0), 20.0)
+    first = wait(world, world.speech.listen(8.0), 20.0)
     assert first.result is not None and "continue" in first.result.text.lower()
     # The referee waited 5 s for the inspection, then spoke (13 words at 2.5 words/s).
     assert first.result.stamp_s - said_at == pytest.approx(5.0 + 13 / 2.5, abs=0.11)
-    second = wait(world, world.listen(10.0), 20.0)
+    second = wait(world, world.speech.listen(10.0), 20.0)
     assert second.result is not None
     assert second.result.stamp_s - first.result.stamp_s == pytest.approx(8.0, abs=0.06)
 
@@ -98,7 +98,7 @@ def test_go_to_walks_at_its_speed_around_walls() -> None:
         [person("w", "Walt", [1.0, 1.0, 0.0], script)], robot={"start": [1.55, 3.0, 0.0]}
     )
     w = world.person("w")
-    path = world.plan_walk((1.0, 1.0), world.place_xyth("living_room")[:2], False)
+    path = world.people_host.plan_walk((1.0, 1.0), world.place_xyth("living_room")[:2], False)
     assert path is not None
     length = float(np.sum(np.hypot(*np.diff(path, axis=0).T)))
     assert run_until(world, lambda: w.finished, 60.0)
@@ -166,7 +166,7 @@ def test_sit_on_a_given_seat() -> None:
     s = world.person("s")
     assert run_until(world, lambda: s.finished, 30.0)
     assert s.seat == "armchair_east" and s.sitting
-    assert (s.x_m, s.y_m, s.theta_rad) == world.seat_xyth("armchair_east")
+    assert (s.x_m, s.y_m, s.theta_rad) == world.house.seat_xyth("armchair_east")
 
 
 def test_sit_without_seat_waits_for_the_robot_to_point() -> None:
@@ -177,12 +177,12 @@ def test_sit_without_seat_waits_for_the_robot_to_point() -> None:
     s = world.person("s")
     world.run_for(5.0)
     assert not s.sitting and s.speed_mps == 0.0
-    point = world.point_at(7.1, 3.9, 0.5)  # at the right end of the sofa
+    point = world.gestures.point_at(7.1, 3.9, 0.5)  # at the right end of the sofa
     world.run_for(1.0)
     assert point.status is GoalStatus.ACTIVE, "pointing takes about 1.5 s"
     world.run_for(0.6)
     assert point.status is GoalStatus.SUCCEEDED
-    assert world.pointed[-1][1:] == (7.1, 3.9, 0.5)
+    assert world.gestures.pointed[-1][1:] == (7.1, 3.9, 0.5)
     assert run_until(world, lambda: s.finished, 30.0)
     assert s.seat == "sofa_right"
 
@@ -228,7 +228,7 @@ def test_follow_robot_keeps_a_metre_behind_until_the_place() -> None:
         [person("f", "Fay", [1.55, 0.6, 1.57], script)], robot={"start": [1.55, 1.6, 0.0]}
     )
     f = world.person("f")
-    handle = world.base.navigate(world, Pose2D(*world.place_xyth("living_room")), 0.15, 0.3)
+    handle = world.base.navigate(world.nav, Pose2D(*world.place_xyth("living_room")), 0.15, 0.3)
     gaps = []
     while not handle.status.done and world.t_s < 60.0:
         world.step()
@@ -246,7 +246,7 @@ def test_sit_prefers_a_free_seat_near_where_the_robot_points() -> None:
     world = world_with([host, guest], robot={"start": [4.0, 2.6, 0.0]})
     world.run_for(5.0)
     assert world.person("h").seat == "sofa_middle"
-    world.point_at(6.5, 3.9, 0.5)  # at the host
+    world.gestures.point_at(6.5, 3.9, 0.5)  # at the host
     assert run_until(world, lambda: world.person("g").finished, 30.0)
     assert world.person("g").seat in ("sofa_left", "sofa_right")
     assert world.person("h").seat == "sofa_middle"

@@ -34,18 +34,19 @@ def world_with(people: list[dict], error_rate: float = 0.0, **speech: object) ->
 
 def ask(world: SimWorld, question: str, listen_s: float = 6.0) -> Utterance | None:
     """Say ``question``, then listen; returns what the robot heard."""
-    wait(world, world.robot_say(question), 20.0)
-    heard = wait(world, world.listen(listen_s), listen_s + 10.0)
+    wait(world, world.speech.say(question), 20.0)
+    heard = wait(world, world.speech.listen(listen_s), listen_s + 10.0)
     assert heard.status is GoalStatus.SUCCEEDED
     return heard.result
 
 
 def test_saying_takes_words_over_voice_speed() -> None:
     world = world_with([])
-    handle = world.robot_say("What is your name?")  # 4 words at 2.5 words/s
+    handle = world.speech.say("What is your name?")  # 4 words at 2.5 words/s
     run_until(world, lambda: handle.status.done, 10.0)
     assert world.t_s == pytest.approx(1.6, abs=world.dt_s)
-    assert world.robot_sentences == [(pytest.approx(1.6, abs=world.dt_s), "What is your name?")]
+    said = world.speech.robot_sentences
+    assert said == [(pytest.approx(1.6, abs=world.dt_s), "What is your name?")]
 
 
 @pytest.mark.parametrize(
@@ -62,7 +63,7 @@ def test_people_answer_from_their_profile(question: str, answer: str) -> None:
     assert heard is not None and heard.text == answer
     assert 0.0 < heard.confidence <= 1.0
     # The answer starts about a second after the question and takes its words' time.
-    said_at = world.robot_sentences[-1][0]
+    said_at = world.speech.robot_sentences[-1][0]
     assert heard.stamp_s - said_at == pytest.approx(0.8 + len(answer.split()) / 2.5, abs=0.5)
 
 
@@ -91,7 +92,7 @@ def test_the_person_in_front_answers() -> None:
 def test_nobody_in_earshot_means_no_answer() -> None:
     far = sophie(start=[9.3, 0.9, math.pi])  # 5.6 m away, beyond the 4 m earshot
     world = world_with([far])
-    assert world.addressed_person() is None
+    assert world.speech.addressed_person() is None
     assert ask(world, "What is your name?", listen_s=4.0) is None
 
 
@@ -99,11 +100,11 @@ def test_robot_does_not_hear_people_beyond_earshot() -> None:
     talk = [{"do": "wait", "duration_s": 1.0}, {"do": "say", "text": "Hello robot"}]
     near = person("near", "Near", [5.0, 2.6, math.pi], talk)
     world = world_with([near])
-    heard = wait(world, world.listen(5.0), 10.0)
+    heard = wait(world, world.speech.listen(5.0), 10.0)
     assert heard.result is not None and heard.result.text == "Hello robot"
     far = person("far", "Far", [9.3, 0.9, math.pi], talk)
     world = world_with([far])
-    heard = wait(world, world.listen(5.0), 10.0)
+    heard = wait(world, world.speech.listen(5.0), 10.0)
     assert heard.status is GoalStatus.SUCCEEDED and heard.result is None
 
 
@@ -111,7 +112,7 @@ def test_listen_ignores_what_started_before_it() -> None:
     talk = [{"do": "say", "text": "one two three four five six"}]
     world = world_with([person("p", "P", [5.0, 2.6, math.pi], talk)])
     world.run_for(0.5)  # the sentence (2.4 s) is under way
-    heard = wait(world, world.listen(4.0), 10.0)
+    heard = wait(world, world.speech.listen(4.0), 10.0)
     assert heard.result is None
     assert world.t_s == pytest.approx(4.5, abs=world.dt_s)
 
@@ -119,19 +120,19 @@ def test_listen_ignores_what_started_before_it() -> None:
 def test_listen_waits_for_a_sentence_started_in_time() -> None:
     talk = [{"do": "wait", "duration_s": 1.0}, {"do": "say", "text": "one two three four five"}]
     world = world_with([person("p", "P", [5.0, 2.6, math.pi], talk)])
-    heard = wait(world, world.listen(1.5), 10.0)  # the sentence starts at 1 s, ends at 3 s
+    heard = wait(world, world.speech.listen(1.5), 10.0)  # the sentence starts at 1 s, ends at 3 s
     assert heard.result is not None and heard.result.text == "one two three four five"
     assert heard.result.stamp_s == pytest.approx(3.0)
 
 
 def test_listen_timeout_returns_none() -> None:
     world = world_with([])
-    handle = world.listen(2.0)
+    handle = world.speech.listen(2.0)
     world.run_for(1.9)
     assert handle.status is GoalStatus.ACTIVE
     world.run_for(0.2)
     assert handle.status is GoalStatus.SUCCEEDED and handle.result is None
-    assert world.listen(0.0).status is GoalStatus.FAILED
+    assert world.speech.listen(0.0).status is GoalStatus.FAILED
 
 
 def test_silence_returns_nothing() -> None:
@@ -154,7 +155,7 @@ def test_people_hear_the_robot_within_earshot() -> None:
     near = person("near", "Near", [5.5, 2.6, math.pi], listen)
     far = person("far", "Far", [9.3, 0.9, math.pi], listen)
     world = world_with([near, far])
-    wait(world, world.robot_say("Hello everyone."), 5.0)
+    wait(world, world.speech.say("Hello everyone."), 5.0)
     world.run_for(2.0)
     assert world.person("near").finished
     assert not world.person("far").finished
@@ -163,13 +164,13 @@ def test_people_hear_the_robot_within_earshot() -> None:
 
 def test_interrupted_sentence_is_not_heard() -> None:
     world = world_with([sophie()])
-    first = world.robot_say("What is your name?")
+    first = world.speech.say("What is your name?")
     world.run_for(0.5)
-    second = world.robot_say("Never mind.")
+    second = world.speech.say("Never mind.")
     assert first.status is GoalStatus.FAILED and "interrupted" in first.message
     wait(world, second, 5.0)
-    assert [text for _, text in world.robot_sentences] == ["Never mind."]
-    cancelled = world.robot_say("What is your drink?")
+    assert [text for _, text in world.speech.robot_sentences] == ["Never mind."]
+    cancelled = world.speech.say("What is your drink?")
     cancelled.cancel()
     world.run_for(3.0)
-    assert [text for _, text in world.robot_sentences] == ["Never mind."]
+    assert [text for _, text in world.speech.robot_sentences] == ["Never mind."]
