@@ -1,0 +1,177 @@
+"""Shirt and trouser regions of a person from their keypoints (seed 000: ROI from the joints).
+
+- **shirt**: the torso quadrilateral of the shoulders and hips (its upper
+  :data:`TORSO_SPAN`), pulled toward its centre
+  (``shrink``) so that arms and background at its sides stay out; without hips, a box below
+  the shoulders as deep as they are wide.
+- **trousers**: a band along each thigh (hip to knee), as wide as ``thigh_width`` times the
+  distance between the hips; without knees, the band runs down from the hips by half a
+  torso.
+
+Pixels near the arms (shoulder-elbow-wrist, as wide as ``arm_width`` times the hips'
+distance) are left out of both: a seated person's forearms rest on the thighs, and an arm
+held across the body hides the shirt. With a registered depth image, only pixels whose
+depth lies within ``depth_band_m`` of the depth at the region's own keypoints (neck,
+shoulders and hips for the shirt, hips and knees for the trousers) are kept (the wall or
+sofa behind, and depth-edge pixels, are dropped). Regions are flat pixel index arrays.
+"""
+
+from __future__ import annotations
+
+import warnings
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+from skills.perception.body3d import keypoint_depths
+from skills.perception.coco import (
+    L_ELBOW,
+    L_HIP,
+    L_KNEE,
+    L_SHOULDER,
+    L_WRIST,
+    NECK,
+    R_ELBOW,
+    R_HIP,
+    R_KNEE,
+    R_SHOULDER,
+    R_WRIST,
+)
+
+MIN_CONFIDENCE = 0.2
+TORSO_SPAN = 0.7
+"""The shirt region spans this fraction of the way from the shoulders to the hips."""
+
+
+@dataclass(frozen=True, slots=True)
+class RegionParams:
+    shrink: float = 0.3
+    thigh_width: float = 0.5
+    depth_band_m: float = 0.25
+    min_pixels: int = 12
+    arm_width: float = 0.45
+
+
+def _pt(kp: np.ndarray, i: int) -> np.ndarray | None:
+    return kp[i, :2].astype(np.float64) if kp[i, 2] > MIN_CONFIDENCE else None
+
+
+def _shirt_polygon(kp: np.ndarray, shrink: float) -> np.ndarray | None:
+    rs, ls = _pt(kp, R_SHOULDER), _pt(kp, L_SHOULDER)
+    rh, lh = _pt(kp, R_HIP), _pt(kp, L_HIP)
+    if rs is None or ls is None:
+        neck = _pt(kp, NECK)
+        if neck is None or (rh is None and lh is None):
+            return None
+        hip = np.mean([p for p in (rh, lh) if p is not None], axis=0)
+        half = 0.2 * np.linalg.norm(hip - neck)
+        side = np.array([half, 0.0])
+        poly = np.array([neck - side, neck + side, hip + side, hip - side])
+    elif rh is None or lh is None:
+        width = np.linalg.norm(ls - rs)
+        down = np.array([0.0, width])
+        poly = np.array([rs, ls, ls + down, rs + down])
+    else:
+        # The lower part of the torso stays out: a seated person's thighs come in front of it.
+        poly = np.array([rs, ls, ls + TORSO_SPAN * (lh - ls), rs + TORSO_SPAN * (rh - rs)])
+    centre = poly.mean(axis=0)
+    return centre + (1.0 - shrink) * (poly - centre)
+
+
+def _trouser_segments(kp: np.ndarray) -> list[tuple[np.ndarray, np.ndarray]]:
+    rh, lh = _pt(kp, R_HIP), _pt(kp, L_HIP)
+    neck = _pt(kp, NECK)
+    segs = []
+    for hip, knee in ((rh, _pt(kp, R_KNEE)), (lh, _pt(kp, L_KNEE))):
+        if hip is None:
+            continue
+        if knee is None:
+            if neck is None:
+                continue
+            knee = hip + 0.5 * (hip - neck)
+        segs.append((hip, knee))
+    return segs
+
+
+def _arm_segments(kp: np.ndarray) -> list[tuple[np.ndarray, np.ndarray]]:
+    segs = []
+    for chain in ((R_SHOULDER, R_ELBOW, R_WRIST), (L_SHOULDER, L_ELBOW, L_WRIST)):
+        pts = [_pt(kp, i) for i in chain]
+        for a, b in ((pts[0], pts[1]), (pts[1], pts[2])):
+            if a is not None and b is not None:
+                segs.append((a, b))
+    return segs
+
+
+def _line(mask: np.ndarray, a: np.ndarray, b: np.ndarray, value: int, thick: int) -> None:
+    pa, pb = np.rint(a).astype(int), np.rint(b).astype(int)
+    cv2.line(mask, (int(pa[0]), int(pa[1])), (int(pb[0]), int(pb[1])), value, thick)
+
+
+def _depth_filter(
+    idx: np.ndarray, depth_m: np.ndarray | None, ref_m: float, band_m: float
+) -> np.ndarray:
+    if depth_m is None or idx.size == 0:
+        return idx
+    z = depth_m.reshape(-1)[idx]
+    ok = np.isfinite(z)
+    if not ok.any():
+        return idx[:0]
+    if not np.isfinite(ref_m):
+        ref_m = float(np.median(z[ok]))
+    return idx[ok & (np.abs(z - ref_m) <= band_m)]
+
+
+def clothing_regions(
+    keypoints: np.ndarray,
+    shape_hw: tuple[int, int],
+    depth_m: np.ndarray | None = None,
+    params: RegionParams | None = None,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Flat pixel indices (into an image of ``shape_hw``) of the shirt and trouser regions of
+    one detection ``(18, 3)``; an empty array where a region cannot be placed or keeps fewer
+    than ``min_pixels`` pixels."""
+    p = params or RegionParams()
+    h, w = shape_hw
+    empty = np.zeros(0, dtype=np.int64)
+    out = []
+    ref = {"shirt": np.nan, "trousers": np.nan}
+    if depth_m is not None:
+        z = keypoint_depths(keypoints, depth_m)
+        with warnings.catch_warnings():  # no reading at any of them: nan
+            warnings.simplefilter("ignore", RuntimeWarning)
+            ref["shirt"] = float(np.nanmedian(z[[NECK, R_SHOULDER, L_SHOULDER, R_HIP, L_HIP]]))
+            ref["trousers"] = float(np.nanmedian(z[[R_HIP, L_HIP, R_KNEE, L_KNEE]]))
+    poly = _shirt_polygon(keypoints, p.shrink)
+    segs = _trouser_segments(keypoints)
+    for which in ("shirt", "trousers"):
+        pts = poly if which == "shirt" else (np.concatenate(segs) if segs else None)
+        if pts is None:
+            out.append(empty)
+            continue
+        x0, y0 = np.floor(pts.min(axis=0)).astype(int) - 4
+        x1, y1 = np.ceil(pts.max(axis=0)).astype(int) + 4
+        x0, y0, x1, y1 = max(x0, 0), max(y0, 0), min(x1, w - 1), min(y1, h - 1)
+        if x1 <= x0 or y1 <= y0:
+            out.append(empty)
+            continue
+        mask = np.zeros((y1 - y0 + 1, x1 - x0 + 1), dtype=np.uint8)
+        off = np.array([x0, y0])
+        hips = [s[0] for s in segs]
+        spread = np.linalg.norm(hips[0] - hips[1]) if len(hips) == 2 else 0.0
+        if which == "shirt":
+            cv2.fillConvexPoly(mask, np.rint(poly - off).astype(np.int32), 1)
+        else:
+            thick = max(2, round(p.thigh_width * spread))
+            for a, b in segs:
+                a2 = a + 0.15 * (b - a)  # start a little below the hip joint (belt, hands)
+                _line(mask, a2 - off, b - off, 1, thick)
+        arm_thick = max(2, round(p.arm_width * spread))
+        for a, b in _arm_segments(keypoints):
+            _line(mask, a - off, b - off, 0, arm_thick)
+        ys, xs = np.nonzero(mask)
+        idx = (ys + y0).astype(np.int64) * w + (xs + x0)
+        idx = _depth_filter(idx, depth_m, ref[which], p.depth_band_m)
+        out.append(idx if idx.size >= p.min_pixels else empty)
+    return out[0], out[1]

@@ -1,0 +1,48 @@
+"""Colour constancy: undoing the room light's colour cast and level before naming colours.
+
+The rooms of an arena are lit differently (a 2700 K bedroom is orange, a dim hallway dark,
+and a camera's white balance removes only part of it). The illuminant is estimated from the
+whole frame by the *shades of grey* family (Finlayson & Trezzi 2004): the per-channel
+Minkowski ``p``-mean of the pixels, ``p = 1`` being grey-world (Buchsbaum 1980) and large ``p``
+tending to white-patch (max-RGB). Very dark and clipped pixels are left out. The correction
+(a von Kries diagonal gain) maps that estimate to a neutral grey of level ``target``, so the
+cast and the exposure are both undone.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+DEFAULT_P = 4.0
+"""Minkowski norm of the illuminant estimate (between grey-world and white-patch)."""
+DEFAULT_TARGET = 0.62
+"""Level [0, 1] the estimated illuminant is mapped to."""
+_STRIDE = 2
+"""Every second row and column is enough for the estimate (a quarter of the pixels)."""
+
+
+def illuminant(rgb: np.ndarray, p: float = DEFAULT_P) -> np.ndarray:
+    """The estimated illuminant colour (3,) in [0, 1] of an (H, W, 3) uint8 RGB image."""
+    if rgb.ndim != 3 or rgb.shape[2] != 3 or rgb.size == 0:
+        raise ValueError(f"image must be a non-empty (H, W, 3) array, got shape {rgb.shape}")
+    px = rgb[::_STRIDE, ::_STRIDE].reshape(-1, 3).astype(np.float32) / 255.0
+    lum = px.mean(axis=1)
+    keep = (lum > 0.04) & (px.max(axis=1) < 0.995)
+    if keep.sum() < 16:
+        return np.full(3, 0.5, dtype=np.float32)
+    px = px[keep]
+    est = np.power(np.mean(np.power(px, p), axis=0), 1.0 / p)
+    return np.maximum(est, 1e-3).astype(np.float32)
+
+
+def correction_gain(
+    rgb: np.ndarray, p: float = DEFAULT_P, target: float = DEFAULT_TARGET
+) -> np.ndarray:
+    """Per-channel gains (3,) that map the frame's estimated illuminant to grey ``target``."""
+    return (target / illuminant(rgb, p)).astype(np.float32)
+
+
+def corrected(pixels_rgb: np.ndarray, gain: np.ndarray) -> np.ndarray:
+    """``pixels_rgb`` (..., 3) uint8 times ``gain``, as float32 RGB in [0, 1] and beyond (not
+    clipped: clipping a bright colour's strongest channel would shift its hue)."""
+    return pixels_rgb.astype(np.float32) * (gain / 255.0)

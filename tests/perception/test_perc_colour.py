@@ -1,0 +1,121 @@
+"""Clothing colour: regions from keypoints, colour constancy, k-means on hue, colour names."""
+
+from __future__ import annotations
+
+import cv2
+import numpy as np
+import pytest
+
+from skills.perception.clothing_colour import dominant_hsv, region_colour
+from skills.perception.clothing_regions import clothing_regions
+from skills.perception.coco import (
+    L_ELBOW,
+    L_HIP,
+    L_KNEE,
+    L_SHOULDER,
+    L_WRIST,
+    NECK,
+    R_ELBOW,
+    R_HIP,
+    R_KNEE,
+    R_SHOULDER,
+    R_WRIST,
+)
+from skills.perception.colour_constancy import corrected, correction_gain, illuminant
+from skills.perception.colour_names import BASIC_COLOURS, basic_name, fine_name, name_colour
+
+
+@pytest.mark.parametrize(
+    ("hsv", "name"),
+    [
+        ((240, 1.0, 1.0), "blue"),
+        ((240, 1.0, 0.3), "dark blue"),
+        ((0, 0.0, 0.05), "black"),
+        ((30, 0.03, 0.9), "white"),
+        ((200, 0.02, 0.5), "grey"),
+        ((200, 0.02, 0.35), "dark grey"),
+        ((0, 0.745, 0.647), "brown"),
+        ((350, 0.25, 1.0), "pink"),
+        ((39, 1.0, 1.0), "orange"),
+        ((60, 1.0, 1.0), "yellow"),
+        ((120, 1.0, 0.5), "green"),
+        ((300, 1.0, 0.5), "purple"),
+        ((0, 1.0, 1.0), "red"),
+        ((120, 0.4, 0.95), "light green"),
+        ((25, 0.8, 0.4), "brown"),
+    ],
+)
+def test_colour_names(hsv: tuple[float, float, float], name: str) -> None:
+    assert name_colour(*hsv).name == name
+    assert basic_name(*hsv)[0] in BASIC_COLOURS
+
+
+def test_fine_names_are_the_nearest_css_colour() -> None:
+    assert fine_name((0, 0, 128)) == "navy"
+    assert fine_name((250, 5, 5)) == "red"
+    assert fine_name((0, 120, 125)) == "teal"
+    assert name_colour(240, 1.0, 0.5).fine == "navy"
+
+
+def hsv_pixels(hues_deg: list[float], s: float = 1.0, v: float = 1.0) -> np.ndarray:
+    hsv = np.array([[[h, s, v] for h in hues_deg]], dtype=np.float32)
+    return cv2.cvtColor(hsv, cv2.COLOR_HSV2RGB)[0]
+
+
+def test_the_main_hue_cluster_wins_and_hue_wraps_at_red() -> None:
+    px = np.concatenate([hsv_pixels([230, 235, 240] * 20), hsv_pixels([0] * 25)])
+    h, s, v = dominant_hsv(px)
+    assert 228 < h < 242 and s == pytest.approx(1.0) and v == pytest.approx(1.0)
+    h, _, _ = dominant_hsv(hsv_pixels([355, 5, 358, 2] * 10))
+    assert min(h, 360 - h) < 5  # red, not the cyan a plain mean of 355 and 5 would give
+    assert region_colour((hsv_pixels([120] * 30, 1.0, 0.3) * 255).astype(np.uint8)).name == (
+        "dark green"
+    )
+    with pytest.raises(ValueError, match="non-empty"):
+        dominant_hsv(np.zeros((0, 3), dtype=np.uint8))
+
+
+def test_grey_world_removes_a_cast_and_the_exposure() -> None:
+    rng = np.random.default_rng(0)
+    albedo = rng.uniform(0.1, 0.9, size=(60, 80, 3))  # averages to grey
+    cast = np.array([1.3, 1.0, 0.6]) * 0.7  # a warm, dim room
+    img = np.clip(albedo * cast * 255, 0, 255).astype(np.uint8)
+    est = illuminant(img, p=1.0)
+    assert est / est[1] == pytest.approx(cast / cast[1], rel=0.05)
+    gain = correction_gain(img, p=1.0, target=0.5)
+    out = corrected(img, gain)
+    assert out.reshape(-1, 3).mean(axis=0) == pytest.approx([0.5, 0.5, 0.5], abs=0.02)
+    with pytest.raises(ValueError, match="non-empty"):
+        illuminant(np.zeros((0, 0, 3), dtype=np.uint8))
+
+
+def person() -> np.ndarray:
+    det = np.zeros((18, 3))
+    pts = {NECK: (100, 40), R_SHOULDER: (80, 40), L_SHOULDER: (120, 40), R_HIP: (88, 110),
+           L_HIP: (112, 110), R_KNEE: (88, 160), L_KNEE: (112, 160), R_ELBOW: (74, 75),
+           R_WRIST: (72, 105), L_ELBOW: (126, 75), L_WRIST: (128, 105)}  # fmt: skip
+    for i, uv in pts.items():
+        det[i] = (*uv, 0.8)
+    return det
+
+
+def test_regions_lie_on_the_torso_and_thighs_and_avoid_the_arms() -> None:
+    shirt, trousers = clothing_regions(person(), (240, 320))
+    v, u = np.divmod(shirt, 320)
+    assert shirt.size > 200 and 40 <= v.min() and v.max() <= 110 and 80 < u.min() and u.max() < 120
+    v, u = np.divmod(trousers, 320)
+    assert trousers.size > 100 and v.min() > 110 and v.max() <= 165
+    # An arm across the chest takes its pixels out of the shirt.
+    across = person()
+    across[R_ELBOW, :2], across[R_WRIST, :2] = (100, 70), (120, 70)
+    crossed, _ = clothing_regions(across, (240, 320))
+    assert crossed.size < shirt.size and not np.isin(70 * 320 + 110, crossed)
+
+
+def test_depth_keeps_the_body_and_drops_what_is_behind() -> None:
+    depth = np.full((240, 320), 4.0, dtype=np.float32)  # the wall
+    depth[:, 90:111] = 2.0  # the body is narrower than the shirt polygon
+    shirt, _ = clothing_regions(person(), (240, 320), depth)
+    u = shirt % 320
+    assert shirt.size > 50 and u.min() >= 90 and u.max() <= 110
+    assert clothing_regions(np.zeros((18, 3)), (240, 320))[0].size == 0
