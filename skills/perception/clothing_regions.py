@@ -1,9 +1,10 @@
 """Shirt and trouser regions of a person from their keypoints (seed 000: ROI from the joints).
 
 - **shirt**: the torso quadrilateral of the shoulders and hips (its upper
-  :data:`TORSO_SPAN`), pulled toward its centre
-  (``shrink``) so that arms and background at its sides stay out; without hips, a box below
-  the shoulders as deep as they are wide.
+  :data:`TORSO_SPAN`), pulled toward its centre (``shrink``) so that arms and background at
+  its sides stay out; in profile (shoulders overlapping) or with a shoulder missing, a band
+  along the spine from the neck; without hips (below the image), a box under the shoulders
+  as deep as they are wide.
 - **trousers**: a band along each thigh (hip to knee), as wide as ``thigh_width`` times the
   distance between the hips; without knees, the band runs down from the hips by half a
   torso.
@@ -41,6 +42,8 @@ from skills.perception.coco import (
 
 MIN_CONFIDENCE = 0.2
 TORSO_SPAN = 0.7
+PROFILE_SHOULDERS = 0.45
+"""Shoulders closer than this many torso lengths in the image: a profile view."""
 """The shirt region spans this fraction of the way from the shoulders to the hips."""
 
 
@@ -60,23 +63,35 @@ def _pt(kp: np.ndarray, i: int) -> np.ndarray | None:
 def _shirt_polygon(kp: np.ndarray, shrink: float) -> np.ndarray | None:
     rs, ls = _pt(kp, R_SHOULDER), _pt(kp, L_SHOULDER)
     rh, lh = _pt(kp, R_HIP), _pt(kp, L_HIP)
-    if rs is None or ls is None:
-        neck = _pt(kp, NECK)
-        if neck is None or (rh is None and lh is None):
-            return None
-        hip = np.mean([p for p in (rh, lh) if p is not None], axis=0)
-        half = 0.2 * np.linalg.norm(hip - neck)
+    neck = _pt(kp, NECK)
+    hips = [p for p in (rh, lh) if p is not None]
+    shoulders = [p for p in (rs, ls) if p is not None]
+    if rs is not None and ls is not None and rh is not None and lh is not None:
+        top, hip = (rs + ls) / 2, (rh + lh) / 2
+        if np.linalg.norm(ls - rs) >= PROFILE_SHOULDERS * np.linalg.norm(hip - top):
+            # The lower torso stays out: a seated person's thighs come in front of it.
+            poly = np.array([rs, ls, ls + TORSO_SPAN * (lh - ls), rs + TORSO_SPAN * (rh - rs)])
+            centre = poly.mean(axis=0)
+            return centre + (1.0 - shrink) * (poly - centre)
+    top = neck if neck is not None else (np.mean(shoulders, axis=0) if shoulders else None)
+    if top is None:
+        return None
+    if hips:  # a profile (shoulders overlapping) or a missing shoulder: a band along the spine
+        hip = top + TORSO_SPAN * (np.mean(hips, axis=0) - top)
+        half = 0.25 * np.linalg.norm(hip - top)
         side = np.array([half, 0.0])
-        poly = np.array([neck - side, neck + side, hip + side, hip - side])
-    elif rh is None or lh is None:
-        width = np.linalg.norm(ls - rs)
-        down = np.array([0.0, width])
-        poly = np.array([rs, ls, ls + down, rs + down])
+        return np.array([top - side, top + side, hip + side, hip - side])
+    # No hips (below the image): a box under the shoulders, as deep as they are wide.
+    if rs is not None and ls is not None:
+        width = float(np.linalg.norm(ls - rs))
+    elif shoulders and neck is not None:
+        width = 2.0 * float(np.linalg.norm(shoulders[0] - neck))
     else:
-        # The lower part of the torso stays out: a seated person's thighs come in front of it.
-        poly = np.array([rs, ls, ls + TORSO_SPAN * (lh - ls), rs + TORSO_SPAN * (rh - rs)])
-    centre = poly.mean(axis=0)
-    return centre + (1.0 - shrink) * (poly - centre)
+        return None
+    half = 0.5 * (1.0 - shrink) * width
+    x0, x1 = top[0] - half, top[0] + half
+    y0, y1 = top[1] + 0.15 * width, top[1] + width
+    return np.array([[x0, y0], [x1, y0], [x1, y1], [x0, y1]])
 
 
 def _trouser_segments(kp: np.ndarray) -> list[tuple[np.ndarray, np.ndarray]]:

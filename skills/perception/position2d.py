@@ -20,6 +20,7 @@ the calibration person is placed nearer than they are.
 
 from __future__ import annotations
 
+import functools
 import json
 import math
 from dataclasses import dataclass
@@ -139,6 +140,12 @@ def load_calibration(path: Path | None = None) -> LimbCalibration:
     if not isinstance(data, dict):
         raise ValueError(f"{path}: not a limb calibration table (not a JSON object)")
     return LimbCalibration.from_dict(data, str(path))
+
+
+@functools.cache
+def shipped_calibration() -> LimbCalibration:
+    """The shipped table (read once; the table is immutable)."""
+    return load_calibration()
 
 
 def limb_lengths_px(

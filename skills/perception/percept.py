@@ -1,0 +1,199 @@
+"""The per-frame people pipeline: one :class:`PersonPercept` per person in a camera frame.
+
+For each detection of a :class:`~executive.port.CameraFrame`: seed 001's certainty filter
+(keeping the ``max_people`` best), 3D body parts and centre from depth, the flat-"person"
+test, position (RGB-D centre, else seed 000's 2D-only estimate), orientation (seed 000's
+continuous estimate and seed 001's four-way class, both turned into the map frame), body and
+hand posture, and the shirt and trouser colours under a per-frame colour-constancy
+correction. Nothing here is tracked over time: re-identification, waving
+(:class:`~skills.perception.hand_posture.WaveDetector`) and fusion belong to whoever keeps
+people across frames.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from executive.port import CameraFrame
+from skills.perception.body3d import Body3D, body_parts_3d
+from skills.perception.candidates import MIN_CERTAINTY, certainty, select_candidates
+from skills.perception.clothing_colour import region_colour
+from skills.perception.clothing_regions import clothing_regions
+from skills.perception.colour_constancy import corrected, correction_gain
+from skills.perception.colour_names import ColourName
+from skills.perception.flat_filter import FlatFilter
+from skills.perception.hand_posture import HandPosture, hand_posture
+from skills.perception.orientation import (
+    FourWay,
+    continuous_relative_rad,
+    four_way,
+    heading_in_map,
+    line_of_sight_rad,
+)
+from skills.perception.position2d import (
+    LimbCalibration,
+    Position2D,
+    position_2d,
+    shipped_calibration,
+)
+from skills.perception.posture import BodyPosture, body_posture
+from world_model.geometry import Pose2D
+from world_model.people import Clothing, PersonObservation, Posture
+
+
+@dataclass(frozen=True, slots=True)
+class PerceptionConfig:
+    """What the per-frame pipeline keeps and how (see each module for the algorithms)."""
+
+    min_certainty: float = MIN_CERTAINTY
+    max_people: int | None = 8
+    flat_filter: FlatFilter = field(default_factory=FlatFilter)
+    keep_flat: bool = False
+    """Return flat candidates (pictures, TVs) too, marked ``flat`` (default: drop them)."""
+    colours: bool = True
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class PersonPercept:
+    """Everything one frame says about one detected person (map frame, SI units).
+
+    ``position_xy_m`` is the RGB-D body centre on the floor when depth gave one, else the
+    2D-only estimate (``position_source`` says which); ``heading_rad`` is seed 000's
+    continuous orientation and ``four_way`` seed 001's class (``four_way_heading_rad`` its
+    heading), both in the map frame; colours are ``None`` when the region was not seen.
+    """
+
+    keypoints: np.ndarray
+    certainty: float
+    box_px: tuple[float, float, float, float]
+    body: Body3D | None
+    flat: bool
+    position_xy_m: tuple[float, float] | None
+    position_source: str
+    position_2d: Position2D | None
+    range_m: float
+    heading_rad: float | None
+    four_way: FourWay
+    four_way_heading_rad: float | None
+    posture: BodyPosture
+    hand: HandPosture
+    upper_colour: ColourName | None
+    lower_colour: ColourName | None
+
+    def observation(self, source: str = "camera") -> PersonObservation | None:
+        """This percept as a world-model observation (``None`` without a position)."""
+        if self.position_xy_m is None:
+            return None
+        theta = self.heading_rad if self.heading_rad is not None else 0.0
+        posture = None if self.posture is BodyPosture.UNKNOWN else Posture(self.posture.value)
+        clothing = None
+        if self.upper_colour is not None or self.lower_colour is not None:
+            clothing = Clothing(
+                upper_colour=self.upper_colour.name if self.upper_colour else None,
+                lower_colour=self.lower_colour.name if self.lower_colour else None,
+            )
+        return PersonObservation(
+            pose=Pose2D(*self.position_xy_m, theta), posture=posture, clothing=clothing,
+            source=source,
+        )  # fmt: skip
+
+
+def _box(kp: np.ndarray) -> tuple[float, float, float, float]:
+    seen = kp[:, 2] > 0
+    u, v = kp[seen, 0], kp[seen, 1]
+    return float(u.min()), float(v.min()), float(u.max()), float(v.max())
+
+
+def perceive_frame(
+    frame: CameraFrame,
+    config: PerceptionConfig | None = None,
+    table: LimbCalibration | None = None,
+) -> list[PersonPercept]:
+    """The people in one frame, most certain first (flat ones dropped unless ``keep_flat``).
+
+    ``table`` is the 2D-only distance calibration (default: the shipped one). A frame whose
+    images are empty or mis-shaped is a ValueError naming the problem.
+    """
+    cfg = config or PerceptionConfig()
+    kps = np.asarray(frame.keypoints, dtype=np.float64)
+    h, w = frame.intrinsics.height_px, frame.intrinsics.width_px
+    if frame.rgb.shape != (h, w, 3) or frame.depth_m.shape != (h, w):
+        raise ValueError(
+            f"camera frame: rgb {frame.rgb.shape} and depth {frame.depth_m.shape} do not match "
+            f"the intrinsics' {w}x{h} image"
+        )
+    if kps.ndim != 3 or kps.shape[1:] != (18, 3):
+        raise ValueError(f"camera frame: keypoints must be (P, 18, 3), got {kps.shape}")
+    keep = select_candidates(kps, cfg.min_certainty, cfg.max_people)
+    if keep.size == 0:
+        return []
+    table = table if table is not None else shipped_calibration()
+    gain = correction_gain(frame.rgb) if cfg.colours else None
+    flat_rgb = frame.rgb.reshape(-1, 3)
+    cam_xy = (frame.camera_pose.position_m[0], frame.camera_pose.position_m[1])
+    out = []
+    for i in keep:
+        kp = kps[i]
+        body = body_parts_3d(kp, frame.depth_m, frame.intrinsics, frame.camera_pose)
+        if body.centre_m is None:
+            body_or_none = None
+            flat = False
+        else:
+            body_or_none = body
+            flat = cfg.flat_filter.is_flat(body)
+        if flat and not cfg.keep_flat:
+            continue
+        pos2d = position_2d(kp, frame.intrinsics, frame.camera_pose, table)
+        if body_or_none is not None:
+            c = body_or_none.centre_m
+            assert c is not None
+            xy: tuple[float, float] | None = (float(c[0]), float(c[1]))
+            source = "rgbd"
+        elif pos2d is not None:
+            xy, source = pos2d.xy_m, "2d"
+        else:
+            xy, source = None, "none"
+        if xy is not None:
+            los = line_of_sight_rad(cam_xy, xy)
+            rng_m = math.hypot(xy[0] - cam_xy[0], xy[1] - cam_xy[1])
+        else:
+            los, rng_m = None, math.nan
+        fw = four_way(kp)
+        upper = lower = None
+        if gain is not None:
+            shirt, trousers = clothing_regions(kp, (h, w), frame.depth_m)
+            if shirt.size:
+                upper = region_colour(corrected(flat_rgb[shirt], gain))
+            if trousers.size:
+                lower = region_colour(corrected(flat_rgb[trousers], gain))
+        out.append(
+            PersonPercept(
+                keypoints=kp,
+                certainty=float(certainty(kp)),
+                box_px=_box(kp),
+                body=body_or_none,
+                flat=flat,
+                position_xy_m=xy,
+                position_source=source,
+                position_2d=pos2d,
+                range_m=rng_m,
+                heading_rad=None
+                if los is None
+                else heading_in_map(continuous_relative_rad(kp), los),
+                four_way=fw,
+                four_way_heading_rad=None if los is None else heading_in_map(fw.relative_rad, los),
+                posture=body_posture(
+                    kp,
+                    frame.intrinsics,
+                    frame.camera_pose,
+                    parts_m=None if body_or_none is None else body_or_none.parts_m,
+                ),  # fmt: skip
+                hand=hand_posture(kp),
+                upper_colour=upper,
+                lower_colour=lower,
+            )
+        )
+    return out
