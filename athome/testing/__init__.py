@@ -27,6 +27,13 @@ from athome.testing.assertions import (
     status,
     step,
 )
+from athome.testing.golden import (
+    LOCATION_FIELDS,
+    WALL_CLOCK_FIELDS,
+    Divergence,
+    first_divergence,
+    save_golden,
+)
 from athome.testing.scenarios import (
     Scenario,
     ScenarioError,
@@ -38,9 +45,13 @@ from athome.testing.scenarios import (
     without_person,
     write_scenario,
 )
+from athome.testing.seeds import seed_sweep, seeds
 from athome.testing.trial import Line, NodeStatus, Trial, rerun_command, run_trial
 
 __all__ = [
+    "LOCATION_FIELDS",
+    "WALL_CLOCK_FIELDS",
+    "Divergence",
     "Expect",
     "Line",
     "NodeStatus",
@@ -52,14 +63,18 @@ __all__ = [
     "derive",
     "door_stays_closed",
     "event",
+    "first_divergence",
     "heard",
     "load",
     "never_speaks",
     "rerun_command",
     "run_trial",
     "said",
+    "save_golden",
     "scenario_data",
     "scored",
+    "seed_sweep",
+    "seeds",
     "status",
     "step",
     "without_person",

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -272,4 +273,37 @@ class TrialAssertions:
             raise self.fail(
                 f"expected no collision; {len(hits)} collision(s), the first with {what} at "
                 f"{c.t:.1f} s ({x:.2f}, {y:.2f})"
+            )
+
+    def assert_same_decisions(
+        self,
+        golden: Path,
+        *,
+        update: bool = False,
+        pose_tol_m: float = 0.05,
+        angle_tol_rad: float = 0.05,
+        time_tol_s: float | None = 0.5,
+    ) -> None:
+        """This trial makes the same decisions as the golden trace ``golden`` (see
+        :mod:`athome.testing.golden` for what is compared). ``update=True`` (pytest:
+        ``--athome-update-golden``) records this trial as the golden trace instead."""
+        from athome.testing.golden import first_divergence, save_golden
+
+        golden = Path(golden)
+        if update:
+            save_golden(self.trace.path, golden)
+            return
+        if not golden.is_file():
+            raise self.fail(
+                f"no golden trace {golden}; record it once with --athome-update-golden "
+                "(pytest) or update=True, check it in, and rerun"
+            )
+        div = first_divergence(
+            golden, self.trace, pose_tol_m=pose_tol_m, angle_tol_rad=angle_tol_rad,
+            time_tol_s=time_tol_s,
+        )  # fmt: skip
+        if div is not None:
+            raise self.fail(
+                f"the trial departs from the golden trace {golden} (A) ; this run is B\n{div}\n"
+                f"  compare: athome diff-trace {golden} {self.trace.path}"
             )

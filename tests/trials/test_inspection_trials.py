@@ -107,3 +107,20 @@ def test_a_noisy_recogniser_makes_the_robot_listen_again(tmp_path: Path) -> None
         assert heard_events[-1].data["text"] is not None
         listens.append(len(heard_events))
     assert max(listens) > 1, "some trial must have needed a second listening window"
+
+
+GOLDEN = Path(__file__).with_name("data") / "golden" / "inspection_seed1.jsonl"
+
+
+def test_inspection_makes_the_decisions_of_its_golden_trace(athome_trial) -> None:  # type: ignore[no-untyped-def]
+    """Seed 1 as recorded (re-record with --athome-update-golden after an intended change)."""
+    trial = athome_trial("inspection", "apartment_inspection", seed=1)
+    athome_trial.golden(trial, GOLDEN)
+
+
+@pytest.mark.athome_seeds("1-4")
+def test_inspection_sweep_scores_full_marks(athome_trial, athome_seed: int) -> None:  # type: ignore[no-untyped-def]
+    trial = athome_trial("inspection")
+    assert trial.seed == athome_seed
+    trial.assert_score(300)
+    trial.assert_said("my name is", within_s=30.0)
