@@ -12,7 +12,9 @@ file. Errors are one line on stderr, never a traceback.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
+import logging
 import os
 import sys
 import time
@@ -57,8 +59,14 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--seed", type=int, default=0)
     run.add_argument("--rules", default=None, help="rulebook year (default: the newest)")
     run.add_argument("--adapter", default="sim", help="robot adapter (default: sim)")
-    run.add_argument("--record", type=Path, default=None, metavar="DIR",
-                     help="write trace.jsonl and the report into DIR")  # fmt: skip
+    run.add_argument(
+        "--record",
+        default=None,
+        metavar="DIR",
+        help="write trace.jsonl and the report into DIR (a new or empty one)",
+    )
+    run.add_argument("--force", action="store_true",
+                     help="with --record: replace the trace and report already in DIR")  # fmt: skip
     run.add_argument("--tick-hz", type=float, default=10.0)
     run.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
                      help="a task parameter (repeatable; overrides the scenario's)")  # fmt: skip
@@ -71,7 +79,7 @@ def _parser() -> argparse.ArgumentParser:
     tree.add_argument("--rules", default=None)
 
     replay = sub.add_parser("replay", help="rebuild the report of a recorded trial")
-    replay.add_argument("dir", type=Path)
+    replay.add_argument("dir", metavar="DIR", help="the run's record dir (holding trace.jsonl)")
 
     for name, register in command_plugins():
         try:
@@ -153,8 +161,8 @@ def cmd_tree(args: argparse.Namespace) -> int:
 
 def cmd_run(args: argparse.Namespace) -> int:
     from executive.params import ParamsError, parse_param_args
+    from executive.record import RecordDirError, prepare_record_dir, remove_record_files
     from executive.runner import MAX_TICK_HZ, MIN_TICK_HZ, RunConfig, Runner
-    from executive.trace import trace_path
 
     task = _task(args.task)
     rules = _rules(task, args.rules)
@@ -163,7 +171,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     except ParamsError as exc:
         raise CliError(str(exc), EXIT_USAGE) from exc
     try:  # RunConfig is the one place the tick rate is checked (it also refuses NaN)
-        config = RunConfig(tick_hz=args.tick_hz, record_dir=args.record)
+        config = RunConfig(tick_hz=args.tick_hz)
     except ValueError as exc:
         raise CliError(
             f"--tick-hz must be between {MIN_TICK_HZ:g} and {MAX_TICK_HZ:g} (Hz), "
@@ -172,8 +180,15 @@ def cmd_run(args: argparse.Namespace) -> int:
         ) from exc
     if not 0 <= args.seed <= MAX_SEED:
         raise CliError(f"--seed must be between 0 and {MAX_SEED}, got {args.seed}", EXIT_USAGE)
-    if args.record is not None and trace_path(args.record).exists():
-        raise CliError(f"{args.record}: already holds a trace; refusing to overwrite", EXIT_USAGE)
+    record: Path | None = None
+    if args.record is not None:
+        if not args.record.strip():  # Path("") would be the current directory
+            raise CliError("--record: empty path; give a directory", EXIT_USAGE)
+        try:
+            record = prepare_record_dir(args.record, force=args.force)
+        except RecordDirError as exc:
+            raise CliError(f"--record: {exc}", EXIT_USAGE) from exc
+        config = dataclasses.replace(config, record_dir=record)
     try:
         sheet = task.score_sheet(rules)
         factory = load_adapter(args.adapter)
@@ -194,32 +209,100 @@ def cmd_run(args: argparse.Namespace) -> int:
 
     scenario = str(args.scenario) if args.scenario is not None else task.default_scenario
     try:
-        runner = Runner(
+        runner: Runner | None = Runner(
             task, session, rules=rules, seed=args.seed, scenario=scenario,
             config=config, params=params,
         )  # fmt: skip
+        crash: BaseException | None = None
     except ParamsError as exc:
         session.close()
         raise CliError(str(exc), EXIT_USAGE) from exc
-    live = None if args.quiet else _LiveProgress()
-    runner.on_tick = None if live is None else live.update
+    except Exception as exc:  # the runner itself failed: still close the session, say why
+        runner, crash = None, exc
     try:
-        result = runner.run()
+        if runner is not None:
+            if record is not None and args.force:
+                remove_record_files(record)
+            live = None if args.quiet else _LiveProgress()
+            runner.on_tick = None if live is None else live.update
+            try:
+                runner.run()
+            except (Exception, KeyboardInterrupt) as exc:  # the report still shows the record
+                crash = exc
+            finally:
+                if live is not None:
+                    live.close()
+    except RecordDirError as exc:
+        raise CliError(f"--record: {exc}", EXIT_USAGE) from exc
     finally:
-        if live is not None:
-            live.close()
         session.close()
+    return _after_run(args, task, rules, scenario, runner, crash, record)
 
-    if args.record is not None:
-        from executive.report import write_report
-        from executive.trace_reader import load_trace
 
-        write_report(load_trace(args.record), args.record)
+def _after_run(
+    args: argparse.Namespace,
+    task: TaskDefinition,
+    rules: str,
+    scenario: str,
+    runner: Any,
+    crash: BaseException | None,
+    record: Path | None,
+) -> int:
+    """Report whatever was recorded, print the summary and the ``--json`` line, then raise
+    one error line for a crash or a failed write (exit 1), or the interrupt."""
+    from executive.trace import WriteError
 
-    _print_summary(result, args.record)
+    result = None if runner is None else runner.result
+    errors: list[str] = []
+    why = "" if crash is None else f"{type(crash).__name__}: {crash}"
+    if isinstance(crash, WriteError):  # the trace could not be created
+        errors.append(str(crash))
+    elif crash is not None and not isinstance(crash, KeyboardInterrupt):
+        errors.append(f"the trial crashed: {why}")
+    reported = False
+    if result is not None and result.record_error is not None:  # the disk filled up
+        errors.append(
+            f"{result.record_error}; no report written (free some space, then "
+            f"athome replay {record})"
+        )
+    elif record is not None:
+        reported = _write_run_report(record, errors)
+    if result is not None:
+        _print_summary(result, record if reported else None)
     if args.json:
-        sys.stdout.write(json.dumps(result.as_json(), separators=(",", ":")) + "\n")
+        line = (
+            result.as_json()
+            if result is not None
+            else {"task": task.name, "rules": rules, "seed": args.seed, "scenario": scenario,
+                  "outcome": "FAILURE", "reason": f"aborted: {why}"}
+        )  # fmt: skip
+        line["error"] = "; ".join(errors) or None
+        sys.stdout.write(json.dumps(line, separators=(",", ":")) + "\n")
+    if isinstance(crash, KeyboardInterrupt):
+        raise crash
+    if errors:
+        raise CliError("; ".join(errors))
     return 0
+
+
+def _write_run_report(record: Path, errors: list[str]) -> bool:
+    """Write the report of ``record``'s trace if it has one; problems go to ``errors``."""
+    from executive.report import write_report
+    from executive.trace import WriteError, trace_path
+    from executive.trace_reader import TraceError, load_trace
+
+    file = trace_path(record)
+    if not file.is_file() or file.stat().st_size == 0:
+        return False  # nothing was recorded
+    try:
+        write_report(load_trace(record), record)
+    except TraceError as exc:
+        errors.append(f"no report: {exc}")
+        return False
+    except WriteError as exc:
+        errors.append(str(exc))
+        return False
+    return True
 
 
 class _LiveProgress:
@@ -263,14 +346,29 @@ def _print_summary(r: TrialResult, record: Path | None) -> None:
 
 
 def cmd_replay(args: argparse.Namespace) -> int:
+    """Rebuild the report of a run directory in place (never beside an arbitrary file)."""
     from executive.report import report_text, write_report
+    from executive.trace import TRACE_FILE, WriteError
     from executive.trace_reader import TraceError, load_trace
 
+    if not args.dir.strip():
+        raise CliError("replay: empty path; give the run's record dir", EXIT_USAGE)
+    run_dir = Path(args.dir)
+    if not run_dir.is_dir():
+        what = "does not exist" if not (run_dir.exists() or run_dir.is_symlink()) else ("is a file")
+        raise CliError(
+            f"{run_dir}: {what}; athome replay takes the directory a run recorded into "
+            f"(the one holding {TRACE_FILE})",
+            EXIT_USAGE,
+        )
     try:
-        trace = load_trace(args.dir)
+        trace = load_trace(run_dir)
     except TraceError as exc:
         raise CliError(str(exc), EXIT_USAGE) from exc
-    paths = write_report(trace, args.dir if args.dir.is_dir() else args.dir.parent)
+    try:
+        paths = write_report(trace, run_dir)
+    except WriteError as exc:
+        raise CliError(str(exc)) from exc
     print(report_text(trace))
     for w in trace.warnings:
         print(f"warning: {w}", file=sys.stderr)
@@ -278,8 +376,30 @@ def cmd_replay(args: argparse.Namespace) -> int:
     return 0
 
 
+class _OneLine(logging.Formatter):
+    """Log records as one line each: the message, then the exception's type and message
+    instead of its traceback (ATHOME_DEBUG=1 keeps tracebacks)."""
+
+    def format(self, record: logging.LogRecord) -> str:
+        text = f"athome: {record.levelname.lower()}: {record.getMessage()}"
+        if record.exc_info and record.exc_info[1] is not None:
+            exc = record.exc_info[1]
+            text += f" ({type(exc).__name__}: {exc})"
+        return " ".join(text.splitlines())
+
+
+def _one_line_logging() -> None:
+    if os.environ.get("ATHOME_DEBUG") or logging.getLogger().handlers:
+        return
+    handler = logging.StreamHandler(sys.stderr)
+    handler.setFormatter(_OneLine())
+    handler.setLevel(logging.WARNING)
+    logging.getLogger().addHandler(handler)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     args = _parser().parse_args(argv)
+    _one_line_logging()
     started = time.perf_counter()
     try:
         if args.command == "tasks":

@@ -28,11 +28,12 @@ from matplotlib.patches import Patch
 from matplotlib.path import Path as MplPath
 
 from executive import events as ev
+from executive.record import REPORT_FILES, write_atomically
 from executive.trace_reader import TimelineEntry, Trace, TraceEvent, Track
 from world_model.places import point_in_polygon, polygon_centroid
 
 FORMATS = ("md", "html", "png")
-FILE_NAMES = {"md": "report.md", "html": "report.html", "png": "topview.png"}
+FILE_NAMES = dict(zip(FORMATS, REPORT_FILES, strict=True))
 FIG_SIZE_IN = (8.0, 6.0)
 FIG_DPI = 110
 INCOMPLETE = "incomplete trace (no end record)"
@@ -688,7 +689,10 @@ def topview_png(trace: Trace) -> bytes:
 def write_report(trace: Trace, out_dir: Path, *, formats: Sequence[str] = FORMATS) -> list[Path]:
     """Write the report files chosen by ``formats`` into ``out_dir``; returns their paths.
 
-    The HTML page embeds the top view as a base64 PNG, so it stands alone.
+    The HTML page embeds the top view as a base64 PNG, so it stands alone. Each file is
+    written to a temporary name and renamed into place, so it is either the old file or the
+    whole new one; a write error (a full disk) raises :class:`~executive.record.WriteError`
+    naming the file, after the files before it were written.
     """
     unknown = [f for f in formats if f not in FORMATS]
     if unknown:
@@ -697,18 +701,17 @@ def write_report(trace: Trace, out_dir: Path, *, formats: Sequence[str] = FORMAT
     out_dir.mkdir(parents=True, exist_ok=True)
     png = topview_png(trace) if ("png" in formats or "html" in formats) else None
     summary = _summarise(trace)  # once for both text formats
-    written = []
+    contents: list[tuple[str, bytes]] = []
     if "md" in formats:
-        path = out_dir / FILE_NAMES["md"]
         image = FILE_NAMES["png"] if "png" in formats else None
-        path.write_text(_markdown(summary, image), encoding="utf-8")
-        written.append(path)
+        contents.append(("md", _markdown(summary, image).encode("utf-8")))
     if "html" in formats:
-        path = out_dir / FILE_NAMES["html"]
-        path.write_text(_html(summary, png), encoding="utf-8")
-        written.append(path)
+        contents.append(("html", _html(summary, png).encode("utf-8")))
     if "png" in formats and png is not None:
-        path = out_dir / FILE_NAMES["png"]
-        path.write_bytes(png)
+        contents.append(("png", png))
+    written = []
+    for fmt, data in contents:
+        path = out_dir / FILE_NAMES[fmt]
+        write_atomically(path, data)
         written.append(path)
     return written

@@ -119,9 +119,11 @@ class TrialResult:
     wall_time_s: float
     ticks: int
     trace_path: Path | None
+    record_error: str | None = None
+    """Why the trace stopped early (a full disk), naming the file; None if it is whole."""
 
     def as_json(self) -> dict[str, Any]:
-        """A JSON-ready summary (the CLI's ``--json`` line)."""
+        """A JSON-ready summary (the CLI's ``--json`` line; ``error`` is the record error)."""
         return {
             "task": self.task,
             "rules": self.rules,
@@ -136,6 +138,7 @@ class TrialResult:
             "wall_time_s": round(self.wall_time_s, 3),
             "ticks": self.ticks,
             "trace_path": None if self.trace_path is None else str(self.trace_path),
+            "error": self.record_error,
         }
 
 
@@ -468,6 +471,7 @@ class Runner:
                     score_sheet=self.sheet, params=params_json(self.params),
                 )  # fmt: skip
                 self.writer.arena(self.session.describe())
+                self.writer.flush()  # a run killed from here on leaves a readable trace
             self.session.attach(self.sink)
             world = WorldModel.create(self.session.semantic_map())
             world.people.subscribe(self._on_people_event)
@@ -660,6 +664,7 @@ class Runner:
             task=self.task.name, rules=self.rules, seed=self.seed, scenario=self.scenario,
             outcome=outcome, reason=self._reason, summary=summary, sim_time_s=now - self._t0,
             wall_time_s=wall_s, ticks=self.ticks, trace_path=path,
+            record_error=None if self.writer is None else self.writer.error,
         )  # fmt: skip
         if errors:
             raise errors[0]

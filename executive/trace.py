@@ -12,11 +12,12 @@ from __future__ import annotations
 
 import json
 import math
+import os
 import time
 from collections.abc import Mapping, Sequence
 from datetime import UTC, datetime
 from pathlib import Path
-from typing import IO, Any, NamedTuple
+from typing import Any, NamedTuple
 
 from executive.events import Event
 from executive.scoring import ScoreSheet, ScoreSummary
@@ -49,6 +50,10 @@ FLUSH_EVERY_LINES = 200
 
 class TraceExists(FileExistsError):
     """The record dir already holds a trace and overwriting was not asked for."""
+
+
+class WriteError(RuntimeError):
+    """A file athome writes (trace or report) could not be written; the message names it."""
 
 
 class TraceNode(NamedTuple):
@@ -100,23 +105,41 @@ def _t(t: float) -> float:
     return round(t, 3)
 
 
+def write_all(fd: int, data: bytes) -> None:
+    """Write every byte of ``data`` to ``fd`` (``os.write`` may write fewer)."""
+    view = memoryview(data)
+    while view:
+        view = view[os.write(fd, view) :]
+
+
 class TraceWriter:
     """Writes a trace file, buffering lines (flushed every ~1 s of wall time, every 200
     lines, and at :meth:`close`) so a crash loses little.
 
-    Refuses (:class:`TraceExists`) to replace an existing file unless ``overwrite``.
-    Creates the parent directory if needed.
+    Refuses (:class:`TraceExists`) to replace an existing file unless ``overwrite``, and
+    never writes through a symbolic link. Creates the parent directory if needed.
+
+    A failed write (a full disk) does not raise: recording stops, :attr:`error` says why
+    and names the file, and later records are dropped. The file then holds every line
+    before the failure and at most one partial last line, which the reader drops with a
+    warning, so the trace up to the failure stays readable.
     """
 
     def __init__(self, path: Path, *, overwrite: bool = False) -> None:
         self.path = Path(path)
         self.path.parent.mkdir(parents=True, exist_ok=True)
+        flags = os.O_WRONLY | os.O_CREAT | os.O_NOFOLLOW | os.O_CLOEXEC
+        flags |= os.O_TRUNC if overwrite else os.O_EXCL
         try:
-            self._fh: IO[str] | None = self.path.open("w" if overwrite else "x", encoding="utf-8")
+            self._fd: int | None = os.open(self.path, flags, 0o666)
         except FileExistsError:
             raise TraceExists(
                 f"{self.path}: a trace already exists; use another record dir (or overwrite=True)"
             ) from None
+        except OSError as exc:
+            raise WriteError(f"{self.path}: cannot create it ({exc.strerror or exc})") from exc
+        self.error: str | None = None
+        """Why recording stopped early (None while every write succeeded)."""
         self._buf: list[str] = []
         self._last_flush = time.monotonic()
         self._t0 = 0.0
@@ -124,10 +147,12 @@ class TraceWriter:
 
     @property
     def closed(self) -> bool:
-        return self._fh is None
+        return self._fd is None
 
     def _write(self, record: dict[str, Any]) -> None:
-        if self._fh is None:
+        if self._fd is None:
+            if self.error is not None:
+                return  # recording stopped at a write error; the trial goes on
             raise ValueError(f"{self.path}: trace writer is closed")
         self._buf.append(self._dumps(record))
         if (
@@ -137,13 +162,28 @@ class TraceWriter:
             self.flush()
 
     def flush(self) -> None:
-        """Write buffered lines to the file and flush it."""
-        if self._fh is None or not self._buf:
+        """Write buffered lines to the file (on a write error: see the class docstring)."""
+        if self._fd is None or not self._buf:
             return
-        self._fh.write("\n".join(self._buf) + "\n")
-        self._fh.flush()
+        data = ("\n".join(self._buf) + "\n").encode("utf-8")
         self._buf.clear()
         self._last_flush = time.monotonic()
+        try:
+            write_all(self._fd, data)
+        except OSError as exc:
+            self.error = (
+                f"{self.path}: {exc.strerror or exc}; recording stopped there, the trace "
+                "before it is readable"
+            )
+            self._close_fd()
+
+    def _close_fd(self) -> None:
+        fd, self._fd = self._fd, None
+        if fd is not None:
+            try:
+                os.close(fd)
+            except OSError as exc:  # e.g. a delayed write error reported at close
+                self.error = self.error or f"{self.path}: {exc.strerror or exc}"
 
     # ------------------------------------------------------------------ records
     def meta(
@@ -222,7 +262,7 @@ class TraceWriter:
     def emit(self, event: Event) -> None:
         """EventSink: one ``event`` record; dropped after :meth:`close` (the trial is over,
         and nothing may follow the end record)."""
-        if self._fh is None:
+        if self._fd is None:
             return
         self._write(
             {
@@ -264,13 +304,12 @@ class TraceWriter:
 
     def close(self) -> None:
         """Flush and close (idempotent)."""
-        if self._fh is None:
+        if self._fd is None:
             return
         try:
             self.flush()
         finally:
-            self._fh.close()
-            self._fh = None
+            self._close_fd()
 
     def __enter__(self) -> TraceWriter:
         return self

@@ -720,6 +720,11 @@ def load_trace(path: Path) -> Trace:
     if bad is not None:
         warnings.append(f"{file}:{bad[0]}: truncated last line ignored ({bad[1]})")
     if b.meta is None or b.sheet is None:
+        if b.line == 0 and bad is None:
+            raise TraceError(
+                f"{file}: empty trace (the run was killed before it recorded anything); "
+                "nothing to replay"
+            )
         raise TraceError(f"{file}: no 'meta' record (empty or truncated trace)")
     return Trace(
         path=file,

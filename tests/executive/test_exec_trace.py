@@ -19,6 +19,7 @@ from executive.trace import (
     TraceExists,
     TraceNode,
     TraceWriter,
+    WriteError,
     trace_path,
 )
 from tests.executive.fakes import sheet
@@ -151,3 +152,45 @@ def test_flushes_by_wall_time(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -
     w.emit(Event(SAID, 1.0, {"text": "a second later"}))
     assert len(path.read_text(encoding="utf-8").splitlines()) == 2
     w.close()
+
+
+def test_a_full_disk_stops_recording_and_keeps_a_readable_trace(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """A write error used to raise from every later record (and again at close); now the
+    writer stops, names the file in ``error``, and the file is a readable prefix."""
+    import os
+
+    from executive.trace_reader import load_trace
+    from tests.executive.disk_full import FullDisk
+
+    path = tmp_path / TRACE_FILE
+    disk = FullDisk(tmp_path, 3000)
+    monkeypatch.setattr(os, "write", disk.write)
+    w = TraceWriter(path)
+    write_meta(w, 0.0)
+    w.flush()
+    for i in range(3 * FLUSH_EVERY_LINES):  # three flushes' worth, far past the free space
+        w.emit(Event(SAID, i * 0.01, {"text": f"line {i}"}))
+    assert w.error == (
+        f"{path}: No space left on device; recording stopped there, the trace before it is readable"
+    )
+    assert disk.refused == 1  # nothing was written after the failure
+    w.end(t_s=9.0, outcome="SUCCESS", reason=None, summary=summarise(sheet(), {}),
+          sim_time_s=9.0, wall_time_s=1.0, ticks=90)  # fmt: skip
+    w.close()
+    assert w.closed and path.stat().st_size == 3000
+    monkeypatch.undo()
+    trace = load_trace(path)
+    said = [e.data["text"] for e in trace.events_of(SAID)]
+    assert said == [f"line {i}" for i in range(len(said))] and len(said) > 10
+    assert not trace.complete and "truncated last line" in trace.warnings[0]
+
+
+def test_never_writes_through_a_symlink(tmp_path: Path) -> None:
+    target = tmp_path / "elsewhere.txt"
+    target.write_text("precious\n")
+    (tmp_path / TRACE_FILE).symlink_to(target)
+    with pytest.raises(WriteError, match=r"trace\.jsonl: cannot create it"):
+        TraceWriter(tmp_path / TRACE_FILE, overwrite=True)
+    assert target.read_text() == "precious\n"

@@ -206,3 +206,29 @@ def test_no_timeline_entries(tmp_path: Path) -> None:
     md = report_text(load_trace(write_lines(tmp_path, recs)))
     assert "Nothing happened" in md
     assert "| Said | 0 |" in md
+
+
+def test_reports_are_replaced_whole_or_not_at_all(
+    trial_dir: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Written to a temporary name and renamed: a full disk while writing report.html left
+    half a page; now the old file stays, no temporary file is left, and the error names it."""
+    import os
+
+    from executive.trace import WriteError
+    from tests.executive.disk_full import FullDisk
+
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "report.html").write_text("<p>the previous report</p>")
+    trace = load_trace(trial_dir)
+    monkeypatch.setattr(os, "write", FullDisk(out, 6000).write)
+    with pytest.raises(WriteError) as err:
+        write_report(trace, out)
+    assert str(err.value) == f"{out / 'report.html'}: cannot write it (No space left on device)"
+    monkeypatch.undo()
+    assert (out / "report.html").read_text() == "<p>the previous report</p>"
+    assert sorted(p.name for p in out.iterdir()) == ["report.html", "report.md"]
+    assert (out / "report.md").read_text(encoding="utf-8") == report_text(
+        trace, image="topview.png"
+    )

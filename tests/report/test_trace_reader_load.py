@@ -183,7 +183,7 @@ def test_missing_meta(tmp_path: Path) -> None:
     recs = trial_records()[1:]
     with pytest.raises(TraceError, match=r":1: first record must be 'meta', got 'arena'"):
         load_trace(write_lines(tmp_path, recs))
-    with pytest.raises(TraceError, match="no 'meta' record"):
+    with pytest.raises(TraceError, match="empty trace .*nothing to replay"):
         load_trace(write_lines(tmp_path / "empty", []))
 
 
