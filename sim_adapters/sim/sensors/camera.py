@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
+from dataclasses import replace
 from typing import TYPE_CHECKING
 
 import cv2
@@ -33,8 +34,18 @@ from sim_adapters.sim.body import Body, capsules_and_keypoints
 from sim_adapters.sim.doors import DoorState
 from sim_adapters.sim.head import HEAD_HEIGHT_M
 from sim_adapters.sim.scenario.schema import ArenaSpec, CameraSpec
+from sim_adapters.sim.sensors.faces import (
+    FacePainter,
+    FaceStyle,
+    Head,
+    face_style,
+    head_frame,
+    long_hair_capsules,
+)
 from sim_adapters.sim.sensors.false_positives import anchors
 from sim_adapters.sim.sensors.keypoints import (
+    NECK,
+    NOSE,
     KeypointConfig,
     KeypointDetector,
     Subject,
@@ -139,6 +150,8 @@ class CameraSensor:
         self._edge_kernel = np.ones((2 * e + 1, 3 * e + 1), dtype=np.uint8) if e > 0 else None
         self._edge_anchor = (2 * e, e)
         self._picture_subjects = self.renderer.display_subjects(self.detector.config.picture_factor)
+        self.faces = FacePainter(k)
+        self._styles: dict[str, FaceStyle] = {}
 
     # ------------------------------------------------------------------ capture
     def capture(self, world: SimWorld, t_s: float) -> CameraFrame:
@@ -153,8 +166,9 @@ class CameraSensor:
     ) -> CameraFrame:
         """A frame from ``view`` of ``bodies`` with the named doors closed, stamped ``t_s``."""
         seen = self._maybe_in_view(view, bodies)
-        capsules, subjects = self._people(seen)
+        capsules, subjects, heads = self._people(seen)
         rendered = self.renderer.render(view, closed_doors, capsules)
+        self.faces.paint(rendered.rgb, rendered.depth_m, heads, view.position_m, view.rotation)
         subjects += self._picture_subjects
         clutter = ~rendered.person & np.isfinite(rendered.depth_m)
         brightness = self.renderer.brightness_at(
@@ -185,24 +199,43 @@ class CameraSensor:
                 out.append(body)
         return out
 
-    def _people(self, bodies: Sequence[Body]) -> tuple[Capsules, list[Subject]]:
-        """Bodies as lit capsules for the renderer and as subjects for the pose detector."""
+    def _people(self, bodies: Sequence[Body]) -> tuple[Capsules, list[Subject], list[Head]]:
+        """Bodies as lit capsules for the renderer, as subjects for the pose detector and
+        their heads for the face painter."""
         if not bodies:
-            return Capsules.empty(), []
+            return Capsules.empty(), [], []
         rows: list[tuple[float, ...]] = []
         gains: list[np.ndarray] = []
         subjects: list[Subject] = []
+        heads: list[Head] = []
         for body in bodies:
-            st = body.state
+            st, pr = body.state, body.params
             gain, light = self.renderer.light_at(st.x_m, st.y_m)
             caps, kp = capsules_and_keypoints(body)
-            rows += [(*c.a_m, *c.b_m, c.radius_m, *c.rgb) for c in caps]
-            gains.append(np.broadcast_to(gain, (len(caps), 3)))
             normals = body_normals(kp, st.theta_rad)
-            subjects.append(Subject(kp, normals, body.params.height_m, light, key=body.id))
+            n_rows = len(caps)
+            rows += [(*c.a_m, *c.b_m, c.radius_m, *c.rgb) for c in caps]
+            head = next(c for c in caps if c.part == "head")
+            centre = np.array(head.a_m)
+            forward, up = head_frame(centre, kp[NECK], normals[NOSE])
+            style = self._styles.get(body.id)
+            if style is None:
+                style = face_style(body.id, pr.glasses)
+                if pr.hair_rgb == pr.skin_rgb and style.hair_style != "short":  # bald
+                    style = replace(style, hair_style="short")
+                self._styles[body.id] = style
+            if style.hair_style == "long":
+                for a, b, r in long_hair_capsules(centre, head.radius_m, forward, up):
+                    rows.append((*a, *b, r, *pr.hair_rgb))
+                    n_rows += 1
+            gains.append(np.broadcast_to(gain, (n_rows, 3)))
+            heads.append(
+                Head(centre, head.radius_m, forward, up, pr.skin_rgb, pr.hair_rgb, style, gain)
+            )
+            subjects.append(Subject(kp, normals, pr.height_m, light, key=body.id))
         arr = np.array(rows, dtype=np.float64)
         rgb = (arr[:, 7:10] * np.concatenate(gains, axis=0)).astype(np.float32)
-        return Capsules(arr[:, 0:3], arr[:, 3:6], arr[:, 6], rgb), subjects
+        return Capsules(arr[:, 0:3], arr[:, 3:6], arr[:, 6], rgb), subjects, heads
 
     # ------------------------------------------------------------------ sensor faults
     def _pool(self, pool: np.ndarray, size: int) -> np.ndarray:
