@@ -232,3 +232,28 @@ def test_reports_are_replaced_whole_or_not_at_all(
     assert (out / "report.md").read_text(encoding="utf-8") == report_text(
         trace, image="topview.png"
     )
+
+
+def test_names_the_font_lacks_fall_back_quietly(tmp_path: Path) -> None:
+    """Emoji in a person's, a room's or the scenario's name printed a multi-line matplotlib
+    warning per glyph on stderr; a "$" pair in a name was parsed as mathtext (and a bad
+    one failed the whole report). Now: "?" for what the font lacks, "$" kept literal."""
+    import warnings
+
+    recs = trial_records()
+    people = [{"id": "p1", "name": "Anna 🎉🤖", "role": "guest"},
+              {"id": "p2", "name": r"Bob $\frac$ 5$", "role": "guest"}]  # fmt: skip
+    rooms = [{**ARENA["rooms"][0], "name": "kitchen 🍳"}, *ARENA["rooms"][1:]]
+    recs[1] = {**ARENA, "people": people, "rooms": rooms}
+    recs[0] = {**recs[0], "scenario": "party 🥳"}
+    trace = load_trace(write_lines(tmp_path, recs))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # any glyph warning fails the test
+        write_report(trace, tmp_path / "out")
+        fig = topview_figure(trace)
+        fig.canvas.draw()
+    labels = [t.get_text() for t in fig.legends[0].get_texts()]
+    assert "person: Anna ??" in labels and r"person: Bob \$\frac\$ 5\$" in labels
+    assert "kitchen ?" in {t.get_text() for t in fig.axes[0].texts}
+    assert "party ?" in fig.get_suptitle()
+    assert "scenario party 🥳" in (tmp_path / "out" / "report.md").read_text(encoding="utf-8")
