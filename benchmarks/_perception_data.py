@@ -20,6 +20,7 @@ from executive.port import CameraFrame
 from sim_adapters.sim.body import ArmPose, Body, Posture
 from sim_adapters.sim.perception_scenes import camera_in, room_scenario, shoot, still_body
 from sim_adapters.sim.scenario.loader import SCENARIO_DIR, load_scenario
+from sim_adapters.sim.scenario.schema import DisplaySpec
 from sim_adapters.sim.sensors.camera import CameraSensor
 
 BASIC = (
@@ -56,6 +57,7 @@ class Room:
     width_m: float
     depth_m: float
     sensor: CameraSensor
+    displays: tuple[DisplaySpec, ...] = ()
 
     @property
     def robot_xy(self) -> tuple[float, float]:
@@ -73,7 +75,7 @@ def rooms(rng: np.random.Generator, n_random: int, displays: bool = False) -> It
         if displays:
             shown = _displays(rng, w, d)
         sc = room_scenario(w, d, brightness=b, colour_temperature_k=k, displays=shown)
-        yield Room(name, b, k, w, d, camera_in(sc, int(rng.integers(1 << 30))))
+        yield Room(name, b, k, w, d, camera_in(sc, int(rng.integers(1 << 30))), sc.arena.displays)
 
 
 def _displays(rng: np.random.Generator, w: float, d: float) -> list[dict[str, object]]:

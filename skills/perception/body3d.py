@@ -11,7 +11,6 @@ part depth (a keypoint whose window saw only the wall behind is not part of the 
 
 from __future__ import annotations
 
-import warnings
 from dataclasses import dataclass
 
 import numpy as np
@@ -41,6 +40,8 @@ class Body3D:
     optical_m: np.ndarray
     inliers: np.ndarray
     centre_m: np.ndarray | None
+    confidence: np.ndarray
+    """The keypoints' confidences (18,)."""
 
     @property
     def n_parts(self) -> int:
@@ -70,11 +71,18 @@ def keypoint_depths(
     uu = np.clip(u[:, None, None] + offs[None, None, :], 0, w - 1)
     vv = np.clip(v[:, None, None] + offs[None, :, None], 0, h - 1)
     win = depth_m[vv, uu].reshape(seen.size, -1).astype(np.float64)
-    with warnings.catch_warnings():  # an all-NaN window (no reading) is expected
-        warnings.simplefilter("ignore", RuntimeWarning)
-        near = np.nanmin(win, axis=1)
-        band = np.where(win <= near[:, None] + SURFACE_BAND_M, win, np.nan)
-        out[seen] = np.nanmedian(band, axis=1)
+    # The median of the readings within SURFACE_BAND_M of the nearest one (no reading: nan),
+    # by sorting with missing readings pushed to the end (nanmedian is slow on small rows).
+    win = np.sort(np.where(np.isnan(win), np.inf, win), axis=1)
+    near = win[:, :1]
+    win = np.where(win <= near + SURFACE_BAND_M, win, np.inf)
+    k = np.isfinite(win).sum(axis=1)  # the band's readings are the first k, in order
+    rows = np.arange(seen.size)
+    lo = win[rows, np.maximum(k - 1, 0) // 2]
+    hi = win[rows, np.minimum(k // 2, win.shape[1] - 1)]
+    with np.errstate(invalid="ignore"):
+        med = 0.5 * (lo + hi)
+    out[seen] = np.where(k > 0, med, np.nan)
     return out
 
 
@@ -88,8 +96,8 @@ def back_project(uv_px: np.ndarray, z_m: np.ndarray, intrinsics: CameraIntrinsic
 
 def to_map(optical_m: np.ndarray, camera_pose: Pose3D) -> np.ndarray:
     """Optical-frame points ``(N, 3)`` in the map frame."""
-    m = camera_pose.matrix()
-    return optical_m @ m[:3, :3].T + m[:3, 3]
+    rot = np.asarray(camera_pose.rotation, dtype=np.float64)
+    return optical_m @ rot.T + np.asarray(camera_pose.position_m, dtype=np.float64)
 
 
 def body_parts_3d(
@@ -114,4 +122,4 @@ def body_parts_3d(
         med = float(np.median(z[finite]))
         inliers &= np.abs(np.where(finite, z, med) - med) <= MAX_PART_OFFSET_M
     centre = parts[inliers].mean(axis=0) if inliers.any() else None
-    return Body3D(parts, optical, inliers, centre)
+    return Body3D(parts, optical, inliers, centre, keypoints[:, 2].astype(np.float64))

@@ -20,7 +20,7 @@ from skills.perception.colour_names import ColourName, NamingThresholds, name_co
 
 K_CLUSTERS = 3
 _CRITERIA = (cv2.TERM_CRITERIA_EPS + cv2.TERM_CRITERIA_MAX_ITER, 10, 1e-3)
-MAX_PIXELS = 400
+MAX_PIXELS = 256
 """Regions larger than this are subsampled evenly (the dominant colour does not change)."""
 
 
@@ -50,7 +50,8 @@ def dominant_hsv(pixels_rgb: np.ndarray, k: int = K_CLUSTERS) -> tuple[float, fl
         sel = np.ones(feats.shape[0], dtype=bool)
     mean = feats[sel].mean(axis=0)
     h = math.degrees(math.atan2(float(mean[1]), float(mean[0]))) % 360.0
-    return h, float(np.median(s[sel])), float(np.median(v[sel]))
+    sv = np.median(np.stack([s[sel], v[sel]]), axis=1)
+    return h, float(sv[0]), float(sv[1])
 
 
 def region_colour(pixels_rgb: np.ndarray, th: NamingThresholds | None = None) -> ColourName:

@@ -143,17 +143,19 @@ def clothing_regions(
     shape_hw: tuple[int, int],
     depth_m: np.ndarray | None = None,
     params: RegionParams | None = None,
+    part_depths_m: np.ndarray | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Flat pixel indices (into an image of ``shape_hw``) of the shirt and trouser regions of
     one detection ``(18, 3)``; an empty array where a region cannot be placed or keeps fewer
-    than ``min_pixels`` pixels."""
+    than ``min_pixels`` pixels. ``part_depths_m`` (18,) are the keypoints' depths if already
+    known (:func:`~skills.perception.body3d.keypoint_depths`)."""
     p = params or RegionParams()
     h, w = shape_hw
     empty = np.zeros(0, dtype=np.int64)
     out = []
     ref = {"shirt": np.nan, "trousers": np.nan}
     if depth_m is not None:
-        z = keypoint_depths(keypoints, depth_m)
+        z = part_depths_m if part_depths_m is not None else keypoint_depths(keypoints, depth_m)
         with warnings.catch_warnings():  # no reading at any of them: nan
             warnings.simplefilter("ignore", RuntimeWarning)
             ref["shirt"] = float(np.nanmedian(z[[NECK, R_SHOULDER, L_SHOULDER, R_HIP, L_HIP]]))

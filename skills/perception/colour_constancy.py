@@ -17,8 +17,8 @@ DEFAULT_P = 4.0
 """Minkowski norm of the illuminant estimate (between grey-world and white-patch)."""
 DEFAULT_TARGET = 0.62
 """Level [0, 1] the estimated illuminant is mapped to."""
-_STRIDE = 2
-"""Every second row and column is enough for the estimate (a quarter of the pixels)."""
+_STRIDE = 3
+"""Every third row and column is enough for the estimate (a ninth of the pixels)."""
 
 
 def illuminant(rgb: np.ndarray, p: float = DEFAULT_P) -> np.ndarray:
@@ -31,7 +31,11 @@ def illuminant(rgb: np.ndarray, p: float = DEFAULT_P) -> np.ndarray:
     if keep.sum() < 16:
         return np.full(3, 0.5, dtype=np.float32)
     px = px[keep]
-    est = np.power(np.mean(np.power(px, p), axis=0), 1.0 / p)
+    if p == 4.0:  # the default: two squarings are much faster than a general power
+        sq = px * px
+        est = np.sqrt(np.sqrt(np.mean(sq * sq, axis=0)))
+    else:
+        est = np.power(np.mean(np.power(px, p), axis=0), 1.0 / p)
     return np.maximum(est, 1e-3).astype(np.float32)
 
 

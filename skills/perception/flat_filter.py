@@ -24,6 +24,11 @@ from skills.perception.body3d import Body3D
 
 MAX_TILT_DEG = 60.0
 """Steepest display plane considered (angle from facing the camera) [deg]."""
+RELIEF_MIN_CONFIDENCE = 0.3
+"""Parts weaker than this are left out of the relief."""
+OUTLIER_M = 0.12
+TRIM_FROM = 6
+"""Parts further than OUTLIER_M from the plane are left out if TRIM_FROM parts remain."""
 DEPTH_NOISE_PER_M = 1.5e-3
 """Depth noise of a structured-light RGB-D sensor, sigma = k z^2 [m / m^2]."""
 
@@ -36,7 +41,7 @@ class FlatFilter:
     min_relief_m: float = 0.005
     noise_ratio: float = 0.3
     depth_noise_per_m: float = DEPTH_NOISE_PER_M
-    min_parts: int = 4
+    min_parts: int = 6
 
     def threshold_m(self, range_m: float) -> float:
         return self.min_relief_m + self.noise_ratio * self.depth_noise_per_m * range_m**2
@@ -45,7 +50,7 @@ class FlatFilter:
         """True if ``body`` looks like a picture (too little relief); a candidate with fewer
         than ``min_parts`` parts with depth cannot be told and is not called flat."""
         relief = depth_relief_m(body)
-        if math.isnan(relief) or body.n_parts < self.min_parts:
+        if math.isnan(relief) or int(_relief_parts(body).sum()) < self.min_parts:
             return False
         return relief < self.threshold_m(body.range_m)
 
@@ -56,18 +61,37 @@ def depth_spread_m(body: Body3D) -> float:
     return float(np.std(z)) if z.size >= 2 else float("nan")
 
 
-def depth_relief_m(body: Body3D, max_tilt_deg: float = MAX_TILT_DEG) -> float:
-    """Standard deviation [m] of the inlier parts' depths about their best plane with slopes
-    ``|dz/dx|, |dz/dy| <= tan(max_tilt_deg)`` (``nan`` with fewer than 3 parts)."""
-    pts = body.optical_m[body.inliers]
-    if pts.shape[0] < 3:
-        return float("nan")
+def _relief_parts(body: Body3D) -> np.ndarray:
+    """The parts the relief is measured on: inliers seen with at least
+    :data:`RELIEF_MIN_CONFIDENCE` (a pose network's weak guesses at hidden joints take the
+    depth of whatever hides them)."""
+    return body.inliers & (body.confidence >= RELIEF_MIN_CONFIDENCE)
+
+
+def _plane_residuals(pts: np.ndarray, limit: float) -> np.ndarray:
     x, y, z = pts[:, 0] - pts[:, 0].mean(), pts[:, 1] - pts[:, 1].mean(), pts[:, 2]
     a = np.stack([x, y], axis=1)
     zc = z - z.mean()
     slopes, *_ = np.linalg.lstsq(a, zc, rcond=None)
-    limit = math.tan(math.radians(max_tilt_deg))
     if np.any(np.abs(slopes) > limit):
         slopes = np.clip(slopes, -limit, limit)
     resid = zc - a @ slopes
-    return float(np.sqrt(np.mean((resid - resid.mean()) ** 2)))
+    return resid - resid.mean()
+
+
+def depth_relief_m(body: Body3D, max_tilt_deg: float = MAX_TILT_DEG) -> float:
+    """Standard deviation [m] of the parts' depths about their best plane with slopes
+    ``|dz/dx|, |dz/dy| <= tan(max_tilt_deg)`` (``nan`` with fewer than 3 parts). Parts
+    further than :data:`OUTLIER_M` from the first plane are left out and the plane refitted,
+    if at least :data:`TRIM_FROM` parts remain: a picture partly hidden by someone in front
+    of it stays flat (its hidden parts read the nearer person), while a body's own relief is
+    well within that distance of any plane through it."""
+    pts = body.optical_m[_relief_parts(body)]
+    if pts.shape[0] < 3:
+        return float("nan")
+    limit = math.tan(math.radians(max_tilt_deg))
+    resid = _plane_residuals(pts, limit)
+    keep = np.abs(resid) <= OUTLIER_M
+    if keep.sum() >= TRIM_FROM and not keep.all():
+        resid = _plane_residuals(pts[keep], limit)
+    return float(np.sqrt(np.mean(resid**2)))

@@ -17,7 +17,10 @@ turns it into a map-frame heading with the bearing from the camera to the person
   ``alpha * psi + beta`` with ``alpha = +pi/2, beta = pi`` when the person's front is seen
   and ``alpha = -pi/2, beta = 0`` for the back. The front is seen when the nose is detected,
   else when the right shoulder appears left of the left shoulder in the image (seed 000:
-  "front or back side are defined by shoulder sides and/or nose presence").
+  "front or back side are defined by shoulder sides and/or nose presence"). A pose network
+  swaps left and right now and then (most often from behind), which mirrors psi; the sign of
+  psi is checked against the head's geometry (nose and single-ear offsets from the neck),
+  which a swap does not change (``swap_check``, on by default; the benchmark reports both).
 """
 
 from __future__ import annotations
@@ -27,12 +30,14 @@ from enum import StrEnum
 
 import numpy as np
 
-from skills.perception.coco import L_EAR, L_EYE, L_SHOULDER, NOSE, R_EAR, R_EYE, R_SHOULDER
+from skills.perception.coco import L_EAR, L_EYE, L_SHOULDER, NECK, NOSE, R_EAR, R_EYE, R_SHOULDER
 
 PRESENT_CONFIDENCE = 0.3
 """A head keypoint counts as present for the four-way rule above this confidence."""
 NOSE_CONFIDENCE = 0.2
 """The nose counts as seen (front side) above this confidence."""
+SIGN_MARGIN = 0.03
+"""A head offset counts for the swap check beyond this fraction of the person's image size."""
 _RIGHT = (R_EYE, R_EAR, R_SHOULDER)
 _LEFT = (L_EYE, L_EAR, L_SHOULDER)
 
@@ -104,20 +109,57 @@ def side_balance(keypoints: np.ndarray) -> float:
 
 
 def front_seen(keypoints: np.ndarray, nose: float = NOSE_CONFIDENCE) -> bool:
-    """Seed 000's front/back decision: the nose, else the shoulders' order in the image."""
+    """Seed 000's front/back decision: the nose (or an eye); with no face part at all but an
+    ear, the back; with no head part, the shoulders' order in the image (the person's right
+    shoulder on the image's left is the front). Face presence first because a pose network's
+    left/right swaps, most common from behind, reverse the shoulders' order but not it."""
     c = keypoints[:, 2]
-    if c[NOSE] > nose:
+    if c[NOSE] > nose or c[R_EYE] > PRESENT_CONFIDENCE or c[L_EYE] > PRESENT_CONFIDENCE:
         return True
+    if c[R_EAR] > 0 or c[L_EAR] > 0:
+        return False
     if c[R_SHOULDER] > 0 and c[L_SHOULDER] > 0:
         return bool(keypoints[R_SHOULDER, 0] < keypoints[L_SHOULDER, 0])
     return False
 
 
-def continuous_relative_rad(keypoints: np.ndarray) -> float:
+def _swap_free_sign(keypoints: np.ndarray, front: bool) -> float:
+    """The sign of psi from the head's geometry alone (0: cannot tell), which a left/right
+    swap does not change: seen from the front the nose points to the side the person turns
+    to (image right: psi > 0), and a single visible ear lies on the side of the head that
+    faces the camera (from the front on the image's left for the right ear, psi > 0; from
+    behind on the image's right). Offsets are compared with the neck's column."""
+    c = keypoints[:, 2]
+    if c[NECK] <= 0:
+        return 0.0
+    u_neck = float(keypoints[NECK, 0])
+    seen = keypoints[:, 2] > 0
+    u, v = keypoints[seen, 0], keypoints[seen, 1]
+    margin = max(1.5, SIGN_MARGIN * float(max(u.max() - u.min(), v.max() - v.min())))
+    if front and c[NOSE] > NOSE_CONFIDENCE:
+        off = float(keypoints[NOSE, 0]) - u_neck
+        if abs(off) > margin:
+            return math.copysign(1.0, off)
+    ears = [i for i in (R_EAR, L_EAR) if c[i] > PRESENT_CONFIDENCE]
+    if len(ears) == 1:
+        off = float(keypoints[ears[0], 0]) - u_neck
+        if abs(off) > margin:
+            return math.copysign(1.0, -off if front else off)
+    return 0.0
+
+
+def continuous_relative_rad(keypoints: np.ndarray, swap_check: bool = True) -> float:
     """Seed 000's orientation ``alpha * psi + beta`` relative to the line of sight, wrapped
-    to ``(-pi, pi]``."""
+    to ``(-pi, pi]``. With ``swap_check`` the sign of psi is taken from the head's geometry
+    (:func:`_swap_free_sign`) where it tells, so that a left/right swap of the pose network
+    does not mirror the estimate; ``swap_check=False`` is eq. 1 as the seed states it."""
     psi = side_balance(keypoints)
-    alpha, beta = (math.pi / 2, math.pi) if front_seen(keypoints) else (-math.pi / 2, 0.0)
+    front = front_seen(keypoints)
+    if swap_check:
+        sign = _swap_free_sign(keypoints, front)
+        if sign != 0.0:
+            psi = math.copysign(abs(psi), sign)
+    alpha, beta = (math.pi / 2, math.pi) if front else (-math.pi / 2, 0.0)
     return wrap_rad(alpha * psi + beta)
 
 

@@ -164,7 +164,9 @@ def perceive_frame(
         fw = four_way(kp)
         upper = lower = None
         if gain is not None:
-            shirt, trousers = clothing_regions(kp, (h, w), frame.depth_m)
+            shirt, trousers = clothing_regions(
+                kp, (h, w), frame.depth_m, part_depths_m=body.optical_m[:, 2]
+            )
             if shirt.size:
                 upper = region_colour(corrected(flat_rgb[shirt], gain))
             if trousers.size:

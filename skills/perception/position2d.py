@@ -23,7 +23,7 @@ from __future__ import annotations
 import functools
 import json
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
 
@@ -49,6 +49,11 @@ class LimbCalibration:
     distances_m: tuple[float, ...]
     limb_px: dict[str, tuple[float, ...]]
     source: str = ""
+    _columns: dict[str, tuple[float, np.ndarray, np.ndarray]] = field(
+        default_factory=dict, init=False, repr=False, compare=False
+    )
+    """Per limb: mean length x distance, and the (1 / length, distance) rows sorted by
+    1 / length; derived once from the table."""
 
     def __post_init__(self) -> None:
         if not (self.focal_px > 0 and self.person_height_m > 0):
@@ -63,30 +68,28 @@ class LimbCalibration:
                 raise ValueError(
                     f"calibration: limb {name!r} has {len(col)} values, expected {d.size}"
                 )
+            arr = np.asarray(col, dtype=float)
+            ok = np.isfinite(arr) & (arr > 0)
+            inv, dist = 1.0 / arr[ok], d[ok]
+            order = np.argsort(inv)
+            prod = arr[ok] * dist
+            ref = float(prod.mean()) if prod.size else float("nan")
+            self._columns[name] = (ref, inv[order], dist[order])
 
     def length_times_distance(self, limb: str) -> float:
         """The limb's mean ``length * distance`` [px m] over the table (``nan`` if unseen)."""
-        col = np.asarray(self.limb_px.get(limb, ()), dtype=float)
-        if col.size == 0:
-            return float("nan")
-        prod = col * np.asarray(self.distances_m)
-        prod = prod[np.isfinite(prod)]
-        return float(prod.mean()) if prod.size else float("nan")
+        col = self._columns.get(limb)
+        return col[0] if col is not None else float("nan")
 
     def distance_m(self, limb: str, length_px: float) -> float:
         """Forward distance [m] at which the calibration person's ``limb`` is ``length_px``
         long: linear in ``1 / length`` between the recorded metres and beyond them."""
-        col = np.asarray(self.limb_px[limb], dtype=float)
-        ok = np.isfinite(col) & (col > 0)
-        d = np.asarray(self.distances_m)[ok]
-        inv = 1.0 / col[ok]
+        _, inv, d = self._columns[limb]
         if d.size == 0 or not length_px > 0:
             return float("nan")
         x = 1.0 / length_px
         if d.size == 1:
             return float(d[0] * x / inv[0])
-        order = np.argsort(inv)
-        inv, d = inv[order], d[order]
         if x <= inv[0]:
             i = 0
         elif x >= inv[-1]:

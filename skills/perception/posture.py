@@ -111,9 +111,11 @@ def horizon_row_px(intrinsics: CameraIntrinsics, camera_pose: Pose3D | None) -> 
     return intrinsics.cy_px + intrinsics.fy_px * math.tan(tilt)
 
 
-def _mean(kp: np.ndarray, idx: tuple[int, ...]) -> np.ndarray | None:
+def _mean(kp: np.ndarray, idx: tuple[int, ...]) -> tuple[float, float] | None:
     ok = [i for i in idx if kp[i, 2] > MIN_CONFIDENCE]
-    return kp[ok, :2].mean(axis=0) if ok else None
+    if not ok:
+        return None
+    return (sum(float(kp[i, 0]) for i in ok) / len(ok), sum(float(kp[i, 1]) for i in ok) / len(ok))
 
 
 def posture_scores(

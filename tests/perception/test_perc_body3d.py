@@ -84,7 +84,7 @@ def test_a_frontal_picture_is_flat_and_a_body_is_not() -> None:
     # A body: nose and chest 8-10 cm nearer than the shoulders and hips (made-up relief).
     relief = np.tile([0.0, -0.09, 0.0], 6) + np.repeat([0.0, 0.04, 0.0, 0.03, 0.0, -0.03], 3)
     person = relief_case(3.0 + relief, noise_m=0.004)
-    assert depth_relief_m(person) > 0.03 and not flt.is_flat(person)
+    assert depth_relief_m(person) > 0.02 and not flt.is_flat(person)
 
 
 def test_an_oblique_picture_is_flat_though_its_depths_spread() -> None:

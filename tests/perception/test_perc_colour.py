@@ -77,7 +77,7 @@ def test_the_main_hue_cluster_wins_and_hue_wraps_at_red() -> None:
 
 def test_grey_world_removes_a_cast_and_the_exposure() -> None:
     rng = np.random.default_rng(0)
-    albedo = rng.uniform(0.1, 0.9, size=(60, 80, 3))  # averages to grey
+    albedo = rng.uniform(0.1, 0.9, size=(240, 320, 3))  # averages to grey
     cast = np.array([1.3, 1.0, 0.6]) * 0.7  # a warm, dim room
     img = np.clip(albedo * cast * 255, 0, 255).astype(np.uint8)
     est = illuminant(img, p=1.0)
