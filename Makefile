@@ -21,6 +21,11 @@ $(VENV)/.installed-dev: pyproject.toml | $(BIN)/python
 	$(BIN)/python -m pip install -q -e '.[dev]'
 	touch $@ $(VENV)/.installed
 
+# The example team package (examples/greeter) installed beside athome, as a team would.
+$(VENV)/.installed-examples: examples/greeter/pyproject.toml $(VENV)/.installed-dev
+	$(BIN)/python -m pip install -q --no-deps -e examples/greeter
+	touch $@
+
 install: $(VENV)/.installed
 install-dev: $(VENV)/.installed-dev
 
@@ -31,8 +36,9 @@ lint: $(VENV)/.installed-dev
 	$(BIN)/ruff check .
 	$(BIN)/ruff format --check .
 
-test: lint
+test: lint $(VENV)/.installed-examples
 	$(BIN)/python -m pytest
+	$(BIN)/python -m pytest examples/greeter/tests
 
 bench: $(VENV)/.installed-dev
 	$(BIN)/python -m benchmarks

@@ -50,7 +50,9 @@ def load(name_or_path: str | Path) -> Scenario:
 def scenario_data(scenario: Scenario) -> dict[str, Any]:
     """The scenario as the plain mapping a YAML file would hold (field aliases, no defaults
     left out, so it reloads to an equal scenario)."""
-    return scenario.model_dump(mode="json", by_alias=True)
+    # warnings off: pydantic warns (wrongly) that a script step's [x, y] target, a
+    # PlainValidator union, serialises to a list; a list is what the YAML file holds.
+    return scenario.model_dump(mode="json", by_alias=True, warnings=False)
 
 
 def _parse(data: Mapping[str, Any], source: str) -> Scenario:
