@@ -9,7 +9,7 @@
   distance between the hips; without knees, the band runs down from the hips by half a
   torso.
 
-Pixels near the arms (shoulder-elbow-wrist, as wide as ``arm_width`` times the hips'
+Pixels near the arms (shoulder-elbow-wrist-hand, as wide as ``arm_width`` times the hips'
 distance) are left out of both: a seated person's forearms rest on the thighs, and an arm
 held across the body hides the shirt. With a registered depth image, only pixels whose
 depth lies within ``depth_band_m`` of the depth at the region's own keypoints (neck,
@@ -42,6 +42,8 @@ from skills.perception.coco import (
 
 MIN_CONFIDENCE = 0.2
 TORSO_SPAN = 0.7
+HAND_REACH = 0.5
+"""The hand reaches this fraction of the forearm's length beyond the wrist."""
 PROFILE_SHOULDERS = 0.45
 """Shoulders closer than this many torso lengths in the image: a profile view."""
 """The shirt region spans this fraction of the way from the shoulders to the hips."""
@@ -116,6 +118,8 @@ def _arm_segments(kp: np.ndarray) -> list[tuple[np.ndarray, np.ndarray]]:
         for a, b in ((pts[0], pts[1]), (pts[1], pts[2])):
             if a is not None and b is not None:
                 segs.append((a, b))
+        if pts[1] is not None and pts[2] is not None:  # the hand, beyond the wrist
+            segs.append((pts[2], pts[2] + HAND_REACH * (pts[2] - pts[1])))
     return segs
 
 
