@@ -5,9 +5,9 @@
   its sides stay out; in profile (shoulders overlapping) or with a shoulder missing, a band
   along the spine from the neck; without hips (below the image), a box under the shoulders
   as deep as they are wide.
-- **trousers**: a band along each thigh (hip to knee), as wide as ``thigh_width`` times the
-  distance between the hips; without knees, the band runs down from the hips by half a
-  torso.
+- **trousers**: a band along each thigh (from a third of the way below the hip to the knee)
+  and each shin (to above the ankle), as wide as ``thigh_width`` times the distance between
+  the hips; without knees, the band runs down from the hips by half a torso.
 
 Pixels near the arms (shoulder-elbow-wrist-hand, as wide as ``arm_width`` times the hips'
 distance) are left out of both: a seated person's forearms rest on the thighs, and an arm
@@ -27,12 +27,14 @@ import numpy as np
 
 from skills.perception.body3d import keypoint_depths
 from skills.perception.coco import (
+    L_ANKLE,
     L_ELBOW,
     L_HIP,
     L_KNEE,
     L_SHOULDER,
     L_WRIST,
     NECK,
+    R_ANKLE,
     R_ELBOW,
     R_HIP,
     R_KNEE,
@@ -41,7 +43,14 @@ from skills.perception.coco import (
 )
 
 MIN_CONFIDENCE = 0.2
+LEG_CONFIDENCE = 0.4
+"""The trouser band follows only legs seen this well: a pose network's weak guesses at hidden
+knees (seen from behind, they are behind the seat or the back) would put it on the shirt."""
 TORSO_SPAN = 0.7
+MIN_BAND = 0.18
+"""The trouser band is at least this many torso lengths wide (hips overlap in profile)."""
+THIGH_START = 0.3
+SHIN_END = 0.8
 HAND_REACH = 0.5
 """The hand reaches this fraction of the forearm's length beyond the wrist."""
 PROFILE_SHOULDERS = 0.45
@@ -54,12 +63,12 @@ class RegionParams:
     shrink: float = 0.3
     thigh_width: float = 0.5
     depth_band_m: float = 0.25
-    min_pixels: int = 12
-    arm_width: float = 0.45
+    min_pixels: int = 25
+    arm_width: float = 0.7
 
 
-def _pt(kp: np.ndarray, i: int) -> np.ndarray | None:
-    return kp[i, :2].astype(np.float64) if kp[i, 2] > MIN_CONFIDENCE else None
+def _pt(kp: np.ndarray, i: int, min_confidence: float = 0.2) -> np.ndarray | None:
+    return kp[i, :2].astype(np.float64) if kp[i, 2] > min_confidence else None
 
 
 def _shirt_polygon(kp: np.ndarray, shrink: float) -> np.ndarray | None:
@@ -97,18 +106,33 @@ def _shirt_polygon(kp: np.ndarray, shrink: float) -> np.ndarray | None:
 
 
 def _trouser_segments(kp: np.ndarray) -> list[tuple[np.ndarray, np.ndarray]]:
-    rh, lh = _pt(kp, R_HIP), _pt(kp, L_HIP)
+    """Segments the trouser band is drawn along: each thigh from :data:`THIGH_START` of the
+    way down from the hip (the shirt's hem and the lap lie over its top), and each shin down
+    to :data:`SHIN_END` of the way to the ankle (above the shoe); a seated person facing the
+    camera shows little thigh but their shins."""
+    rh, lh = _pt(kp, R_HIP, LEG_CONFIDENCE), _pt(kp, L_HIP, LEG_CONFIDENCE)
     neck = _pt(kp, NECK)
     segs = []
-    for hip, knee in ((rh, _pt(kp, R_KNEE)), (lh, _pt(kp, L_KNEE))):
-        if hip is None:
-            continue
-        if knee is None:
-            if neck is None:
-                continue
-            knee = hip + 0.5 * (hip - neck)
-        segs.append((hip, knee))
+    for hip, knee_i, ankle_i in ((rh, R_KNEE, R_ANKLE), (lh, L_KNEE, L_ANKLE)):
+        knee, ankle = _pt(kp, knee_i, LEG_CONFIDENCE), _pt(kp, ankle_i, LEG_CONFIDENCE)
+        if hip is not None:
+            end = knee
+            if end is None and neck is not None:
+                end = hip + 0.5 * (hip - neck)
+            if end is not None:
+                segs.append((hip + THIGH_START * (end - hip), end))
+        if knee is not None and ankle is not None:
+            segs.append((knee, knee + SHIN_END * (ankle - knee)))
     return segs
+
+
+def _torso_px(kp: np.ndarray) -> float:
+    """The torso's image length (neck or mid-shoulders to mid-hips) [px], 0 if unseen."""
+    top = _pt(kp, NECK)
+    hips = [p for p in (_pt(kp, R_HIP), _pt(kp, L_HIP)) if p is not None]
+    if top is None or not hips:
+        return 0.0
+    return float(np.linalg.norm(np.mean(hips, axis=0) - top))
 
 
 def _arm_segments(kp: np.ndarray) -> list[tuple[np.ndarray, np.ndarray]]:
@@ -179,15 +203,14 @@ def clothing_regions(
             continue
         mask = np.zeros((y1 - y0 + 1, x1 - x0 + 1), dtype=np.uint8)
         off = np.array([x0, y0])
-        hips = [s[0] for s in segs]
-        spread = np.linalg.norm(hips[0] - hips[1]) if len(hips) == 2 else 0.0
+        rh, lh = _pt(keypoints, R_HIP), _pt(keypoints, L_HIP)
+        spread = float(np.linalg.norm(rh - lh)) if rh is not None and lh is not None else 0.0
         if which == "shirt":
             cv2.fillConvexPoly(mask, np.rint(poly - off).astype(np.int32), 1)
         else:
-            thick = max(2, round(p.thigh_width * spread))
+            thick = max(2, round(max(p.thigh_width * spread, MIN_BAND * _torso_px(keypoints))))
             for a, b in segs:
-                a2 = a + 0.15 * (b - a)  # start a little below the hip joint (belt, hands)
-                _line(mask, a2 - off, b - off, 1, thick)
+                _line(mask, a - off, b - off, 1, thick)
         arm_thick = max(2, round(p.arm_width * spread))
         for a, b in _arm_segments(keypoints):
             _line(mask, a - off, b - off, 0, arm_thick)

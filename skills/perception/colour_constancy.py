@@ -17,6 +17,8 @@ DEFAULT_P = 4.0
 """Minkowski norm of the illuminant estimate (between grey-world and white-patch)."""
 DEFAULT_TARGET = 0.62
 """Level [0, 1] the estimated illuminant is mapped to."""
+SATURATED = 250
+"""A channel at or above this level (of 255) is taken as saturated by the sensor."""
 _STRIDE = 3
 """Every third row and column is enough for the estimate (a ninth of the pixels)."""
 
@@ -48,5 +50,13 @@ def correction_gain(
 
 def corrected(pixels_rgb: np.ndarray, gain: np.ndarray) -> np.ndarray:
     """``pixels_rgb`` (..., 3) uint8 times ``gain``, as float32 RGB in [0, 1] and beyond (not
-    clipped: clipping a bright colour's strongest channel would shift its hue)."""
-    return pixels_rgb.astype(np.float32) * (gain / 255.0)
+    clipped again). A channel the sensor saturated (at or above :data:`SATURATED`) was at
+    least that bright: after the gain it is raised to the pixel's brightest corrected channel,
+    so that a white shirt saturated under a warm light does not turn blue when the cast is
+    removed (its saturated red and green would otherwise be scaled down below its blue)."""
+    px = pixels_rgb.astype(np.float32)
+    out = px * (gain / 255.0)
+    sat = px >= SATURATED
+    if sat.any():
+        out = np.where(sat, np.maximum(out, out.max(axis=-1, keepdims=True)), out)
+    return out
