@@ -292,6 +292,18 @@ def _draw_goals(ax: Any, goals: list[TraceEvent], arrow_m: float) -> list[Any]:
     return [_proxy("navigation goal", marker=r"$\rightarrow$", markersize=11, color=_GOAL)]
 
 
+def _draw_plans(ax: Any, plans: list[TraceEvent]) -> list[Any]:
+    """Planned paths (``nav_plan`` events): thin dashed lines, replans included."""
+    drawn = False
+    for e in plans:
+        path = np.asarray(e.data.get("path") or [], dtype=np.float64).reshape(-1, 2)
+        if len(path) >= 2:
+            ax.plot(path[:, 0], path[:, 1], linestyle=(0, (3, 2)), linewidth=0.9, color=_GOAL,
+                    alpha=0.8, zorder=9)  # fmt: skip
+            drawn = True
+    return [_proxy("planned path", linestyle=(0, (3, 2)), color=_GOAL)] if drawn else []
+
+
 def _draw_events(ax: Any, trace: Trace, robot: Track) -> list[Any]:
     """Said, point_at and score at the robot's position at the time; collisions where they were."""
     handles: list[Any] = []
@@ -360,6 +372,7 @@ def _draw_topview(fig: Figure, trace: Trace) -> None:
     handles += _draw_people(ax, trace, people)
     handles += _draw_robot(fig, ax, robot)
     handles += _draw_goals(ax, goals, 0.05 * span_m)
+    handles += _draw_plans(ax, trace.events_of(ev.NAV_PLAN))
     handles += _draw_events(ax, trace, robot)
 
     ax.set_xlim(extent[0], extent[2])

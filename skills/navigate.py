@@ -1,20 +1,49 @@
-"""Navigation skills: drive to a named place or a pose."""
+"""Navigation skills: drive to a named place or a pose, and guide a person there.
+
+Both plan on the robot's own social costmap (:mod:`skills.navigation`) and drive with the
+base's ``follow_path`` through :class:`~skills.driving.SocialDriver`; ``NavigateTo(...,
+planner="base")`` hands the goal to the base's own planner instead (``navigate_to``, e.g.
+Nav2 on a real robot). Targets are resolved when the skill starts, so a place learned during
+the trial can be a target. Pre-emption cancels the goal.
+"""
 
 from __future__ import annotations
 
-from typing import ClassVar
+import math
+from typing import ClassVar, Literal
 
 from executive import events
 from executive.port import ActionHandle, Capability, GoalStatus, Pose2D
-from executive.skill import ExecutionResult, HandleSkill
+from executive.skill import ExecutionResult, SkillBehaviour
 from executive.task import TaskContext
+from skills.driving import SocialDriver
+from world_model.people import PersonTrack, UnknownTrack
+
+PersonRef = int | str
+"""A person: a people-model track id, or a name (case-insensitive)."""
 
 
-class NavigateTo(HandleSkill):
+def find_person(ctx: TaskContext, who: PersonRef) -> PersonTrack | None:
+    """The track for ``who`` (id or name), or None when the people model has none."""
+    people = ctx.world.people
+    if isinstance(who, str):
+        return people.by_name(who)
+    try:
+        return people.get(who)
+    except UnknownTrack:
+        return None
+
+
+def describe(who: PersonRef) -> str:
+    return who if isinstance(who, str) else f"person {who}"
+
+
+class NavigateTo(SkillBehaviour):
     """Drive to ``target``: a name from the semantic map, or a pose [m, rad].
 
-    The goal is resolved when the skill starts, so a place learned during the
-    trial can be a target. Pre-emption cancels the navigation goal.
+    ``planner="social"`` (the default) plans around people and the laser's obstacles on the
+    robot's costmap and replans when the path ahead gets blocked; ``"base"`` uses the base's
+    ``navigate_to``. Succeeds within ``tolerance_m`` of the goal.
     """
 
     requires: ClassVar[tuple[Capability, ...]] = (Capability.BASE,)
@@ -28,19 +57,24 @@ class NavigateTo(HandleSkill):
         timeout_s: float = 90.0,
         tolerance_m: float = 0.2,
         tolerance_rad: float = 0.35,
+        planner: Literal["social", "base"] = "social",
     ) -> None:
         label = target if isinstance(target, str) else f"({target.x_m:.1f}, {target.y_m:.1f})"
         super().__init__(name or f"Navigate to {label}", ctx, timeout_s)
         self.target = target
         self.tolerance_m = tolerance_m
         self.tolerance_rad = tolerance_rad
+        self.planner = planner
         self.goal: Pose2D | None = None
+        self.driver: SocialDriver | None = None
+        self._handle: ActionHandle[None] | None = None
+        self._failed: str | None = None
 
     def on_setup(self) -> None:
         if isinstance(self.target, str):
             self.ctx.world.places.pose_of(self.target)  # unknown names fail at setup, clearly
 
-    def send(self) -> ActionHandle[None]:
+    def start(self) -> None:
         goal = (
             self.ctx.world.places.pose_of(self.target)
             if isinstance(self.target, str)
@@ -49,13 +83,199 @@ class NavigateTo(HandleSkill):
         self.goal = goal
         self.ctx.emit(
             events.NAV_GOAL,
-            {"x_m": goal.x_m, "y_m": goal.y_m, "theta_rad": goal.theta_rad, "kind": "navigate",
+            {"x_m": goal.x_m, "y_m": goal.y_m, "theta_rad": goal.theta_rad,
+             "kind": "navigate" if self.planner == "base" else "path",
              "target": self.target if isinstance(self.target, str) else None},
         )  # fmt: skip
-        return self.parts.base.navigate_to(goal, self.tolerance_m, self.tolerance_rad)
+        self._failed = None
+        if self.planner == "base":
+            self._handle = self.track(
+                self.parts.base.navigate_to(goal, self.tolerance_m, self.tolerance_rad)
+            )
+            return
+        if self.driver is None:
+            self.driver = SocialDriver(self.ctx, self.track)
+        self.driver.replans = 0
+        self._failed = self.driver.drive(goal, "start")
 
-    def on_result(self, handle: ActionHandle[None]) -> ExecutionResult:
-        self.ctx.emit(events.NAV_RESULT, {"status": handle.status.value, "message": handle.message})
-        if handle.status is GoalStatus.SUCCEEDED:
+    def step(self) -> ExecutionResult | None:
+        if self.planner == "base":
+            h = self._handle
+            assert h is not None
+            if h.status is GoalStatus.ACTIVE:
+                if h.message:
+                    self.feedback(h.message)
+                return None
+            return self._finish(h.status.value, h.message)
+        if self._failed is not None:
+            return self._finish("FAILED", f"no path: {self._failed}")
+        assert self.driver is not None
+        state = self.driver.poll()
+        if state == "running":
+            h = self.driver.handle
+            if h is not None and h.message:
+                self.feedback(h.message)
+            return None
+        if state == "arrived":
+            return self._finish("SUCCEEDED", "goal reached")
+        return self._finish("FAILED", state)
+
+    def _finish(self, status: str, message: str) -> ExecutionResult:
+        self.ctx.emit(events.NAV_RESULT, {"status": status, "message": message})
+        if status == "SUCCEEDED":
+            pose, goal = self.parts.base.pose(), self.goal
+            assert goal is not None
+            off = math.hypot(pose.x_m - goal.x_m, pose.y_m - goal.y_m)
+            if off > self.tolerance_m:
+                return ExecutionResult.failure(
+                    f"stopped {off:.2f} m from the goal (tolerance {self.tolerance_m} m)"
+                )
             return ExecutionResult.success("arrived")
-        return ExecutionResult.failure(f"navigation failed: {handle.message}")
+        return ExecutionResult.failure(f"navigation failed: {message}")
+
+    def on_preempt(self) -> None:
+        if self.driver is not None:
+            self.driver.cancel()
+
+
+class Guide(SkillBehaviour):
+    """Lead ``person`` to ``place`` (a map name or a pose), checking they follow.
+
+    The person follows while the people model has them within ``follow_max_m`` of the robot
+    and not ahead of it (bearing from the robot's heading at least 90 deg, or closer than
+    ``beside_m``). When they stop following, the robot stops, asks them to follow (if it can
+    speak; again every ``call_period_s``) and waits; it drives on once they follow again, and
+    fails after waiting ``wait_timeout_s`` in one go. The guided person's own proxemic layer
+    is left out of the costmap (they walk right behind).
+    """
+
+    requires: ClassVar[tuple[Capability, ...]] = (Capability.BASE,)
+
+    def __init__(
+        self,
+        ctx: TaskContext,
+        person: PersonRef,
+        place: str | Pose2D,
+        *,
+        name: str | None = None,
+        timeout_s: float = 240.0,
+        follow_max_m: float = 3.0,
+        beside_m: float = 1.0,
+        wait_timeout_s: float = 30.0,
+        call_period_s: float = 10.0,
+        check_period_s: float = 0.5,
+        call_text: str = "Please follow me.",
+    ) -> None:
+        where = place if isinstance(place, str) else f"({place.x_m:.1f}, {place.y_m:.1f})"
+        super().__init__(name or f"Guide {describe(person)} to {where}", ctx, timeout_s)
+        self.person = person
+        self.place = place
+        self.follow_max_m = follow_max_m
+        self.beside_m = beside_m
+        self.wait_timeout_s = wait_timeout_s
+        self.call_period_s = call_period_s
+        self.check_period_s = check_period_s
+        self.call_text = call_text
+        self.goal: Pose2D | None = None
+        self.driver: SocialDriver | None = None
+        self.waits = 0
+        self._waiting_since: float | None = None
+        self._called_at = -math.inf
+        self._last_check = -math.inf
+        self._failed: str | None = None
+
+    def on_setup(self) -> None:
+        if isinstance(self.place, str):
+            self.ctx.world.places.pose_of(self.place)
+
+    def start(self) -> None:
+        self.goal = (
+            self.ctx.world.places.pose_of(self.place) if isinstance(self.place, str) else self.place
+        )
+        self.driver = SocialDriver(self.ctx, self.track)
+        self._waiting_since: float | None = None
+        self._called_at = -math.inf
+        self._last_check = -math.inf
+        self._failed: str | None = None
+        self.waits = 0
+        g = self.goal
+        self.ctx.emit(
+            events.NAV_GOAL,
+            {"x_m": g.x_m, "y_m": g.y_m, "theta_rad": g.theta_rad, "kind": "guide",
+             "target": self.place if isinstance(self.place, str) else None},
+        )  # fmt: skip
+        self._drive("start")
+
+    def _drive(self, why: str) -> None:
+        assert self.driver is not None and self.goal is not None
+        track = find_person(self.ctx, self.person)
+        exclude = (track.id,) if track is not None else ()
+        self._failed = self.driver.drive(self.goal, why, exclude_ids=exclude)
+
+    def following(self) -> str | None:
+        """None while the person follows, else why not."""
+        track = find_person(self.ctx, self.person)
+        if track is None or track.expired(self.ctx.now_s()):
+            return f"{describe(self.person)} is not in view"
+        pose = self.parts.base.pose()
+        dx, dy = track.pose.x_m - pose.x_m, track.pose.y_m - pose.y_m
+        dist = math.hypot(dx, dy)
+        if dist > self.follow_max_m:
+            return f"{describe(self.person)} is {dist:.1f} m behind"
+        bearing = math.atan2(dy, dx) - pose.theta_rad
+        bearing = (bearing + math.pi) % (2 * math.pi) - math.pi
+        if dist > self.beside_m and abs(bearing) < math.pi / 2:
+            return f"{describe(self.person)} is ahead of the robot"
+        return None
+
+    def _call(self) -> None:
+        now = self.ctx.now_s()
+        speech = self.ctx.robot.speech_out
+        if speech is not None and now - self._called_at >= self.call_period_s:
+            self._called_at = now
+            self.ctx.emit(events.SAID, {"text": self.call_text})
+            self.track(speech.say(self.call_text))
+
+    def step(self) -> ExecutionResult | None:
+        assert self.driver is not None
+        if self._failed is not None:
+            return ExecutionResult.failure(f"guiding failed: no path: {self._failed}")
+        now = self.ctx.now_s()
+        if self._waiting_since is not None:
+            if self.following() is None:
+                self._waiting_since = None
+                self.ctx.emit(events.NAV_FEEDBACK, {"state": "resumed", "message": "following"})
+                self._drive("the person follows again")
+                return None
+            if now - self._waiting_since > self.wait_timeout_s:
+                return ExecutionResult.failure(
+                    f"{describe(self.person)} stopped following: waited "
+                    f"{now - self._waiting_since:.0f} s ({self.following()})"
+                )
+            self._call()
+            return None
+        if now - self._last_check >= self.check_period_s:
+            self._last_check = now
+            lost = self.following()
+            if lost is not None:
+                self.driver.cancel()
+                self.parts.base.stop()
+                self._waiting_since = now
+                self.waits += 1
+                self.feedback(f"waiting: {lost}")
+                self.ctx.emit(events.NAV_FEEDBACK, {"state": "waiting", "message": lost})
+                self._call()
+                return None
+        state = self.driver.poll()
+        if state == "running":
+            self.feedback(f"guiding {describe(self.person)}")
+            return None
+        if state == "arrived":
+            self.ctx.emit(events.NAV_RESULT, {"status": "SUCCEEDED", "message": "arrived"})
+            return ExecutionResult.success(f"arrived with {describe(self.person)}")
+        self.ctx.emit(events.NAV_RESULT, {"status": "FAILED", "message": state})
+        return ExecutionResult.failure(f"guiding failed: {state}")
+
+    def on_preempt(self) -> None:
+        if self.driver is not None:
+            self.driver.cancel()

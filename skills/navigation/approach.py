@@ -91,6 +91,7 @@ class ApproachGoal:
     distance_m: float
     alpha_rad: float
     path_length_m: float
+    path_cost_m: float
     out_of_view: bool
     psi: float
     path_m: np.ndarray
@@ -301,13 +302,14 @@ def choose_goal(
     if isinstance(chosen, str):
         return NoApproach(chosen, n), cand
     i = chosen.index
-    goal = _goal(field, cand, chosen, float(length[i]), weights.name)
+    goal = _goal(field, cand, chosen, float(length[i]), float(cost[i]), weights.name)
     return goal, cand
 
 
 def _goal(
-    field: DistanceField, cand: Candidates, chosen: _Decision, length_m: float, name: str
-) -> ApproachGoal:
+    field: DistanceField, cand: Candidates, chosen: _Decision, length_m: float, cost_m: float,
+    name: str,
+) -> ApproachGoal:  # fmt: skip
     i = chosen.index
     return ApproachGoal(
         x_m=float(cand.x_m[i]),
@@ -316,6 +318,7 @@ def _goal(
         distance_m=float(cand.distance_m[i]),
         alpha_rad=float(cand.alpha_rad[i]),
         path_length_m=float(length_m),
+        path_cost_m=cost_m,
         out_of_view=not bool(cand.in_view[i]),
         psi=chosen.psi,
         path_m=field.path_to(int(cand.rows[i]), int(cand.cols[i])),

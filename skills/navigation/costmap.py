@@ -8,9 +8,9 @@ Layers, each a ``uint8`` array over one :class:`~skills.navigation.grid.GridSpec
 - **obstacle**: :data:`LETHAL` at every laser return of the latest scan(s) (no memory:
   each update starts clear, so a person walking away leaves no ghost);
 - **inflation**: grows every lethal cell (static, obstacle, people's bodies) by the robot
-  radius to :data:`INSCRIBED` (the robot's centre there would touch something), then
-  decays as ``INFLATION_MAX * exp(-decay_per_m * (d - radius))`` up to ``inflation_m``
-  further, so paths keep off walls where they can;
+  radius plus a 5 cm safety margin to :data:`INSCRIBED` (the robot's centre there would
+  touch something), then decays as ``INFLATION_MAX * exp(-decay_per_m * (d - inscribed))``
+  up to ``inflation_m`` further, so paths keep off walls where they can;
 - **proxemic** (:mod:`skills.navigation.proxemics`): a Gaussian per person reaching 1.2 m,
   the target's own layer left out on request.
 
@@ -42,17 +42,26 @@ LETHAL = 254
 UNKNOWN = 255
 """Outside every room of the map: not traversable."""
 
-PERSON_BODY_RADIUS_M = 0.2
-"""A person's body as an obstacle [m] (inflated by the robot radius like any obstacle)."""
+PERSON_BODY_RADIUS_M = 0.27
+"""A person's body as an obstacle [m]: 0.25 m (shoulders, arms) plus 2 cm; inflated like any
+obstacle (robot radius and safety margin, 0.30 m), so the robot's centre keeps 0.57 m from a
+person's: outside their intimate space (0.45 m) with room to spare."""
 
 
 @dataclass(frozen=True, slots=True)
 class InflationParams:
-    """Robot radius [m] (to :data:`INSCRIBED`) and the decaying band beyond it."""
+    """Robot radius and a safety margin [m] (together: the inscribed radius, up to which cells
+    are :data:`INSCRIBED`) and the decaying band beyond it. The margin absorbs the grid's
+    5 cm and the base's own, coarser obstacle check."""
 
     robot_radius_m: float = 0.25
+    safety_m: float = 0.05
     inflation_m: float = 0.35
     decay_per_m: float = 8.0
+
+    @property
+    def inscribed_m(self) -> float:
+        return self.robot_radius_m + self.safety_m
 
 
 def map_bounds_m(places: SemanticMap, margin_m: float = 0.5) -> tuple[float, float, float, float]:
@@ -131,7 +140,7 @@ def inflation_layer(spec: GridSpec, lethal: np.ndarray, params: InflationParams)
         return np.zeros(spec.shape, dtype=np.uint8)
     dist_m = ndimage.distance_transform_edt(~lethal) * spec.resolution_m
     out = np.zeros(spec.shape, dtype=np.uint8)
-    beyond = dist_m - params.robot_radius_m
+    beyond = dist_m - params.inscribed_m - 1e-9  # a cell exactly at the radius is inscribed
     band = (beyond > 0.0) & (beyond <= params.inflation_m)
     out[band] = np.round(INFLATION_MAX * np.exp(-params.decay_per_m * beyond[band])).astype(
         np.uint8

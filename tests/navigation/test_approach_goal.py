@@ -63,7 +63,7 @@ def test_presets_trade_distance_angle_and_path() -> None:
     a = approach([target], robot, PRESET_A, split_x_m=None)
     b = approach([target], robot, PRESET_B, split_x_m=None)
     c = approach([target], robot, PRESET_C, split_x_m=None)
-    assert a.distance_m < 0.5 and a.distance_m <= b.distance_m
+    assert a.distance_m < 0.65 and a.distance_m <= b.distance_m  # 0.57: body + inscribed
     assert b.alpha_rad < 0.1 and b.alpha_rad <= min(a.alpha_rad, c.alpha_rad)
     assert c.path_length_m <= min(a.path_length_m, b.path_length_m)
 

@@ -49,7 +49,7 @@ def test_inflation_reaches_the_robot_radius_then_decays() -> None:
     assert cost_at(cm, m, 0.06 + 0.2, 3.0) == INSCRIBED
     c1, c2 = cost_at(cm, m, 0.06 + 0.35, 3.0), cost_at(cm, m, 0.06 + 0.5, 3.0)
     assert 0 < c2 < c1 < INSCRIBED
-    assert cost_at(cm, m, 0.06 + 0.25 + 0.35 + 0.1, 3.0) == 0
+    assert cost_at(cm, m, 0.06 + 0.30 + 0.35 + 0.1, 3.0) == 0
 
 
 def _scan(ranges_m: list[float]) -> LaserScan:
@@ -95,8 +95,8 @@ def test_master_leaves_out_the_target_layer_but_not_its_body() -> None:
     cm = LayeredCostmap.from_map(walled_rooms(split_x_m=None))
     cm.update(people=[PersonState(7, 3.0, 3.0, 0.0), PersonState(8, 6.0, 3.0, 0.0)])
     full, without = cm.master(), cm.master(exclude_ids=[7])
-    assert cost_at(cm, full, 3.8, 3.0) > 0 and cost_at(cm, without, 3.8, 3.0) == 0
-    assert cost_at(cm, without, 3.3, 3.0) == INSCRIBED  # body 0.2 m + robot 0.25 m
+    assert cost_at(cm, full, 4.0, 3.0) > 0 and cost_at(cm, without, 4.0, 3.0) == 0
+    assert cost_at(cm, without, 3.5, 3.0) == INSCRIBED  # body 0.27 m + inscribed 0.30 m
     assert cost_at(cm, without, 6.8, 3.0) > 0  # the other person's layer stays
 
 

@@ -1,0 +1,210 @@
+"""Driving over the social costmap: plan, send ``base.follow_path``, watch the path, replan.
+
+:class:`SocialDriver` is the part the navigation skills share (not a behaviour itself). It
+keeps a :class:`~skills.navigation.costmap.LayeredCostmap` of the prior map, refreshed from
+the newest laser scan and the people model, plans with
+:func:`~skills.navigation.planner.plan_path` and drives the plan with the base's
+``follow_path``. While driving it checks, every ``check_period_s``, the next
+``CHECK_AHEAD_M`` of the path against the newest scan and the people; when something
+blocks it, or the base gives up, it plans again (at most ``max_replans`` times).
+
+Trace events: ``nav_plan`` (the waypoints, length, cost and why it was planned) and
+``nav_feedback`` (``blocked``, ``replanned``, ``no_path``, ``base``: the base's own
+feedback such as waiting for a person).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from typing import Any, Literal
+
+import numpy as np
+
+from executive import events
+from executive.port import ActionHandle, GoalStatus
+from executive.task import TaskContext
+from skills.navigation.costmap import PERSON_BODY_RADIUS_M, LayeredCostmap, scan_points_m
+from skills.navigation.people_view import people_states
+from skills.navigation.planner import Plan, plan_path, thin_waypoints, traversal_factor
+from skills.navigation.proxemics import PersonState
+from world_model.geometry import Pose2D
+
+CHECK_AHEAD_M = 1.5
+"""How far along the path ahead obstacles are looked for [m]."""
+CLEARANCE_M = 0.23
+"""A scan return this close to the path ahead blocks it [m]: the robot radius (0.25 m, the
+costmap's inscribed radius) less a grid cell's slack, so a path planned on a fresh costmap is
+never "blocked" by what it was planned around."""
+
+DriveState = Literal["running", "arrived"]
+
+NAV_PLAN = events.NAV_PLAN
+NAV_FEEDBACK = events.NAV_FEEDBACK
+
+
+def path_poses(path_m: np.ndarray, final_theta_rad: float) -> list[Pose2D]:
+    """Waypoints heading along the path, the last one with the goal's heading."""
+    out = []
+    for i in range(len(path_m)):
+        if i + 1 < len(path_m):
+            d = path_m[i + 1] - path_m[i]
+            theta = math.atan2(float(d[1]), float(d[0]))
+        else:
+            theta = final_theta_rad
+        out.append(Pose2D(float(path_m[i, 0]), float(path_m[i, 1]), theta))
+    return out
+
+
+class SocialDriver:
+    """Plans and drives one goal at a time for a skill (see the module docstring)."""
+
+    def __init__(
+        self,
+        ctx: TaskContext,
+        track: Callable[[ActionHandle[Any]], ActionHandle[Any]],
+        *,
+        check_period_s: float = 0.5,
+        max_replans: int = 5,
+    ) -> None:
+        self.ctx = ctx
+        self._track = track
+        self.check_period_s = check_period_s
+        self.max_replans = max_replans
+        self._costmap: LayeredCostmap | None = None
+        self.handle: ActionHandle[None] | None = None
+        self.goal: Pose2D | None = None
+        self.path_m = np.zeros((0, 2))
+        self.replans = 0
+        self._last_check_s = -math.inf
+        self._exclude: tuple[int, ...] = ()
+        self._base_message = ""
+
+    # ------------------------------------------------------------------ costmap
+    @property
+    def costmap(self) -> LayeredCostmap:
+        if self._costmap is None:
+            self._costmap = LayeredCostmap.from_map(self.ctx.world.places)
+        return self._costmap
+
+    def people(self) -> list[PersonState]:
+        return people_states(self.ctx.world.people, self.ctx.now_s())
+
+    def refresh(self) -> LayeredCostmap:
+        """Update the costmap's obstacle layer from the newest scan and its people."""
+        laser = self.ctx.robot.laser
+        scan = laser.latest_scan() if laser is not None else None
+        self.costmap.update([scan] if scan is not None else [], self.people())
+        return self.costmap
+
+    # ------------------------------------------------------------------ driving
+    def plan(self, goal: Pose2D, exclude_ids: tuple[int, ...] = ()) -> Plan:
+        """A path from the robot to ``goal`` on the refreshed costmap."""
+        cm = self.refresh()
+        factor = traversal_factor(cm.master(exclude_ids))
+        pose = self.ctx.robot.base.pose() if self.ctx.robot.base is not None else None
+        if pose is None:
+            return Plan(np.zeros((0, 2)), math.inf, math.inf, "the robot has no base")
+        return plan_path(factor, cm.spec, (pose.x_m, pose.y_m), (goal.x_m, goal.y_m))
+
+    def drive(
+        self, goal: Pose2D, why: str, plan: Plan | None = None, exclude_ids: tuple[int, ...] = ()
+    ) -> str | None:
+        """Plan (unless ``plan`` is given) and send the path; the failure reason, or None."""
+        self.cancel()
+        self.goal, self._exclude = goal, exclude_ids
+        plan = plan if plan is not None else self.plan(goal, exclude_ids)
+        if not plan.ok:
+            self.ctx.emit(NAV_FEEDBACK, {"state": "no_path", "message": plan.reason})
+            return plan.reason
+        self.path_m = thin_waypoints(plan.path_m)
+        self.ctx.emit(
+            NAV_PLAN,
+            {"why": why, "length_m": plan.length_m, "cost_m": plan.cost_m,
+             "goal": [goal.x_m, goal.y_m, goal.theta_rad], "path": self.path_m.tolist()},
+        )  # fmt: skip
+        base = self.ctx.robot.base
+        assert base is not None  # the skills require BASE
+        self.handle = self._track(base.follow_path(path_poses(self.path_m, goal.theta_rad)))
+        self._last_check_s = self.ctx.now_s()
+        self._base_message = ""
+        return None
+
+    def replan(self, why: str) -> str | None:
+        """Plan again to the current goal; the failure reason once out of replans."""
+        assert self.goal is not None
+        if self.replans >= self.max_replans:
+            return f"gave up after {self.replans} replans ({why})"
+        self.replans += 1
+        plan = self.plan(self.goal, self._exclude)
+        if not plan.ok:
+            return f"{why}; no new path: {plan.reason}"
+        self.ctx.emit(NAV_FEEDBACK, {"state": "replanned", "message": why})
+        return self.drive(self.goal, f"replan: {why}", plan, self._exclude)
+
+    def poll(self) -> DriveState | str:
+        """``running``, ``arrived``, or the failure reason."""
+        h = self.handle
+        if h is None:
+            return "not driving"
+        if h.status is GoalStatus.ACTIVE:
+            if h.message and h.message != self._base_message:
+                self._base_message = h.message
+                self.ctx.emit(NAV_FEEDBACK, {"state": "base", "message": h.message})
+            now = self.ctx.now_s()
+            if now - self._last_check_s >= self.check_period_s:
+                self._last_check_s = now
+                blocked = self.blocked_ahead()
+                if blocked is not None:
+                    self.ctx.emit(NAV_FEEDBACK, {"state": "blocked", "message": blocked})
+                    failed = self.replan(blocked)
+                    if failed is not None and self.replans >= self.max_replans:
+                        return failed
+            return "running"
+        if h.status is GoalStatus.SUCCEEDED:
+            return "arrived"
+        failed = self.replan(f"the base stopped: {h.message}")
+        return "running" if failed is None else failed
+
+    def blocked_ahead(self) -> str | None:
+        """What blocks the next stretch of the path (a scan return or a person), if any."""
+        base = self.ctx.robot.base
+        if base is None or len(self.path_m) < 2:
+            return None
+        pose = base.pose()
+        ahead = _path_ahead(self.path_m, np.array([pose.x_m, pose.y_m]), CHECK_AHEAD_M)
+        if len(ahead) < 2:
+            return None
+        laser = self.ctx.robot.laser
+        scan = laser.latest_scan() if laser is not None else None
+        if scan is not None:
+            pts = scan_points_m(scan)
+            if len(pts) and _min_distance(ahead, pts) < CLEARANCE_M:
+                return "an obstacle on the path ahead"
+        people = [p for p in self.people() if p.id not in self._exclude]
+        if people:
+            xy = np.array([[p.x_m, p.y_m] for p in people])
+            if _min_distance(ahead, xy) < CLEARANCE_M + PERSON_BODY_RADIUS_M:
+                return "a person on the path ahead"
+        return None
+
+    def cancel(self) -> None:
+        if self.handle is not None and self.handle.status is GoalStatus.ACTIVE:
+            self.handle.cancel()
+        self.handle = None
+
+
+def _path_ahead(path_m: np.ndarray, here: np.ndarray, ahead_m: float) -> np.ndarray:
+    """The path from its point nearest to ``here`` on for ``ahead_m``, sampled every 5 cm."""
+    i = int(np.argmin(np.hypot(*(path_m - here).T)))
+    rest = np.vstack([here, path_m[i + 1 :]])
+    seg = np.hypot(*np.diff(rest, axis=0).T)
+    s = np.concatenate([[0.0], np.cumsum(seg)])
+    at = np.arange(0.0, min(s[-1], ahead_m), 0.05)[1:]
+    if len(at) == 0:
+        return rest[:1]
+    return np.stack([np.interp(at, s, rest[:, 0]), np.interp(at, s, rest[:, 1])], axis=1)
+
+
+def _min_distance(a: np.ndarray, b: np.ndarray) -> float:
+    return float(np.sqrt(((a[:, None, :] - b[None, :, :]) ** 2).sum(axis=2)).min())
