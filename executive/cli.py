@@ -150,8 +150,13 @@ def cmd_tasks() -> int:
 def cmd_tree(args: argparse.Namespace) -> int:
     import py_trees
 
+    from executive.params import ParamsError
+
     task = _task(args.task)
-    root = task.build_tree(TaskContext(task.name, _rules(task, args.rules)))
+    try:  # offline: the parameters' defaults
+        root = task.build_tree(TaskContext(task.name, _rules(task, args.rules)))
+    except ParamsError as exc:
+        raise CliError(str(exc), EXIT_USAGE) from exc
     if args.format == "unicode":
         print(py_trees.display.unicode_tree(root, show_status=False))
     else:

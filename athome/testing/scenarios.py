@@ -9,6 +9,7 @@ and the result is parsed by the simulator's loader, so a bad override is a
     quiet = derive(base, {"speech": {"error_rate": 0.0}})
     closed = door_stays_closed(base, "entrance")
     mute = never_speaks(base, "referee")
+    shy = never_answers(load("apartment"), "guest_1")
 """
 
 from __future__ import annotations
@@ -35,6 +36,7 @@ __all__ = [
     "door_stays_closed",
     "edit_people",
     "load",
+    "never_answers",
     "never_speaks",
     "scenario_data",
     "without_person",
@@ -81,21 +83,32 @@ def edit_people(
     return derive(base, {"people": people}, name=name)
 
 
-def _person(base: Scenario, person_id: str) -> None:
-    base.person(person_id)  # KeyError naming the known ids
+def _checked(base: Scenario, person_id: str, what: str) -> None:
+    try:
+        base.person(person_id)
+    except KeyError as exc:
+        raise ScenarioError(f"<derived from {base.name}>: {what}: {exc.args[0]}") from None
+
+
+def never_answers(base: Scenario, person_id: str) -> Scenario:
+    """The person never answers the robot's questions (``answers_questions: false``); their
+    own scripted ``say`` steps stay."""
+    _checked(base, person_id, "never_answers")
+
+    def deaf(p: dict[str, Any]) -> dict[str, Any]:
+        return {**p, "answers_questions": False} if p["id"] == person_id else p
+
+    return edit_people(base, deaf, name=f"{base.name}+{person_id}-no-answers")
 
 
 def never_speaks(base: Scenario, person_id: str) -> Scenario:
-    """The person says nothing of their own accord: their ``say`` steps are dropped (a
-    referee who never says "continue", a guest who never greets). Questions the robot asks
-    are still answered by the simulator."""
-    try:
-        _person(base, person_id)
-    except KeyError as exc:
-        raise ScenarioError(f"<derived from {base.name}>: never_speaks: {exc.args[0]}") from None
+    """The person says nothing at all: their ``say`` steps are dropped (a referee who never
+    says "continue", a guest who never greets) and they answer no question."""
+    _checked(base, person_id, "never_speaks")
 
     def mute(p: dict[str, Any]) -> dict[str, Any]:
         if p["id"] == person_id:
+            p = {**p, "answers_questions": False}
             p["script"] = [s for s in p["script"] if s["do"] != "say"]
         return p
 
@@ -123,10 +136,7 @@ def door_stays_closed(base: Scenario, door: str) -> Scenario:
 
 def without_person(base: Scenario, person_id: str) -> Scenario:
     """``base`` without person ``person_id``."""
-    try:
-        _person(base, person_id)
-    except KeyError as exc:
-        raise ScenarioError(f"<derived from {base.name}>: without_person: {exc.args[0]}") from None
+    _checked(base, person_id, "without_person")
     return edit_people(
         base, lambda p: None if p["id"] == person_id else p, name=f"{base.name}-{person_id}"
     )

@@ -164,7 +164,7 @@ class SpeechRoom:
         if topic is None:
             return
         person = self.addressed_person()
-        if person is None:
+        if person is None or not person.spec.answers_questions:
             return
         answer = person.spec.answers.get(topic) or answer_sentence(
             topic, getattr(person.spec, topic)

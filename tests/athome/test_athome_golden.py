@@ -125,3 +125,18 @@ def test_diff_trace_command(
     assert main(["diff-trace", str(tmp_path / "nope"), str(same)]) == 2
     assert "cannot read trace" in capsys.readouterr().err
     assert main(["diff-trace", str(same), str(same), "--pose-tol-m", "-1"]) == 2
+
+
+def test_no_collision_fails_naming_the_first(recorded: Trial, tmp_path: Path) -> None:
+    recorded.assert_no_collision()
+
+    def bump(rec: dict) -> dict:
+        if rec.get("e") == "said":
+            rec = {"k": "event", "t": rec["t"], "e": "collision",
+                   "d": {"with": "wall", "x_m": 1.2, "y_m": 0.4}}  # fmt: skip
+        return rec
+
+    (tmp_path / "run").mkdir()
+    hit = Trial.from_record(_edited(recorded, tmp_path / "run" / "trace.jsonl", bump))
+    with pytest.raises(TrialAssertionError, match=r"2 collision\(s\), the first with wall at 9"):
+        hit.assert_no_collision()

@@ -100,3 +100,12 @@ def test_cli_param_errors_exit_2(capsys: pytest.CaptureFixture[str]) -> None:
     assert err.strip() == "athome: error: task 'inspection' takes no parameters, got robot_name"
     assert main(["run", "inspection", "--quiet", "--param", "oops"]) == 2
     assert "expected NAME=VALUE" in capsys.readouterr().err
+
+
+def test_tree_of_a_task_with_required_params_exits_2(
+    monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    need, _ = _task(NeedsGuest)
+    monkeypatch.setattr("executive.cli.load_task", lambda name: need)
+    assert main(["tree", "fake"]) == 2
+    assert "needs parameters (NeedsGuest)" in capsys.readouterr().err

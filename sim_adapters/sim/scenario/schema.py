@@ -448,6 +448,8 @@ class PersonSpec(Spec):
     """Where the person stands at t = 0, or ``None``: not in the arena until ``arrive``."""
     answers: dict[Slug, Text] = {}
     """Question topic (``name``, ``drink``, ``interest``...) -> answer replacing the default."""
+    answers_questions: bool = True
+    """False: the person never answers the robot's questions (a guest who does not reply)."""
     script: tuple[Step, ...] = ()
 
     @field_validator("age_range")
