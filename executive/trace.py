@@ -127,9 +127,12 @@ class TraceWriter:
 
     def __init__(self, path: Path, *, overwrite: bool = False) -> None:
         self.path = Path(path)
-        self.path.parent.mkdir(parents=True, exist_ok=True)
         flags = os.O_WRONLY | os.O_CREAT | os.O_NOFOLLOW | os.O_CLOEXEC
         flags |= os.O_TRUNC if overwrite else os.O_EXCL
+        try:
+            self.path.parent.mkdir(parents=True, exist_ok=True)
+        except OSError as exc:  # FileExistsError here: the directory's path is a file
+            raise WriteError(f"{self.path}: cannot create it ({exc.strerror or exc})") from exc
         try:
             self._fd: int | None = os.open(self.path, flags, 0o666)
         except FileExistsError:

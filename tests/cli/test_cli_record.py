@@ -320,3 +320,19 @@ def test_fault_helper_sees_every_write(tmp_path: Path) -> None:
     finally:
         os.close(fd)
     assert (tmp_path / "f").read_bytes() == b"0123456789"
+
+
+def test_log_records_are_one_line_without_a_traceback() -> None:
+    """The runner logs a failed tree setup with log.exception; the CLI's handler prints it
+    as one line (a traceback went to stderr before)."""
+    import logging
+
+    try:
+        raise ValueError("bad\nparameter")
+    except ValueError:
+        record = logging.LogRecord("executive.runner", logging.ERROR, __file__, 1,
+                                   "setting up the %s tree failed", ("inspection",),
+                                   sys.exc_info())  # fmt: skip
+    assert cli._OneLine().format(record) == (
+        "athome: error: setting up the inspection tree failed (ValueError: bad parameter)"
+    )

@@ -194,3 +194,11 @@ def test_never_writes_through_a_symlink(tmp_path: Path) -> None:
     with pytest.raises(WriteError, match=r"trace\.jsonl: cannot create it"):
         TraceWriter(tmp_path / TRACE_FILE, overwrite=True)
     assert target.read_text() == "precious\n"
+
+
+def test_a_file_in_the_way_is_a_write_error(tmp_path: Path) -> None:
+    (tmp_path / "run").write_text("a file where the record dir should be")
+    with pytest.raises(WriteError, match=r"run/trace\.jsonl: cannot create it \(File exists\)"):
+        TraceWriter(tmp_path / "run" / TRACE_FILE)
+    with pytest.raises(WriteError, match=r"cannot create it \(Not a directory\)"):
+        TraceWriter(tmp_path / "run" / "sub" / TRACE_FILE)
