@@ -24,7 +24,8 @@ class WorldNavHost:
         return self._w.t_s
 
     def robot_xyth(self) -> tuple[float, float, float]:
-        return self._w.robot_xyth()
+        """The pose the robot believes it has: Nav2 plans and steers on its localisation."""
+        return self._w.believed_xyth()
 
     def closed_doors(self) -> list[str]:
         return self._w.house.closed_doors()

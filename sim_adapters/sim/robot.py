@@ -6,6 +6,8 @@ A part is present only if the scenario's ``robot.capabilities`` declares it.
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import replace
+from typing import Generic, TypeVar
 
 from executive.port import (
     ActionHandle,
@@ -20,8 +22,11 @@ from executive.port import (
     Utterance,
 )
 from sim_adapters.sim.head import look_at_angles
+from sim_adapters.sim.sensors import Scheduled
 from sim_adapters.sim.world import SimWorld
 from world_model.geometry import Pose2D
+
+R = TypeVar("R", LaserScan, CameraFrame)
 
 
 class SimClock:
@@ -44,8 +49,8 @@ class SimBase:
         self._world = world
 
     def pose(self) -> Pose2D:
-        r = self._world.robot
-        return Pose2D(r.x_m, r.y_m, r.theta_rad)
+        """The pose the robot believes it has (its localisation, not the truth)."""
+        return Pose2D(*self._world.believed_xyth())
 
     def velocity(self) -> Twist2D:
         r = self._world.robot
@@ -80,31 +85,54 @@ class SimHead:
         return self._world.head.move_to(pan_rad, tilt_rad)
 
     def look_at(self, target: Point3D) -> ActionHandle[None]:
-        r = self._world.robot
-        pan, tilt = look_at_angles(r.x_m, r.y_m, r.theta_rad, target.x_m, target.y_m, target.z_m)
+        x, y, th = self._world.believed_xyth()  # the robot aims from where it thinks it is
+        pan, tilt = look_at_angles(x, y, th, target.x_m, target.y_m, target.z_m)
         return self._world.head.move_to(pan, tilt, kind="look_at")
 
 
+class _Told(Generic[R]):
+    """A sensor's newest reading as the robot is told it: measured from the true pose, with
+    its pose field (``pose_field``) where the robot believes the sensor is (one copy per
+    reading, made on its first read)."""
+
+    def __init__(self, world: SimWorld, entry: Scheduled[R] | None, pose_field: str) -> None:
+        self._world = world
+        self._entry = entry
+        self._field = pose_field
+        self._seen: tuple[R, R] | None = None
+
+    def latest(self) -> R | None:
+        w = self._world
+        reading = self._entry.read(w, w.t_s) if self._entry is not None else None
+        if reading is None:
+            return None
+        if self._seen is None or self._seen[0] is not reading:
+            true_pose = getattr(reading, self._field)
+            pose = w.localisation.to_believed(true_pose, reading.stamp_s)
+            self._seen = (reading, replace(reading, **{self._field: pose}))
+        return self._seen[1]
+
+
 class SimLaserPort:
-    """The base laser: the scanner's newest scan (``None`` before its first, at one period)."""
+    """The base laser: the scanner's newest scan (``None`` before its first, at one period),
+    its ``sensor_pose`` where the robot believes the scanner is."""
 
     def __init__(self, world: SimWorld) -> None:
-        self._world = world
+        self._told = _Told(world, world.laser, "sensor_pose")
 
     def latest_scan(self) -> LaserScan | None:
-        entry = self._world.laser
-        return entry.read(self._world, self._world.t_s) if entry is not None else None
+        return self._told.latest()
 
 
 class SimCameraPort:
-    """The head camera: its newest frame (``None`` before its first, at one period)."""
+    """The head camera: its newest frame (``None`` before its first, at one period), its
+    ``camera_pose`` where the robot believes the camera is."""
 
     def __init__(self, world: SimWorld) -> None:
-        self._world = world
+        self._told = _Told(world, world.camera, "camera_pose")
 
     def latest_frame(self) -> CameraFrame | None:
-        entry = self._world.camera
-        return entry.read(self._world, self._world.t_s) if entry is not None else None
+        return self._told.latest()
 
 
 class SimSpeechOut:
@@ -128,7 +156,11 @@ class SimGestures:
         self._world = world
 
     def point_at(self, target: Point3D) -> ActionHandle[None]:
-        return self._world.gestures.point_at(target.x_m, target.y_m, target.z_m)
+        """The arm aims from the believed pose, so it really points at the target's true
+        counterpart of where the robot thinks the target is."""
+        w = self._world
+        x, y = w.localisation.to_true(target.x_m, target.y_m, w.t_s)
+        return w.gestures.point_at(x, y, target.z_m)
 
 
 class SimSignals:

@@ -27,8 +27,9 @@ from sim_adapters.sim.doors import DoorState
 from sim_adapters.sim.gestures import Gestures
 from sim_adapters.sim.head import HeadController
 from sim_adapters.sim.house import House
+from sim_adapters.sim.localisation import Localisation, LocalisationParams
 from sim_adapters.sim.motion import RobotMotion
-from sim_adapters.sim.nav.diff_drive import DiffDriveLimits, DiffDriveState
+from sim_adapters.sim.nav.diff_drive import DiffDriveLimits, DiffDriveState, wrap_angle
 from sim_adapters.sim.nav_host import WorldNavHost
 from sim_adapters.sim.people import PERSON_RADIUS_M, Person, run_script
 from sim_adapters.sim.people_host import WorldPeopleHost
@@ -59,6 +60,8 @@ class WorldConfig:
     point_duration_s: float = 1.5
     contact_release_m: float = 0.03
     start_button_press_s: float = 2.0
+    localisation: LocalisationParams = LocalisationParams()
+    """The robot's localisation error (:mod:`.localisation`)."""
     lazy_sensor_idle_s: float | None = None
     """``None``: laser and camera capture at their rate all the time; a number: they capture
     only while read, idling after that long without a read [s] (trials use 1 s)."""
@@ -102,8 +105,8 @@ class SimWorld:
             raise ValueError(f"seed must be >= 0, got {seed}")
         # One seed sequence, one child per subsystem (a new subsystem appends a child, so
         # existing streams stay as they are).
-        seeds = np.random.SeedSequence(seed).spawn(5)
-        noise_seed, answer_seed, body_seed, laser_seed, camera_seed = seeds
+        seeds = np.random.SeedSequence(seed).spawn(6)
+        noise_seed, answer_seed, body_seed, laser_seed, camera_seed, pose_seed = seeds
 
         spec = scenario.robot
         self.robot_radius_m = spec.radius_m
@@ -121,6 +124,10 @@ class SimWorld:
             max_linear_accel_mps2=spec.max_linear_accel_mps2,
         )
         self.motion = RobotMotion(self, spec.start, spec.radius_m, limits, cfg.contact_release_m)
+        self.localisation = Localisation(
+            cfg.localisation, np.random.default_rng(pose_seed), cfg.dt_s
+        )
+        self.localisation.step(0.0, spec.start, 0.0, 0.0)
         self.head = HeadController(
             spec.head.max_pan_rad, spec.head.max_tilt_rad, spec.head.speed_radps
         )
@@ -185,7 +192,14 @@ class SimWorld:
         self.crowd.advance_gaits(dt)
         # ... then time advances and the robot moves over the step.
         self._step += 1
+        before = self.motion.state
         self.motion.step(dt)
+        after = self.motion.state
+        self.localisation.step(
+            self.t_s, (after.x_m, after.y_m, after.theta_rad),
+            math.hypot(after.x_m - before.x_m, after.y_m - before.y_m),
+            abs(wrap_angle(after.theta_rad - before.theta_rad)),
+        )  # fmt: skip
         self.head.step(dt)
         self.gestures.step()
         self.speech.step()
@@ -236,6 +250,10 @@ class SimWorld:
     def robot_speed(self) -> tuple[float, float]:
         r = self.motion.state
         return (r.v_mps, r.w_radps)
+
+    def believed_xyth(self) -> tuple[float, float, float]:
+        """The base pose as the robot believes it (its localisation, not the truth)."""
+        return self.localisation.believed(self.robot_xyth())
 
     @property
     def people(self) -> list[Person]:

@@ -59,8 +59,9 @@ def test_camera_pose_follows_the_head_and_base() -> None:
     robot.head.set_pan_tilt(0.6, 0.0)
     robot.clock.sleep_until(2.0)
     frame = robot.camera.latest_frame()
-    assert frame is not None
-    x, y, th = world.robot_xyth()
+    assert frame is not None and robot.base is not None
+    pose = robot.base.pose()  # the camera pose follows the pose the robot believes it has
+    x, y, th = pose.x_m, pose.y_m, pose.theta_rad
     m = frame.camera_pose.matrix()
     assert m[:3, 2] == pytest.approx([math.cos(th + 0.6), math.sin(th + 0.6), 0.0], abs=1e-9)
     assert m[:3, 3] == pytest.approx([x, y, 1.25])

@@ -145,13 +145,18 @@ def test_head_look_at_reaches_the_target_at_its_speed() -> None:
     session = create_session(options())
     world, head = session.world, session.robot.head
     assert head is not None
-    # The robot faces +y; a point to its left (west) at head height means pan +pi/2.
-    x, y, _ = world.robot_xyth()
+    # The robot faces +y; a point to its left (west) at head height means pan +pi/2, less the
+    # heading error of its localisation (it aims from the pose it believes it has).
+    assert session.robot.base is not None
+    believed = session.robot.base.pose()
+    x, y = believed.x_m, believed.y_m
     handle = head.look_at(Point3D(x - 2.0, y, 1.2))
     wait(world, handle, 5.0)
     assert handle.status is GoalStatus.SUCCEEDED
-    assert head.pan_tilt_rad() == pytest.approx((math.pi / 2, 0.0), abs=1e-6)
-    assert world.t_s == pytest.approx((math.pi / 2) / 1.5, abs=world.dt_s)
+    pan = math.pi - believed.theta_rad
+    assert 0.0 < abs(pan - math.pi / 2) < math.radians(3.0)
+    assert head.pan_tilt_rad() == pytest.approx((pan, 0.0), abs=1e-6)
+    assert world.t_s == pytest.approx(pan / 1.5, abs=world.dt_s)
     behind = head.look_at(Point3D(x, y - 2.0, 1.2))
     assert behind.status is GoalStatus.FAILED and "limit" in behind.message
     down = wait(world, head.set_pan_tilt(0.0, -0.5), 5.0)
@@ -167,7 +172,10 @@ def test_pointing_takes_time_and_is_recorded() -> None:
     assert handle.status is GoalStatus.ACTIVE
     world.run_for(0.55)
     assert handle.status is GoalStatus.SUCCEEDED
-    assert world.gestures.pointed == [(1.5, 2.0, 2.0, 0.5)]
+    # The arm aims from the believed pose: it points at the true counterpart of (2, 2).
+    ((t_s, x, y, z),) = world.gestures.pointed
+    assert (t_s, z) == (1.5, 0.5) and (x, y) == world.localisation.to_true(2.0, 2.0, 1.5)
+    assert 0.0 < math.hypot(x - 2.0, y - 2.0) < 0.15
     cancelled = gestures.point_at(Point3D(3.0, 2.0, 0.5))
     cancelled.cancel()
     world.run_for(2.0)

@@ -10,8 +10,9 @@ from sim_world_helpers import scenario
 
 from executive.events import TRUTH, ListSink
 from executive.port import ActionHandle, Point3D
+from sim_adapters.sim.localisation import LocalisationParams
 from sim_adapters.sim.robot import SimRobot
-from sim_adapters.sim.world import SimWorld
+from sim_adapters.sim.world import SimWorld, WorldConfig
 from world_model.geometry import Pose2D
 
 TICK_S = 0.1  # the runner ticks the tree at 10 Hz
@@ -21,10 +22,10 @@ QUESTIONS = ("What is your name?", "What is your favourite drink?", "What is you
 class Trial:
     """Drives the robot like a simple receptionist would, ticking the clock at 10 Hz."""
 
-    def __init__(self, seed: int, error_rate: float = 0.3) -> None:
+    def __init__(self, seed: int, error_rate: float = 0.3, config: WorldConfig | None = None):
         self.sink = ListSink()
         sc = scenario({"speech": {"error_rate": error_rate}})
-        self.world = SimWorld(sc, seed=seed, sink=self.sink)
+        self.world = SimWorld(sc, seed=seed, sink=self.sink, config=config)
         self.robot = SimRobot(self.world)
         self.heard: list[tuple[float, str | None, float | None]] = []
 
@@ -76,7 +77,9 @@ def test_same_seed_same_trial() -> None:
 
 
 def test_other_seed_other_noise() -> None:
-    a, b = Trial(11), Trial(12)
+    # With exact localisation the seed reaches the trial only through the speech noise.
+    exact = WorldConfig(localisation=LocalisationParams(sigma_xy_m=0.0, sigma_theta_rad=0.0))
+    a, b = Trial(11, config=exact), Trial(12, config=exact)
     a.greet_guest(20.0, (5.85, 3.85))
     b.greet_guest(20.0, (5.85, 3.85))
     assert a.heard != b.heard
