@@ -5,6 +5,7 @@
 
 - ``full-disk:DIR:BYTES``: writes into DIR fail with ENOSPC after BYTES bytes;
 - ``crash-in-task``: the task's tree raises RuntimeError on its 20th tick;
+- ``hang-in-task``: the tree prints ``hanging`` on its 20th tick and sleeps (to be killed);
 - ``runner-raises``: constructing the Runner raises RuntimeError;
 - ``read-only:DIR``: creating a file in DIR fails with EACCES (a read-only mount; root
   ignores a directory's mode bits).
@@ -16,6 +17,7 @@ import dataclasses
 import errno
 import os
 import sys
+import time
 from pathlib import Path
 from typing import Any
 
@@ -30,23 +32,29 @@ from tests.executive.disk_full import FullDisk  # noqa: E402
 
 
 class Crash(py_trees.behaviour.Behaviour):
-    def __init__(self) -> None:
+    """Raises (or, with ``hang``, prints ``hanging`` and sleeps for good) on tick 20."""
+
+    def __init__(self, hang: bool = False) -> None:
         super().__init__("Crash on tick 20")
         self.ticks = 0
+        self.hang = hang
 
     def update(self) -> py_trees.common.Status:
         self.ticks += 1
         if self.ticks >= 20:
+            if self.hang:
+                print("hanging", flush=True)
+                time.sleep(3600)
             raise RuntimeError("boom in the task")
         return py_trees.common.Status.RUNNING
 
 
-def crashing(task: TaskDefinition) -> TaskDefinition:
+def crashing(task: TaskDefinition, hang: bool = False) -> TaskDefinition:
     def build(ctx: TaskContext) -> py_trees.behaviour.Behaviour:
         return py_trees.composites.Parallel(
             "Crashing task",
             policy=py_trees.common.ParallelPolicy.SuccessOnAll(),
-            children=[task.build_tree(ctx), Crash()],
+            children=[task.build_tree(ctx), Crash(hang)],
         )
 
     return dataclasses.replace(task, build_tree=build)
@@ -78,9 +86,10 @@ def install(fault: str) -> None:
     if fault.startswith("full-disk:"):
         _, directory, free = fault.split(":")
         FullDisk(Path(directory), int(free)).install()
-    elif fault == "crash-in-task":
+    elif fault in ("crash-in-task", "hang-in-task"):
         real = cli.load_task
-        cli.load_task = lambda name: crashing(real(name))  # type: ignore[assignment]
+        hang = fault == "hang-in-task"
+        cli.load_task = lambda name: crashing(real(name), hang)  # type: ignore[assignment]
     elif fault == "runner-raises":
 
         def broken(*args: object, **kwargs: object) -> None:

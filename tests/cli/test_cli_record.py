@@ -286,6 +286,28 @@ def test_a_crash_in_the_task_still_writes_the_report_and_closes_the_session(
     assert (rec / "topview.png").stat().st_size > 10_000
 
 
+def test_a_run_killed_mid_trial_leaves_a_trace_that_replays(tmp_path: Path) -> None:
+    """SIGKILL after the start: the meta and arena records are flushed at once, so the trace
+    replays (incomplete) and the dir is refused as holding a recorded run, not as empty."""
+    import signal
+
+    rec = tmp_path / "run"
+    cmd = [sys.executable, str(FAULTS), "hang-in-task", str(tmp_path / "closed"), "--",
+           *RUN, str(rec)]  # fmt: skip
+    child = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, text=True)
+    assert child.stdout is not None
+    assert child.stdout.readline().strip() == "hanging"
+    child.send_signal(signal.SIGKILL)
+    child.wait(timeout=30)
+    trace = load_trace(rec)
+    assert trace.arena is not None and not trace.complete
+    out = athome("replay", str(rec))
+    assert out.returncode == 0, out.stderr
+    assert "incomplete trace (no end record)" in (rec / "report.md").read_text()
+    again = run(rec)
+    assert again.returncode == 2 and "already holds trace.jsonl, report.md" in one_line(again)
+
+
 def test_a_runner_that_raises_still_closes_the_session(
     tmp_path: Path, closed: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
