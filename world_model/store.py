@@ -223,6 +223,10 @@ def _columns(con: sqlite3.Connection, table: str) -> list[tuple[object, ...]]:
     return [(name, ctype.upper(), notnull, pk) for _, name, ctype, notnull, _, pk in rows]
 
 
+def _table_names(con: sqlite3.Connection) -> set[str]:
+    return {r[0] for r in con.execute("SELECT name FROM sqlite_master WHERE type = 'table'")}
+
+
 def _quick_check(con: sqlite3.Connection, path: Path) -> None:
     """``PRAGMA quick_check`` (every page and b-tree well formed; O(file size), no index
     cross-checks); StoreError with its first findings unless it says ok."""
@@ -257,13 +261,16 @@ def _inspect(path: Path) -> None:
     except sqlite3.Error as e:
         raise StoreError(f"{path}: cannot open read-only for inspection ({e})") from e
     try:
-        tables = {r[0] for r in con.execute("SELECT name FROM sqlite_master WHERE type = 'table'")}
         if app_id != APPLICATION_ID:
+            try:  # only to name it; another program may be writing it right now
+                names = ", ".join(sorted(_table_names(con))) or "none"
+            except sqlite3.DatabaseError:
+                names = "unreadable"
             raise StoreError(
                 f"{path}: not an athome store (foreign database: application_id "
-                f"{app_id:#010x}, expected {APPLICATION_ID:#010x}; tables: "
-                f"{', '.join(sorted(tables)) or 'none'})"
+                f"{app_id:#010x}, expected {APPLICATION_ID:#010x}; tables: {names})"
             )
+        tables = _table_names(con)
         if version > SCHEMA_VERSION:
             raise StoreError(
                 f"{path}: store schema version {version} is newer than this program supports "

@@ -358,3 +358,17 @@ def test_log_records_are_one_line_without_a_traceback() -> None:
     assert cli._OneLine().format(record) == (
         "athome: error: setting up the inspection tree failed (ValueError: bad parameter)"
     )
+
+
+def test_replay_on_a_full_disk_names_the_report(
+    tmp_path: Path, recorded: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    rec = copy_run(recorded, tmp_path / "run")
+    (rec / "report.md").write_text("old report\n")
+    before = digest(rec)
+    monkeypatch.setattr(os, "write", FullDisk(rec, 0).write)
+    out = athome("replay", str(rec))
+    monkeypatch.undo()
+    assert out.returncode == 1
+    assert one_line(out) == f"{rec / 'report.md'}: cannot write it (No space left on device)"
+    assert digest(rec) == before  # the old reports are whole, no temporary file is left

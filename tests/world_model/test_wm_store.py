@@ -550,3 +550,16 @@ def test_a_damaged_page_is_refused_untouched(tmp_path: Path) -> None:
     assert msg.endswith("); restore it from a backup or move it away") and "\n" not in msg
     assert sha256(path) == before
     assert sorted(p.name for p in tmp_path.iterdir()) == ["s.db"]
+
+
+def test_a_foreign_file_with_a_damaged_schema_is_still_named_foreign(tmp_path: Path) -> None:
+    path = tmp_path / "other.db"
+    _foreign_with_other_id(path)
+    con = sqlite3.connect(path)
+    page_size = con.execute("PRAGMA page_size").fetchone()[0]
+    con.close()
+    data = bytearray(path.read_bytes())
+    data[100:page_size] = b"\xff" * (page_size - 100)  # the schema page, after the header
+    path.write_bytes(bytes(data))
+    with pytest.raises(StoreError, match=r"not an athome store \(foreign database: .*tables: "):
+        Store(path)
