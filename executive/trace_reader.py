@@ -12,6 +12,8 @@ from __future__ import annotations
 
 import json
 import math
+import os
+import stat
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -688,10 +690,14 @@ def load_trace(path: Path) -> Trace:
     """
     path = Path(path)
     file = path / TRACE_FILE if path.is_dir() else path
-    try:
-        fh = file.open("rb")
+    try:  # non-blocking, so a FIFO in its place cannot hang the reader
+        fd = os.open(file, os.O_RDONLY | os.O_NONBLOCK | os.O_CLOEXEC)
     except OSError as exc:
         raise TraceError(f"{file}: cannot read trace: {exc.strerror or exc}") from exc
+    if not stat.S_ISREG(os.fstat(fd).st_mode):  # a FIFO or /dev/zero would never end
+        os.close(fd)
+        raise TraceError(f"{file}: cannot read trace: not a regular file")
+    fh = os.fdopen(fd, "rb")
     b = _Builder(file)
     bad: tuple[int, str] | None = None  # a broken line is only allowed as the last one
     decode = json.JSONDecoder().decode

@@ -179,6 +179,19 @@ def test_missing_file_names_it(tmp_path: Path) -> None:
         load_trace(tmp_path / "empty_dir")
 
 
+def test_a_fifo_or_device_is_refused_without_blocking(tmp_path: Path) -> None:
+    """Reading a FIFO (no writer) blocked forever; /dev/zero is one endless line."""
+    import os
+
+    os.mkfifo(tmp_path / "trace.jsonl")
+    with pytest.raises(TraceError, match=r"trace\.jsonl: cannot read trace: not a regular file"):
+        load_trace(tmp_path)
+    (tmp_path / "zero").mkdir()
+    (tmp_path / "zero" / "trace.jsonl").symlink_to("/dev/zero")
+    with pytest.raises(TraceError, match="not a regular file"):
+        load_trace(tmp_path / "zero")
+
+
 def test_missing_meta(tmp_path: Path) -> None:
     recs = trial_records()[1:]
     with pytest.raises(TraceError, match=r":1: first record must be 'meta', got 'arena'"):
