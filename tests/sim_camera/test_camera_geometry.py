@@ -96,7 +96,7 @@ def test_depth_range_and_holes() -> None:
     # The far wall is 10.9 m away: beyond the 6 m range, no reading.
     assert np.isnan(patch(d, k.cx_px, k.cy_px, 3)).all()
     finite = d[np.isfinite(d)]
-    assert finite.min() >= 0.4 - 0.05 and finite.max() <= 6.0 + 0.2
+    assert finite.min() >= 0.4 - 0.05 and finite.max() <= 6.0 + 0.3  # 5.5 sigma at 6 m
     # Random holes: about the configured fraction of the near floor.
     floor = d[200:, :]
     assert 0.001 < np.isnan(floor).mean() < 0.03

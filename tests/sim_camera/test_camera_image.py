@@ -15,20 +15,32 @@ KP = {name: i for i, name in enumerate(COCO18_KEYPOINTS)}
 QUIET = {"spurious_rate": 0.0}
 
 
-def torso_pixels(frame, person) -> np.ndarray:  # type: ignore[no-untyped-def]
+def torso_pixels(frame, person, half: int = 3) -> np.ndarray:  # type: ignore[no-untyped-def]
     """RGB (N, 3) of a patch at the middle of the torso (between neck and hips)."""
     kp = keypoints_3d(person)
     mid = 0.5 * (kp[KP["neck"]] + 0.5 * (kp[KP["r_hip"]] + kp[KP["l_hip"]]))
     u, v, _ = project(frame, mid)
-    return patch(frame.rgb, u, v, half=3).reshape(-1, 3).astype(float)
+    return patch(frame.rgb, u, v, half=half).reshape(-1, 3).astype(float)
 
 
 def test_shirt_has_the_scenario_colour_in_neutral_light() -> None:
     cam = camera_of(room(6.0, 6.0, camera=QUIET))  # 5500 K, brightness 1: neutral
     for colour in ("red", "navy", "green", "yellow", "white", "black"):
         person = body(3.0, 3.0, math.pi, upper=colour)
-        rgb = np.median(torso_pixels(shoot(cam, [person]), person), axis=0)
+        px = torso_pixels(shoot(cam, [person]), person, half=7)
+        # The cloth's lit parts (its folds and shading darken the rest) have the colour.
+        lit = px[px.sum(axis=1) >= np.quantile(px.sum(axis=1), 0.8)]
+        rgb = np.median(lit, axis=0)
         assert np.abs(rgb - np.array(COLOURS[colour])).max() < 35, (colour, rgb)
+
+
+def test_cloth_brightness_varies_across_the_garment() -> None:
+    cam = camera_of(room(6.0, 6.0, camera={**QUIET, "rgb_noise": 0.0}))
+    for colour in ("red", "white", "grey"):
+        person = body(3.0, 3.0, math.pi, upper=colour)
+        grey = torso_pixels(shoot(cam, [person]), person, half=7).sum(axis=1)
+        spread = (np.quantile(grey, 0.9) - np.quantile(grey, 0.1)) / np.quantile(grey, 0.9)
+        assert 0.08 < spread < 0.5, (colour, spread)  # folds and shading, not flat paint
 
 
 def test_trousers_skin_and_hair_are_drawn_where_they_are() -> None:

@@ -22,6 +22,7 @@ frame, which costs nothing per frame and is as random as a perception algorithm 
 from __future__ import annotations
 
 import math
+import zlib
 from collections.abc import Mapping, Sequence
 from dataclasses import replace
 from typing import TYPE_CHECKING
@@ -43,6 +44,7 @@ from sim_adapters.sim.sensors.faces import (
     long_hair_capsules,
 )
 from sim_adapters.sim.sensors.false_positives import anchors
+from sim_adapters.sim.sensors.keypoint_errors import exposure_s
 from sim_adapters.sim.sensors.keypoints import (
     NECK,
     NOSE,
@@ -52,7 +54,9 @@ from sim_adapters.sim.sensors.keypoints import (
     body_normals,
 )
 from sim_adapters.sim.sensors.lighting import rgb_noise_scale
+from sim_adapters.sim.sensors.optics import angular_rate, blob_pool, lens_blur, motion_blur
 from sim_adapters.sim.sensors.render import Capsules, Rendered, Renderer, View, optical_rotation
+from sim_adapters.sim.sensors.scene import DARK_ALBEDO
 
 if TYPE_CHECKING:
     from sim_adapters.sim.world import SimWorld
@@ -66,6 +70,11 @@ _RGB_POOL_MEAN = 128.0
 _RGB_POOL_SIGMA = 32.0
 """Colour noise is pooled as uint8 around this mean with this standard deviation."""
 _KERNEL_3 = np.ones((3, 3), dtype=np.uint8)
+FOLD_DEPTH = {"torso": 0.3, "pelvis": 0.3, "upper": 0.3, "forearm": 0.3, "thigh": 0.3,
+              "shin": 0.3, "shoe": 0.08}  # fmt: skip
+"""Depth of the creases per body part (the first word of ``Capsule.part``); others: none."""
+SKIN_PARTS = ("head", "neck", "hand_r", "hand_l")
+"""Parts in skin colour (skin returns the IR pattern even when dark)."""
 BODY_REACH_M = 1.2
 """Bodies whose centre is this far outside the field of view may still show [m]."""
 
@@ -133,6 +142,8 @@ class CameraSensor:
         self._rgb_pool = np.clip(rgb, 0.0, 255.0).astype(np.uint8)
         holes = rng.random(n * _POOL_FRAMES) < spec.depth_hole_fraction
         self._hole_pool = holes.astype(np.uint8) * np.uint8(255)
+        self._blob_pool = blob_pool(rng, k.height_px, k.width_px, _POOL_FRAMES)
+        self._last_turn: tuple[float, float, float] | None = None
         self.detector = KeypointDetector(
             k,
             KeypointConfig(
@@ -177,7 +188,7 @@ class CameraSensor:
         keypoints = self.detector.detect(
             subjects, view.position_m, view.rotation, rendered.depth_m, clutter, t_s, brightness
         )
-        rgb = self._rgb(rendered, brightness)
+        rgb = self._rgb(rendered, brightness, view, t_s)
         depth = self._depth(rendered, brightness)
         return CameraFrame(t_s, pose_of(view), self.intrinsics, rgb, depth, keypoints)
 
@@ -208,6 +219,9 @@ class CameraSensor:
         gains: list[np.ndarray] = []
         subjects: list[Subject] = []
         heads: list[Head] = []
+        folds: list[float] = []
+        phases: list[float] = []
+        absorbs: list[bool] = []
         for body in bodies:
             st, pr = body.state, body.params
             gain, light = self.renderer.light_at(st.x_m, st.y_m)
@@ -215,6 +229,8 @@ class CameraSensor:
             normals = body_normals(kp, st.theta_rad)
             n_rows = len(caps)
             rows += [(*c.a_m, *c.b_m, c.radius_m, *c.rgb) for c in caps]
+            folds += [FOLD_DEPTH.get(c.part.split("_")[0], 0.0) for c in caps]
+            absorbs += [c.part not in SKIN_PARTS and max(c.rgb) < DARK_ALBEDO for c in caps]
             head = next(c for c in caps if c.part == "head")
             centre = np.array(head.a_m)
             forward, up = head_frame(centre, kp[NECK], normals[NOSE])
@@ -227,7 +243,11 @@ class CameraSensor:
             if style.hair_style == "long":
                 for a, b, r in long_hair_capsules(centre, head.radius_m, forward, up):
                     rows.append((*a, *b, r, *pr.hair_rgb))
+                    folds.append(0.0)
+                    absorbs.append(max(pr.hair_rgb) < DARK_ALBEDO)
                     n_rows += 1
+            phases += [(zlib.crc32(f"{body.id}/{j}".encode()) % 6283) / 1000.0
+                       for j in range(n_rows)]  # fmt: skip
             gains.append(np.broadcast_to(gain, (n_rows, 3)))
             heads.append(
                 Head(centre, head.radius_m, forward, up, pr.skin_rgb, pr.hair_rgb, style, gain)
@@ -235,21 +255,33 @@ class CameraSensor:
             subjects.append(Subject(kp, normals, pr.height_m, light, key=body.id))
         arr = np.array(rows, dtype=np.float64)
         rgb = (arr[:, 7:10] * np.concatenate(gains, axis=0)).astype(np.float32)
-        return Capsules(arr[:, 0:3], arr[:, 3:6], arr[:, 6], rgb), subjects, heads
+        caps_out = Capsules(arr[:, 0:3], arr[:, 3:6], arr[:, 6], rgb, np.array(folds),
+                            np.array(phases), np.array(absorbs, dtype=bool))  # fmt: skip
+        return caps_out, subjects, heads
 
     # ------------------------------------------------------------------ sensor faults
     def _pool(self, pool: np.ndarray, size: int) -> np.ndarray:
         start = int(self._rng.integers(0, pool.shape[0] - size + 1))
         return pool[start : start + size]
 
-    def _rgb(self, rendered: Rendered, brightness: float) -> np.ndarray:
+    def _rgb(self, rendered: Rendered, brightness: float, view: View, t_s: float) -> np.ndarray:
+        """Lens blur, motion blur while the camera turns, then sensor noise."""
+        rgb = lens_blur(rendered.rgb)
+        yaw_rate, tilt_rate = angular_rate(self._last_turn, view.yaw_rad, view.tilt_rad, t_s)
+        self._last_turn = (t_s, view.yaw_rad, view.tilt_rad)
+        if yaw_rate or tilt_rate:
+            cfg = self.detector.config
+            exposure = exposure_s(brightness, cfg.exposure_s, cfg.max_exposure_s)
+            k = self.intrinsics
+            rgb = motion_blur(rgb, abs(yaw_rate) * k.fx_px * exposure,
+                              abs(tilt_rate) * k.fy_px * exposure)  # fmt: skip
         sigma = self.spec.rgb_noise * rgb_noise_scale(brightness)
         if sigma <= 0.0:
-            return rendered.rgb.copy()
+            return rgb
         h, w = rendered.depth_m.shape
         noise = self._pool(self._rgb_pool, 3 * self._n).reshape(h, w, 3)
         gain = sigma / _RGB_POOL_SIGMA
-        return cv2.addWeighted(rendered.rgb, 1.0, noise, gain, -_RGB_POOL_MEAN * gain)
+        return cv2.addWeighted(rgb, 1.0, noise, gain, -_RGB_POOL_MEAN * gain)
 
     def _depth(self, rendered: Rendered, brightness: float) -> np.ndarray:
         spec = self.spec
@@ -270,5 +302,10 @@ class CameraSensor:
             cv2.subtract(valid, edge, dst=valid)
         if spec.depth_hole_fraction > 0:
             cv2.subtract(valid, self._pool(self._hole_pool, self._n).reshape(h, w), dst=valid)
+        # Black and shiny surfaces: blobs without a reading.
+        blobs = cv2.bitwise_and(
+            rendered.absorbs, self._pool(self._blob_pool, self._n).reshape(h, w)
+        )
+        cv2.subtract(valid, blobs, dst=valid)
         np.copyto(out, np.float32(np.nan), where=valid == 0)
         return out

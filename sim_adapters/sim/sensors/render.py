@@ -11,9 +11,10 @@ A frame is made in three layers, each vectorised over pixels (cv2 only fills pol
 2. **Objects** (furniture, pictures, TVs; see :mod:`.scene`): planar polygons drawn
    far-to-near (painter's algorithm, by group) into an id image. A pixel's depth comes from
    its polygon's plane, and an object replaces the background only where it is nearer.
-3. **People**: body capsules drawn far-to-near; each pixel's depth is the capsule's surface
-   (round across, so bodies have relief), z-tested per pixel against the scene, so a person
-   behind a table, a wall or another person is cut where they should be.
+3. **People** (:mod:`.render_people`): body capsules drawn far-to-near; each pixel's depth
+   is the capsule's surface (round across, so bodies have relief), z-tested per pixel
+   against the scene, so a person behind a table, a wall or another person is cut where
+   they should be; cloth is shaded with folds.
 
 Colour = albedo x the room's light x shading by the surface's angle (a ceiling light and a
 light at the camera) and distance. Depth is the optical-frame z [m], capped at
@@ -34,19 +35,15 @@ from executive.port import CameraIntrinsics
 from sim_adapters.sim.scenario.schema import ArenaSpec
 from sim_adapters.sim.sensors.keypoints import Subject, figure_subject
 from sim_adapters.sim.sensors.lighting import keypoint_light_factor
+from sim_adapters.sim.sensors.render_people import NEAR_M, Capsules, PeopleDrawer
 from sim_adapters.sim.sensors.scene import CEILING_M, Scene
 
-NEAR_M = 0.05
-"""Near clipping distance [m]."""
+__all__ = ["Capsules", "Rendered", "Renderer", "View", "optical_rotation"]
+
 FAR_M = 1.0e3
 """Depth reported where a ray meets nothing [m]."""
 DISTANCE_SHADING_PER_M = 0.015
 """Surfaces darken as 1 / (1 + k z) with optical depth z [m]."""
-SHADE_LEVELS = 8
-"""People are shaded across each capsule in this many steps."""
-BULGE_SOFTNESS = 1.4
-"""A capsule's relief across is that of a cylinder this much wider than it is drawn, so
-side-by-side capsules (the torso) make a gently rounded surface, not two tubes."""
 _FIXED = 16.0
 """cv2 sub-pixel drawing: coordinates in 1/16 px (shift = 4)."""
 _SHIFT = 4
@@ -80,29 +77,16 @@ def optical_rotation(yaw_rad: float, tilt_rad: float) -> np.ndarray:
 
 
 @dataclass(frozen=True, slots=True)
-class Capsules:
-    """People's body segments: ends ``a_m``/``b_m`` (N, 3) [m], ``radius_m`` (N,), lit
-    colour ``rgb`` (N, 3) in 0..255 (albedo x room light)."""
-
-    a_m: np.ndarray
-    b_m: np.ndarray
-    radius_m: np.ndarray
-    rgb: np.ndarray
-
-    @staticmethod
-    def empty() -> Capsules:
-        z3 = np.zeros((0, 3))
-        return Capsules(z3, z3, np.zeros(0), z3.astype(np.float32))
-
-
-@dataclass(frozen=True, slots=True)
 class Rendered:
     """A noise-free frame: ``rgb`` (H, W, 3) uint8, ``depth_m`` (H, W) float32 optical z
-    (:data:`FAR_M` where nothing is hit), ``person`` (H, W) bool (pixel shows a body)."""
+    (:data:`FAR_M` where nothing is hit), ``person`` (H, W) bool (pixel shows a body),
+    ``absorbs`` (H, W) uint8 255 where the surface is black or shiny (a structured-light
+    sensor's pattern does not come back from it)."""
 
     rgb: np.ndarray
     depth_m: np.ndarray
     person: np.ndarray
+    absorbs: np.ndarray
 
 
 def cast_rays(
@@ -240,6 +224,8 @@ class _Buffers:
         self.atten = np.zeros((h, w), dtype=np.uint8)
         self.atten4 = np.zeros((h, w, 4), dtype=np.uint8)
         self.rgb = np.zeros((h, w, 3), dtype=np.uint8)
+        self.absorbs = np.zeros((h, w), dtype=np.uint8)
+        self.static_absorbs = np.zeros((h, w), dtype=np.uint8)
 
 
 class Renderer:
@@ -273,11 +259,10 @@ class Renderer:
         v = (np.arange(h, dtype=np.float64) - intrinsics.cy_px) / intrinsics.fy_px
         self._a, self._b = np.meshgrid(u, v)
         self._a32, self._b32 = self._a.astype(np.float32), self._b.astype(np.float32)
-        uu, vv = np.meshgrid(np.arange(w, dtype=np.float32), np.arange(h, dtype=np.float32))
-        self._u32, self._v32 = uu.reshape(-1), vv.reshape(-1)  # pixel coordinates, flat
         self._rays: PixelRays | None = None
         self._obj = np.zeros((h, w), dtype=np.uint16)
-        self._pid = np.zeros((h, w), dtype=np.uint16)
+        self._drawer = PeopleDrawer(intrinsics)
+        self._absorbs_lut = np.where(self.scene.absorbs, 255, 0).astype(np.uint8)
         self._buf = _Buffers(h, w)
         self._static_key: tuple[bytes, bytes, tuple[str, ...]] | None = None
         self._static_lut = np.zeros(self.scene.n_surfaces, dtype=np.uint32)
@@ -337,17 +322,20 @@ class Renderer:
             self._objects(view)
             np.copyto(b.static_ids, b.ids)
             np.copyto(b.static_depth, b.depth)
+            np.take(self._absorbs_lut, b.ids, out=b.static_absorbs, mode="clip")
             self._static_lut = self._frame_colours(view)
             self._static_key = key
         else:
             np.copyto(b.ids, b.static_ids)
             np.copyto(b.depth, b.static_depth)
-        people_px = self._people(view, people)
+        px = self._drawer.draw(view.position_m, view.rotation, people, b.depth, b.person)
         # Colours: packed RGBA, one 4-byte gather per pixel.
         np.take(self._static_lut, b.ids, out=b.rgba32, mode="clip")
-        if people_px is not None:
-            flat, colour = people_px
-            b.rgba32.reshape(-1)[flat] = colour
+        np.copyto(b.absorbs, b.static_absorbs)
+        if px is not None:
+            b.rgba32.reshape(-1)[px.flat] = px.colour
+            if people.absorbs is not None:
+                b.absorbs.reshape(-1)[px.flat] = np.where(people.absorbs, 255, 0)[px.capsule]
         np.multiply(b.depth, DISTANCE_SHADING_PER_M, out=b.f1)
         b.f1 += 1.0
         np.divide(255.0, b.f1, out=b.f1)
@@ -355,7 +343,7 @@ class Renderer:
         cv2.cvtColor(b.atten, cv2.COLOR_GRAY2RGBA, dst=b.atten4)
         cv2.multiply(b.rgba, b.atten4, dst=b.rgba, scale=1.0 / 255.0)
         cv2.cvtColor(b.rgba, cv2.COLOR_RGBA2RGB, dst=b.rgb)
-        return Rendered(b.rgb, b.depth, b.person)
+        return Rendered(b.rgb, b.depth, b.person, b.absorbs)
 
     def _background(self, view: View, rays: PixelRays) -> None:
         """Surface ids and depth of walls, floor and ceiling into ``ids`` and ``depth``."""
@@ -495,111 +483,3 @@ class Renderer:
         rgba = np.zeros((sc.n_surfaces, 4), dtype=np.uint8)
         rgba[:, :3] = np.clip(sc.lit * shade[:, None], 0.0, 255.0)
         return rgba.view(np.uint32).reshape(-1)
-
-    def _people(self, view: View, caps: Capsules) -> tuple[np.ndarray, np.ndarray] | None:
-        """Draw capsules far-to-near and z-test them per pixel against ``depth`` (updated,
-        with ``person``). Returns the visible pixels (flat indices) and their packed RGBA
-        colours (before distance shading), or None."""
-        b = self._buf
-        depth, person = b.depth, b.person
-        h, w = depth.shape
-        person.fill(False)
-        if caps.radius_m.shape[0] == 0:
-            return None
-        k = self.k
-        c, rot = view.position_m, view.rotation
-        pa = (caps.a_m - c[None, :]) @ rot
-        pb = (caps.b_m - c[None, :]) @ rot
-        za, zb = pa[:, 2], pb[:, 2]
-        keep = np.maximum(za, zb) > NEAR_M
-        with np.errstate(divide="ignore", invalid="ignore"):
-            ta = np.clip((NEAR_M - za) / (zb - za), 0.0, 1.0)[:, None]
-            tb = np.clip((NEAR_M - zb) / (za - zb), 0.0, 1.0)[:, None]
-        pa, pb = (
-            np.where((za < NEAR_M)[:, None], pa + ta * (pb - pa), pa),
-            np.where((zb < NEAR_M)[:, None], pb + tb * (pa - pb), pb),
-        )
-        za, zb = np.maximum(pa[:, 2], NEAR_M), np.maximum(pb[:, 2], NEAR_M)
-        uax, uay = k.fx_px * pa[:, 0] / za + k.cx_px, k.fy_px * pa[:, 1] / za + k.cy_px
-        ubx, uby = k.fx_px * pb[:, 0] / zb + k.cx_px, k.fy_px * pb[:, 1] / zb + k.cy_px
-        ra, rb = k.fx_px * caps.radius_m / za, k.fx_px * caps.radius_m / zb
-        lox, loy = np.minimum(uax - ra, ubx - rb), np.minimum(uay - ra, uby - rb)
-        hix, hiy = np.maximum(uax + ra, ubx + rb), np.maximum(uay + ra, uby + rb)
-        keep &= (hix >= 0) & (lox < w) & (hiy >= 0) & (loy < h)
-        keep &= np.maximum(ra, rb) < 4.0 * max(w, h)
-        idx = np.flatnonzero(keep)
-        if idx.shape[0] == 0:
-            return None
-        pid = self._pid
-        pid.fill(0)
-        # Per capsule, drawn far-to-near: a disc (sphere), a thick line (even radius) or a
-        # tapered hull (quad + two end discs), all in 1/16 px.
-        seg_px = np.hypot(ubx - uax, uby - uay)
-        inv_seg = 1.0 / np.maximum(seg_px, 1e-9)
-        nx, ny = -(uby - uay) * inv_seg, (ubx - uax) * inv_seg  # unit normal in the image
-        quads = np.rint(
-            np.stack(
-                [
-                    np.column_stack([uax + nx * ra, uay + ny * ra]),
-                    np.column_stack([ubx + nx * rb, uby + ny * rb]),
-                    np.column_stack([ubx - nx * rb, uby - ny * rb]),
-                    np.column_stack([uax - nx * ra, uay - ny * ra]),
-                ],
-                axis=1,
-            )
-            * _FIXED
-        ).astype(np.int32)
-        rmax = np.maximum(ra, rb)
-        kind = np.where(seg_px < 0.5, 0, np.where(np.abs(ra - rb) < 0.15 * rmax, 1, 2))
-        order = idx[np.argsort(-(za[idx] + zb[idx]), kind="stable")]
-        fa = np.rint(np.column_stack([uax, uay])[order] * _FIXED).astype(np.int64).tolist()
-        fb = np.rint(np.column_stack([ubx, uby])[order] * _FIXED).astype(np.int64).tolist()
-        thick = np.maximum(1, np.rint(ra + rb)).astype(np.int64)[order].tolist()
-        r16 = np.maximum(1, np.rint(np.column_stack([ra, rb, rmax]) * _FIXED)).astype(np.int64)
-        rows = zip(order.tolist(), kind[order].tolist(), fa, fb, thick, r16[order].tolist(),
-                   strict=True)  # fmt: skip
-        for i, kd, a0, a1, th, (r0, r1, rm) in rows:
-            if kd == 0:
-                cv2.circle(pid, a0, rm, i + 1, -1, cv2.LINE_8, _SHIFT)
-            elif kd == 1:
-                cv2.line(pid, a0, a1, i + 1, th, cv2.LINE_8, _SHIFT)
-            else:
-                cv2.fillConvexPoly(pid, quads[i], i + 1, cv2.LINE_8, _SHIFT)
-                cv2.circle(pid, a0, r0, i + 1, -1, cv2.LINE_8, _SHIFT)
-                cv2.circle(pid, a1, r1, i + 1, -1, cv2.LINE_8, _SHIFT)
-        np.not_equal(pid, 0, out=b.m1)  # (a bool mask is much faster to scan than uint16)
-        flat = np.flatnonzero(b.m1)
-        if flat.shape[0] == 0:
-            return None
-        ci = np.take(pid.reshape(-1), flat).astype(np.intp) - 1
-        xs, ys = np.take(self._u32, flat), np.take(self._v32, flat)
-        # Surface depth: nearest point of the capsule's axis in the image, minus the bulge.
-        f32 = np.float32
-        table = np.stack(
-            [uax, uay, ubx - uax, uby - uay, inv_seg * inv_seg, za, zb - za, caps.radius_m]
-        ).astype(f32)
-        pax, pay, dx, dy, inv_len2, z0, dz, r_m = (np.take(row, ci) for row in table)
-        qx, qy = xs - pax, ys - pay
-        tt = (qx * dx + qy * dy) * inv_len2
-        np.clip(tt, 0.0, 1.0, out=tt)
-        ex, ey = qx - tt * dx, qy - tt * dy
-        z_ax = z0 + tt * dz
-        r_px = f32(k.fx_px * BULGE_SOFTNESS) * r_m / z_ax
-        q2 = (ex * ex + ey * ey) / (r_px * r_px)
-        np.minimum(q2, 1.0, out=q2)
-        bulge = np.sqrt(1.0 - q2)
-        zp = z_ax - r_m * bulge
-        d_flat = depth.reshape(-1)
-        vis = zp < np.take(d_flat, flat)
-        if not bool(vis.all()):
-            flat, ci, zp, bulge = flat[vis], ci[vis], zp[vis], bulge[vis]
-        d_flat[flat] = zp
-        person.reshape(-1)[flat] = True
-        # Shading across the capsule (round), in SHADE_LEVELS steps from a per-capsule table.
-        levels = np.linspace(0.7, 1.0, SHADE_LEVELS, dtype=np.float32)
-        lit = np.clip(caps.rgb[:, None, :] * levels[None, :, None], 0.0, 255.0)
-        packed = np.zeros((caps.rgb.shape[0], SHADE_LEVELS, 4), dtype=np.uint8)
-        packed[:, :, :3] = lit
-        table32 = packed.view(np.uint32).reshape(-1)
-        level = (bulge * (SHADE_LEVELS - 0.01)).astype(np.intp)
-        return flat, np.take(table32, ci * SHADE_LEVELS + level)

@@ -86,6 +86,11 @@ FIGURE_CLOTH_RGB = (
 )
 FIGURE_HAIR_RGB = tuple(HAIR_COLOURS[k] for k in ("black", "brown", "blond", "grey"))
 
+DARK_ALBEDO = 60
+"""Surfaces whose brightest channel is below this (0..255) are black to a depth sensor."""
+WB_ERROR_SIGMA = (0.035, 0.015, 0.035)
+"""Standard deviation of the auto white balance's residual error per room, R, G, B."""
+
 SEAT_TOP_M = 0.45
 """Seat height of sofas and armchairs [m]."""
 TABLE_TOP_M = 0.04
@@ -110,6 +115,14 @@ def _is_convex(poly: np.ndarray) -> bool:
     d = np.roll(poly, -1, axis=0) - poly
     cross = d[:, 0] * np.roll(d[:, 1], -1) - d[:, 1] * np.roll(d[:, 0], -1)
     return bool(np.all(cross >= -1e-12) or np.all(cross <= 1e-12))
+
+
+def white_balance_error(room: str) -> np.ndarray:
+    """The camera's white-balance error in a room (3,) (mean 1): auto white balance settles
+    on a slightly different, wrong neutral in every room (deterministic per room name)."""
+    rng = np.random.default_rng(zlib.crc32(("wb/" + room).encode()))
+    err = 1.0 + rng.standard_normal(3) * np.array(WB_ERROR_SIGMA)
+    return (err / err.mean()).astype(np.float32)
 
 
 def _stable_pick(name: str, palette: Sequence[tuple[int, int, int]]) -> tuple[int, int, int]:
@@ -176,6 +189,7 @@ class _Face:
     room: int
     part: int
     convex: bool = True
+    shiny: bool = False
 
 
 def _prism_faces(
@@ -376,7 +390,14 @@ def _display_faces(d: DisplaySpec, room: int, part: int) -> tuple[list[_Face], l
     border = min(0.03, 0.2 * min(d.width_m, d.height_m))
     faces = [
         _Face(to3d(rect(0.0)), normal, TV_BEZEL_RGB if tv else PICTURE_FRAME_RGB, room, part),
-        _Face(to3d(rect(border)), normal, TV_SCREEN_RGB if tv else PICTURE_BACK_RGB, room, part),
+        _Face(
+            to3d(rect(border)),
+            normal,
+            TV_SCREEN_RGB if tv else PICTURE_BACK_RGB,
+            room,
+            part,
+            shiny=tv,
+        ),
     ]
     if tv:  # the back of a TV standing in the room
         back = to3d(rect(0.0))[::-1] - 2.0 * DISPLAY_OFFSET_M * np.array([n2[0], n2[1], 0.0])
@@ -461,8 +482,9 @@ class Scene:
                 lt.colour_temperature_k,
                 white_balance=white_balance,
                 auto_exposure=auto_exposure,
-            )
+            ) * white_balance_error(r.name)
             self.room_brightness[i] = lt.brightness
+        self._shiny: list[bool] = [False]
         self._rgb: list[tuple[int, int, int]] = [VOID_RGB]
         self._room: list[int] = [n_rooms]
         self._normal: list[np.ndarray] = [np.zeros(3)]
@@ -516,11 +538,15 @@ class Scene:
         self.fixed = np.nan_to_num(fixed)
         self.by_angle = np.isnan(fixed)
         self.n_surfaces = len(self._rgb)
+        albedo = np.array(self._rgb, dtype=np.float64)
+        self.absorbs = (albedo.max(axis=1) < DARK_ALBEDO) | np.array(self._shiny)
+        self.absorbs[0] = False  # the void: no reading anyway
         if self.n_surfaces > np.iinfo(np.uint16).max:
             raise ValueError(f"arena has too many surfaces to render ({self.n_surfaces})")
 
     def _add(self, rgb: tuple[int, int, int], room: int, n: np.ndarray, p: np.ndarray,
-             fixed: float) -> int:  # fmt: skip
+             fixed: float, shiny: bool = False) -> int:  # fmt: skip
+        self._shiny.append(shiny)
         self._rgb.append(rgb)
         self._room.append(room)
         self._normal.append(n)
@@ -554,7 +580,7 @@ class Scene:
         starts, counts, ids = [], [], []
         pos = 0
         for f in faces:
-            ids.append(self._add(f.rgb, f.room, f.normal, f.verts.mean(axis=0), math.nan))
+            ids.append(self._add(f.rgb, f.room, f.normal, f.verts.mean(axis=0), math.nan, f.shiny))
             starts.append(pos)
             counts.append(f.verts.shape[0])
             pos += f.verts.shape[0]

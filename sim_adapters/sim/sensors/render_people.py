@@ -1,0 +1,222 @@
+"""People for the camera's renderer: body capsules drawn far-to-near, z-tested per pixel.
+
+Each capsule is rasterised by OpenCV (a disc, a thick line or a tapered hull) into an id
+image; every pixel then gets the capsule's surface depth (round across: the relief of a
+capsule :data:`BULGE_SOFTNESS` times wider, so the two torso capsules make one rounded
+chest), is kept where it is nearer than the scene, and is shaded:
+
+- **across** the capsule by the surface's angle to the camera (0.7 at the rim to 1 facing
+  it), brighter on the image's left side (a light beside the camera);
+- **down** the body: lower parts a little darker (a ceiling light), 0.9 at the floor;
+- **folds**: clothing capsules get creases, two slanted wave trains along the capsule
+  (wavelengths about 11-19 cm and 2.2 times that, phases per capsule) whose sum darkens the
+  troughs by up to 70 % of ``fold`` and lights the ridges by up to 30 % of it (0.3 for
+  garments, 0.08 for shoes, 0 for skin and hair; about neutral on average), so a garment's
+  brightness varies across it irregularly, like real cloth.
+
+The shade is quantised to :data:`SHADE_LEVELS` steps of a per-capsule colour table.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+from executive.port import CameraIntrinsics
+
+NEAR_M = 0.05
+"""Near clipping distance [m]."""
+SHADE_LEVELS = 24
+SHADE_MIN, SHADE_MAX = 0.42, 1.15
+"""People are shaded in SHADE_LEVELS steps from SHADE_MIN to SHADE_MAX of their lit colour."""
+BULGE_SOFTNESS = 1.4
+"""A capsule's relief across is that of a cylinder this much wider than it is drawn, so
+side-by-side capsules (the torso) make a gently rounded surface, not two tubes."""
+SIDE_LIGHT = 0.12
+"""Brightness gained on the image-left side of a capsule (and lost on the right)."""
+FLOOR_SHADE = 0.9
+"""Brightness at the floor relative to head height (a ceiling light)."""
+FOLD_WAVELENGTH_M = 0.15
+"""Typical distance between a garment's creases along a limb or the torso [m]."""
+_FIXED = 16.0
+_SHIFT = 4
+
+
+@dataclass(frozen=True, slots=True)
+class Capsules:
+    """People's body segments: ends ``a_m``/``b_m`` (N, 3) [m], ``radius_m`` (N,), lit
+    colour ``rgb`` (N, 3) in 0..255 (albedo x room light); ``fold`` (N,) the depth of the
+    cloth's creases (0: smooth), ``phase`` (N,) their phase [rad]; ``absorbs`` (N,) bool:
+    black material that a depth sensor's infrared pattern does not come back from."""
+
+    a_m: np.ndarray
+    b_m: np.ndarray
+    radius_m: np.ndarray
+    rgb: np.ndarray
+    fold: np.ndarray | None = None
+    phase: np.ndarray | None = None
+    absorbs: np.ndarray | None = None
+
+    @staticmethod
+    def empty() -> Capsules:
+        z3 = np.zeros((0, 3))
+        return Capsules(z3, z3, np.zeros(0), z3.astype(np.float32))
+
+
+@dataclass(frozen=True, slots=True)
+class PeoplePixels:
+    """What the people layer drew: visible pixels (flat indices), their packed RGBA colour
+    (before distance shading) and their capsule index."""
+
+    flat: np.ndarray
+    colour: np.ndarray
+    capsule: np.ndarray
+
+
+class PeopleDrawer:
+    """Draws :class:`Capsules` into a renderer's depth buffer (owns its id image)."""
+
+    def __init__(self, intrinsics: CameraIntrinsics) -> None:
+        self.k = intrinsics
+        w, h = intrinsics.width_px, intrinsics.height_px
+        uu, vv = np.meshgrid(np.arange(w, dtype=np.float32), np.arange(h, dtype=np.float32))
+        self._u32, self._v32 = uu.reshape(-1), vv.reshape(-1)  # pixel coordinates, flat
+        self._pid = np.zeros((h, w), dtype=np.uint16)
+        self._mask = np.zeros((h, w), dtype=bool)
+        self._levels = np.linspace(SHADE_MIN, SHADE_MAX, SHADE_LEVELS, dtype=np.float32)
+
+    def draw(
+        self,
+        c: np.ndarray,
+        rot: np.ndarray,
+        caps: Capsules,
+        depth: np.ndarray,
+        person: np.ndarray,
+    ) -> PeoplePixels | None:
+        """Draw capsules far-to-near seen from ``c`` (3,) with rotation optical->map ``rot``
+        and z-test them per pixel against ``depth`` (updated, with ``person``)."""
+        h, w = depth.shape
+        person.fill(False)
+        if caps.radius_m.shape[0] == 0:
+            return None
+        k = self.k
+        pa = (caps.a_m - c[None, :]) @ rot
+        pb = (caps.b_m - c[None, :]) @ rot
+        za, zb = pa[:, 2], pb[:, 2]
+        keep = np.maximum(za, zb) > NEAR_M
+        with np.errstate(divide="ignore", invalid="ignore"):
+            ta = np.clip((NEAR_M - za) / (zb - za), 0.0, 1.0)[:, None]
+            tb = np.clip((NEAR_M - zb) / (za - zb), 0.0, 1.0)[:, None]
+        pa, pb = (
+            np.where((za < NEAR_M)[:, None], pa + ta * (pb - pa), pa),
+            np.where((zb < NEAR_M)[:, None], pb + tb * (pa - pb), pb),
+        )
+        za, zb = np.maximum(pa[:, 2], NEAR_M), np.maximum(pb[:, 2], NEAR_M)
+        uax, uay = k.fx_px * pa[:, 0] / za + k.cx_px, k.fy_px * pa[:, 1] / za + k.cy_px
+        ubx, uby = k.fx_px * pb[:, 0] / zb + k.cx_px, k.fy_px * pb[:, 1] / zb + k.cy_px
+        ra, rb = k.fx_px * caps.radius_m / za, k.fx_px * caps.radius_m / zb
+        lox, loy = np.minimum(uax - ra, ubx - rb), np.minimum(uay - ra, uby - rb)
+        hix, hiy = np.maximum(uax + ra, ubx + rb), np.maximum(uay + ra, uby + rb)
+        keep &= (hix >= 0) & (lox < w) & (hiy >= 0) & (loy < h)
+        keep &= np.maximum(ra, rb) < 4.0 * max(w, h)
+        idx = np.flatnonzero(keep)
+        if idx.shape[0] == 0:
+            return None
+        pid = self._pid
+        pid.fill(0)
+        # Per capsule, drawn far-to-near: a disc (sphere), a thick line (even radius) or a
+        # tapered hull (quad + two end discs), all in 1/16 px.
+        seg_px = np.hypot(ubx - uax, uby - uay)
+        inv_seg = 1.0 / np.maximum(seg_px, 1e-9)
+        nx, ny = -(uby - uay) * inv_seg, (ubx - uax) * inv_seg  # unit normal in the image
+        quads = np.rint(
+            np.stack(
+                [
+                    np.column_stack([uax + nx * ra, uay + ny * ra]),
+                    np.column_stack([ubx + nx * rb, uby + ny * rb]),
+                    np.column_stack([ubx - nx * rb, uby - ny * rb]),
+                    np.column_stack([uax - nx * ra, uay - ny * ra]),
+                ],
+                axis=1,
+            )
+            * _FIXED
+        ).astype(np.int32)
+        rmax = np.maximum(ra, rb)
+        kind = np.where(seg_px < 0.5, 0, np.where(np.abs(ra - rb) < 0.15 * rmax, 1, 2))
+        order = idx[np.argsort(-(za[idx] + zb[idx]), kind="stable")]
+        fa = np.rint(np.column_stack([uax, uay])[order] * _FIXED).astype(np.int64).tolist()
+        fb = np.rint(np.column_stack([ubx, uby])[order] * _FIXED).astype(np.int64).tolist()
+        thick = np.maximum(1, np.rint(ra + rb)).astype(np.int64)[order].tolist()
+        r16 = np.maximum(1, np.rint(np.column_stack([ra, rb, rmax]) * _FIXED)).astype(np.int64)
+        rows = zip(order.tolist(), kind[order].tolist(), fa, fb, thick, r16[order].tolist(),
+                   strict=True)  # fmt: skip
+        for i, kd, a0, a1, th, (r0, r1, rm) in rows:
+            if kd == 0:
+                cv2.circle(pid, a0, rm, i + 1, -1, cv2.LINE_8, _SHIFT)
+            elif kd == 1:
+                cv2.line(pid, a0, a1, i + 1, th, cv2.LINE_8, _SHIFT)
+            else:
+                cv2.fillConvexPoly(pid, quads[i], i + 1, cv2.LINE_8, _SHIFT)
+                cv2.circle(pid, a0, r0, i + 1, -1, cv2.LINE_8, _SHIFT)
+                cv2.circle(pid, a1, r1, i + 1, -1, cv2.LINE_8, _SHIFT)
+        np.not_equal(pid, 0, out=self._mask)  # (a bool mask is much faster to scan than uint16)
+        flat = np.flatnonzero(self._mask)
+        if flat.shape[0] == 0:
+            return None
+        ci = np.take(pid.reshape(-1), flat).astype(np.intp) - 1
+        xs, ys = np.take(self._u32, flat), np.take(self._v32, flat)
+        # Surface depth: nearest point of the capsule's axis in the image, minus the bulge.
+        f32 = np.float32
+        n_caps = caps.radius_m.shape[0]
+        fold = caps.fold if caps.fold is not None else np.zeros(n_caps)
+        phase = caps.phase if caps.phase is not None else np.zeros(n_caps)
+        length_m = np.linalg.norm(caps.b_m - caps.a_m, axis=1)
+        waves = length_m * (2.0 * np.pi / FOLD_WAVELENGTH_M) * (0.75 + 0.5 * ((phase * 7.3) % 1.0))
+        table = np.stack(
+            [uax, uay, ubx - uax, uby - uay, inv_seg * inv_seg, za, zb - za, caps.radius_m,
+             caps.a_m[:, 2], caps.b_m[:, 2] - caps.a_m[:, 2], fold,
+             waves, phase,
+             1.0 / np.maximum(rmax, 0.5), (ubx - uax) * inv_seg, (uby - uay) * inv_seg]
+        ).astype(f32)  # fmt: skip
+        (pax, pay, dx, dy, inv_len2, z0, dz, r_m, wz0, wdz, fold_c, waves, ph, inv_r, dxs,
+         dys) = (np.take(row, ci) for row in table)  # fmt: skip
+        qx, qy = xs - pax, ys - pay
+        tt = (qx * dx + qy * dy) * inv_len2
+        np.clip(tt, 0.0, 1.0, out=tt)
+        ex, ey = qx - tt * dx, qy - tt * dy
+        z_ax = z0 + tt * dz
+        r_px = f32(k.fx_px * BULGE_SOFTNESS) * r_m / z_ax
+        q2 = (ex * ex + ey * ey) / (r_px * r_px)
+        np.minimum(q2, 1.0, out=q2)
+        bulge = np.sqrt(1.0 - q2)
+        zp = z_ax - r_m * bulge
+        d_flat = depth.reshape(-1)
+        vis = zp < np.take(d_flat, flat)
+        if not bool(vis.all()):
+            keep_px = np.flatnonzero(vis)
+            flat, ci, zp, bulge = flat[keep_px], ci[keep_px], zp[keep_px], bulge[keep_px]
+            ex, tt, wz0, wdz = ex[keep_px], tt[keep_px], wz0[keep_px], wdz[keep_px]
+            fold_c, waves, ph, inv_r = fold_c[keep_px], waves[keep_px], ph[keep_px], inv_r[keep_px]
+            ey, dxs, dys = ey[keep_px], dxs[keep_px], dys[keep_px]
+        d_flat[flat] = zp
+        person.reshape(-1)[flat] = True
+        # Shade: round across, lit from the image's left and from above, creased cloth.
+        across = ex * inv_r  # -1..1 across the capsule in the image (x part)
+        shade = (0.7 + 0.3 * bulge) * (1.0 - SIDE_LIGHT * across)
+        height = wz0 + tt * wdz
+        shade *= FLOOR_SHADE + (1.0 - FLOOR_SHADE) * np.minimum(height * f32(0.6), 1.0)
+        # Two slanted wave trains (different lengths and slants) make irregular creases.
+        s = tt * waves + ph
+        side = (ey * dxs - ex * dys) * inv_r  # signed offset across the axis, -1..1
+        crease = np.sin(s + f32(1.3) * side) + np.sin(f32(0.45) * s - f32(1.9) * side + ph)
+        crease = f32(0.25) * (crease + f32(2.0))  # 0..1
+        shade *= 1.0 + fold_c * (f32(0.3) - crease * crease)  # ridges lit, troughs dark
+        lit = np.clip(caps.rgb[:, None, :] * self._levels[None, :, None], 0.0, 255.0)
+        packed = np.zeros((n_caps, SHADE_LEVELS, 4), dtype=np.uint8)
+        packed[:, :, :3] = lit
+        table32 = packed.view(np.uint32).reshape(-1)
+        level = (shade - f32(SHADE_MIN)) * f32((SHADE_LEVELS - 1) / (SHADE_MAX - SHADE_MIN))
+        level = np.clip(np.rint(level), 0, SHADE_LEVELS - 1).astype(np.intp)
+        return PeoplePixels(flat, np.take(table32, ci * SHADE_LEVELS + level), ci)
