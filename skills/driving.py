@@ -26,7 +26,7 @@ from executive.port import ActionHandle, GoalStatus
 from executive.task import TaskContext
 from skills.navigation.costmap import PERSON_BODY_RADIUS_M, LayeredCostmap, scan_points_m
 from skills.navigation.people_view import people_states
-from skills.navigation.planner import Plan, plan_path, thin_waypoints, traversal_factor
+from skills.navigation.planner import Plan, plan_path, thin_waypoints
 from skills.navigation.proxemics import PersonState
 from world_model.geometry import Pose2D
 
@@ -101,7 +101,7 @@ class SocialDriver:
     def plan(self, goal: Pose2D, exclude_ids: tuple[int, ...] = ()) -> Plan:
         """A path from the robot to ``goal`` on the refreshed costmap."""
         cm = self.refresh()
-        factor = traversal_factor(cm.master(exclude_ids))
+        factor = cm.traversal(exclude_ids)
         pose = self.ctx.robot.base.pose() if self.ctx.robot.base is not None else None
         if pose is None:
             return Plan(np.zeros((0, 2)), math.inf, math.inf, "the robot has no base")

@@ -15,7 +15,8 @@ with ``d`` the distance to the target [m], ``alpha`` the angle [rad] between the
 final heading and the heading that meets the target's face to face (``pi - |theta_g -
 theta_t|``: 0 straight in front of the person, pi behind them; the seed's "angle between the
 robot final pose heading and the human heading, promoting goals in front of the user"),
-``c`` the length [m] of the least-cost path on the social costmap, and ``Phi`` 1 when the
+``c`` the length [m] of the least-cost path on the social costmap (or, with
+``path_cost``, its cost), and ``Phi`` 1 when the
 goal is outside the field of view (the seed's penalty), else 0. A person whose heading is
 unknown has every candidate "in view" and ``alpha = 0``.
 
@@ -35,14 +36,18 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from skills.navigation.costmap import INSCRIBED, LayeredCostmap
+from skills.navigation.costmap import (
+    INFLATION_WEIGHT,
+    INSCRIBED,
+    SOCIAL_WEIGHT,
+    LayeredCostmap,
+    traversal_from_layers,
+)
 from skills.navigation.grid import GridSpec
 from skills.navigation.planner import (
-    DEFAULT_SOCIAL_WEIGHT,
-    DistanceField,
+    coarsen,
     field_in_window,
     nearest_traversable,
-    traversal_factor,
     window_around,
 )
 from skills.navigation.proxemics import INTIMATE_M, PERSONAL_M, PersonState
@@ -63,6 +68,9 @@ class ApproachWeights:
     w_fov: float
     avoid_others_personal: bool = True
     line_of_sight: bool = False
+    path_cost: bool = False
+    """``c`` is the path's cost on the social costmap (metres of free floor, so crossing
+    someone's space counts extra) instead of its length (the seed's travelled distance)."""
     name: str = "custom"
 
 
@@ -73,10 +81,17 @@ PRESET_B = ApproachWeights(w_d=0.3, w_alpha=2.0, w_path=0.02, w_fov=0.4, name="B
 PRESET_C = ApproachWeights(w_d=0.3, w_alpha=0.2, w_path=1.0, w_fov=0.4, name="C")
 """Seed preset C: short path (high w_path)."""
 DEFAULT = ApproachWeights(
-    w_d=1.0, w_alpha=0.5, w_path=0.1, w_fov=3.0, line_of_sight=True, name="default"
+    w_d=1.0,
+    w_alpha=0.5,
+    w_path=0.1,
+    w_fov=3.0,
+    line_of_sight=True,
+    path_cost=True,
+    name="default",
 )
 """Ours: in view whenever possible (w_fov dominates), then close and in front, a wall never
-between robot and person."""
+between robot and person, and ``c`` the social path cost (goals reached without crossing
+other people's space are preferred)."""
 PRESETS = {p.name: p for p in (PRESET_A, PRESET_B, PRESET_C, DEFAULT)}
 
 
@@ -175,9 +190,9 @@ def candidates(
     near_other = np.full(d.shape, np.inf)
     for o in others:
         near_other = np.minimum(near_other, np.hypot(x - o.x_m, y - o.y_m))
-    sight = (
-        np.ones(d.shape, dtype=bool) if walls is None else _line_of_sight(spec, walls, target, x, y)
-    )
+    sight = np.ones(d.shape, dtype=bool)
+    if walls is not None:  # only where it can matter: free candidates
+        sight[free] = _line_of_sight(spec, walls, target, x[free], y[free])
     return Candidates(rows, cols, x, y, theta, d, alpha, in_view, free,
                       near_other < PERSONAL_M, near_other < INTIMATE_M, sight)  # fmt: skip
 
@@ -186,7 +201,7 @@ def _line_of_sight(
     spec: GridSpec, walls: np.ndarray, target: PersonState, x: np.ndarray, y: np.ndarray
 ) -> np.ndarray:
     """No wall cell on the straight line from each candidate to the target."""
-    n = int(math.ceil(MAX_DISTANCE_M / (0.5 * spec.resolution_m))) + 1
+    n = int(math.ceil(MAX_DISTANCE_M / spec.resolution_m)) + 1  # a sample per cell
     t = np.linspace(0.0, 1.0, n)[None, :]
     px = x[:, None] + (target.x_m - x[:, None]) * t
     py = y[:, None] + (target.y_m - y[:, None]) * t
@@ -249,45 +264,55 @@ def choose_goal(
     robot_xy_m: tuple[float, float],
     target: PersonState,
     weights: ApproachWeights = DEFAULT,
-    social_weight: float = DEFAULT_SOCIAL_WEIGHT,
+    social_weight: float = SOCIAL_WEIGHT,
     margin_m: float = 2.0,
+    field_coarsening: int = 2,
 ) -> tuple[ApproachGoal | NoApproach, Candidates]:
     """The goal minimising Psi under the constraints, and every candidate considered.
 
-    The distance field from the robot is computed on a window around robot and target that
+    The distance field from the robot (its path costs ``c``) is computed on cells
+    ``field_coarsening`` times the costmap's (2: 10 cm, four times fewer cells; see
+    :func:`~skills.navigation.planner.coarsen`), on a window around robot and target that
     grows until the chosen goal is certain: every candidate whose path is not certified
     exact inside the window has a lower bound of Psi (from the cheapest path that could
-    leave the window) above the best certified one.
+    leave the window) above the best certified one. The goal's path runs through the
+    coarse cells' centres from the robot to the exact goal.
     """
     spec = costmap.spec
-    master = costmap.master(exclude_ids=(target.id,))
+    proxemic = costmap.proxemic(exclude_ids=(target.id,))
+    master = costmap.master(proxemic=proxemic)
     others = [p for p in costmap.people if p.id != target.id]
     walls = costmap.static.walls if weights.line_of_sight else None
     cand = candidates(spec, master, target, others, walls)
     n = len(cand.rows)
     if n == 0:
         return NoApproach("the person is outside the map", 0), cand
-    factor = traversal_factor(master, social_weight)
-    start = nearest_traversable(factor, spec, *robot_xy_m)
+    fine = traversal_from_layers(
+        master, costmap.inflation, proxemic, social_weight, INFLATION_WEIGHT
+    )
+    factor, fspec = coarsen(fine, spec, field_coarsening)
+    start = nearest_traversable(factor, fspec, *robot_xy_m)
     if start is None:
         return NoApproach("the robot is inside an obstacle on the costmap", n), cand
+    crow, ccol = fspec.to_cell(cand.x_m, cand.y_m)
     # Far targets need a wider margin for the window's bound to certify anything.
     far_m = math.hypot(robot_xy_m[0] - target.x_m, robot_xy_m[1] - target.y_m)
-    margin = max(1, int(round(max(margin_m, 0.5 * far_m) / spec.resolution_m)))
-    cells = np.vstack([np.stack([cand.rows, cand.cols], axis=1), [start]])
+    margin = max(1, int(round(max(margin_m, 0.5 * far_m) / fspec.resolution_m)))
+    cells = np.vstack([np.stack([crow, ccol], axis=1), [start]])
     while True:
-        rows, cols = window_around(spec, cells, margin)
-        field = field_in_window(factor, spec, start, rows, cols)
-        cost = field.cost_at(cand.rows, cand.cols)
-        length = field.length_at(cand.rows, cand.cols)
-        bound = field.lower_bound_outside_m(cand.rows, cand.cols)
+        rows, cols = window_around(fspec, cells, margin)
+        field = field_in_window(factor, fspec, start, rows, cols)
+        cost = field.cost_at(crow, ccol)
+        length = field.length_at(crow, ccol)
+        bound = field.lower_bound_outside_m(crow, ccol)
         certain = field.full | (cost <= bound)
-        chosen = _decide(weights, cand, np.isfinite(cost), length)
+        term = cost if weights.path_cost else length
+        chosen = _decide(weights, cand, np.isfinite(cost), term)
         if field.full:
             break
         # The other extreme: every uncertified candidate reachable at its lower bound. When
         # both extremes agree (same goal, same tiers), so does the truth between them.
-        optimistic = np.where(certain, length, np.minimum(length, bound))
+        optimistic = np.where(certain, term, np.minimum(term, bound))
         best_opt = _decide(weights, cand, np.isfinite(cost) | ~certain, optimistic)
         if (
             isinstance(chosen, _Decision)
@@ -302,12 +327,15 @@ def choose_goal(
     if isinstance(chosen, str):
         return NoApproach(chosen, n), cand
     i = chosen.index
-    goal = _goal(field, cand, chosen, float(length[i]), float(cost[i]), weights.name)
+    path = field.path_to(int(crow[i]), int(ccol[i]))
+    path[0] = robot_xy_m
+    path[-1] = (cand.x_m[i], cand.y_m[i])
+    goal = _goal(path, cand, chosen, float(length[i]), float(cost[i]), weights.name)
     return goal, cand
 
 
 def _goal(
-    field: DistanceField, cand: Candidates, chosen: _Decision, length_m: float, cost_m: float,
+    path_m: np.ndarray, cand: Candidates, chosen: _Decision, length_m: float, cost_m: float,
     name: str,
 ) -> ApproachGoal:  # fmt: skip
     i = chosen.index
@@ -317,11 +345,11 @@ def _goal(
         theta_rad=float(cand.theta_rad[i]),
         distance_m=float(cand.distance_m[i]),
         alpha_rad=float(cand.alpha_rad[i]),
-        path_length_m=float(length_m),
+        path_length_m=length_m,
         path_cost_m=cost_m,
         out_of_view=not bool(cand.in_view[i]),
         psi=chosen.psi,
-        path_m=field.path_to(int(cand.rows[i]), int(cand.cols[i])),
+        path_m=path_m,
         candidates=len(cand.rows),
         admissible=chosen.admissible,
         min_distance_m=chosen.min_distance_m,

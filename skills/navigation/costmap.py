@@ -42,6 +42,13 @@ LETHAL = 254
 UNKNOWN = 255
 """Outside every room of the map: not traversable."""
 
+SOCIAL_WEIGHT = 32.0
+"""Planner factor per unit of proxemic cost at its top (252): 1 + 32 * 200 / 252 = 26 at a
+person's centre, 20 at 0.45 m, 4.4 just inside 1.2 m with the default Gaussian (tuned on
+dev scenes 5000-5039 of the benchmark generator, not on the benchmark's own)."""
+INFLATION_WEIGHT = 2.0
+"""Planner factor per unit of inflation cost: up to 3 beside the inscribed zone."""
+
 PERSON_BODY_RADIUS_M = 0.27
 """A person's body as an obstacle [m]: 0.25 m (shoulders, arms) plus 2 cm; inflated like any
 obstacle (robot radius and safety margin, 0.30 m), so the robot's centre keeps 0.57 m from a
@@ -209,13 +216,42 @@ class LayeredCostmap:
             self.spec, [p for p in self.people if p.id not in skip], self.proxemic_params
         )
 
-    def master(self, exclude_ids: Iterable[int] = ()) -> np.ndarray:
+    def traversal(
+        self,
+        exclude_ids: Iterable[int] = (),
+        social_weight: float = SOCIAL_WEIGHT,
+        inflation_weight: float = INFLATION_WEIGHT,
+    ) -> np.ndarray:
+        """The planner's factor field (see :func:`traversal_from_layers`) without the
+        proxemic layers of ``exclude_ids``."""
+        prox = self.proxemic(exclude_ids)
+        return traversal_from_layers(
+            self.master(proxemic=prox), self.inflation, prox, social_weight, inflation_weight
+        )
+
+    def master(
+        self, exclude_ids: Iterable[int] = (), proxemic: np.ndarray | None = None
+    ) -> np.ndarray:
         """Cell-wise maximum of static, obstacle, inflation and proxemic (without the people
-        in ``exclude_ids``: the person being approached)."""
+        in ``exclude_ids``: the person being approached; or the given proxemic layer)."""
         out = np.maximum(self.static.cost, self.obstacle)
         np.maximum(out, self.inflation, out=out)
-        np.maximum(out, self.proxemic(exclude_ids), out=out)
+        np.maximum(out, self.proxemic(exclude_ids) if proxemic is None else proxemic, out=out)
         return out
+
+
+def traversal_from_layers(
+    master: np.ndarray, inflation: np.ndarray, proxemic: np.ndarray,
+    social_weight: float, inflation_weight: float,
+) -> np.ndarray:  # fmt: skip
+    """The planner's per-cell factor ``1 + w_i * inflation / 252 + w_s * proxemic / 252``
+    (``inf`` where the master is not traversable): near walls and inside people's space cost
+    extra, at separate rates."""
+    band = np.where(inflation < INSCRIBED, inflation, 0).astype(np.float64)
+    k = 1.0 + (inflation_weight / INFLATION_MAX) * band
+    k += (social_weight / INFLATION_MAX) * proxemic
+    k[master >= INSCRIBED] = np.inf
+    return k
 
 
 def traversable(master: np.ndarray) -> np.ndarray:

@@ -41,6 +41,23 @@ def traversal_factor(
     return k
 
 
+def coarsen(factor: np.ndarray, spec: GridSpec, k: int) -> tuple[np.ndarray, GridSpec]:
+    """The factor field on cells ``k`` times larger: each coarse cell as cheap as its cheapest
+    fine cell (optimistic: a coarse path may clip a fine cell of an inflation band, which the
+    costmap's safety margin absorbs). Edges are padded with untraversable cells."""
+    if k == 1:
+        return factor, spec
+    rows, cols = -(-factor.shape[0] // k), -(-factor.shape[1] // k)
+    padded = np.full((rows * k, cols * k), np.inf)
+    padded[: factor.shape[0], : factor.shape[1]] = factor
+    coarse = padded[0::k, 0::k].copy()
+    for dr in range(k):
+        for dc in range(k):
+            if dr or dc:
+                np.minimum(coarse, padded[dr::k, dc::k], out=coarse)
+    return coarse, GridSpec(spec.origin_xy_m, spec.resolution_m * k, (rows, cols))
+
+
 @dataclass(frozen=True, slots=True)
 class DistanceField:
     """Least costs from one start cell over a window of the grid.
@@ -244,8 +261,8 @@ def plan_path(
     factor: np.ndarray, spec: GridSpec, start_xy_m: tuple[float, float],
     goal_xy_m: tuple[float, float],
 ) -> Plan:  # fmt: skip
-    """The least-cost path between two points (each snapped to the nearest traversable
-    cell within 0.5 m)."""
+    """The least-cost path between two points (each snapped to the centre of the nearest
+    traversable cell within 0.5 m when its own cell is not traversable)."""
     start = nearest_traversable(factor, spec, *start_xy_m)
     if start is None:
         return Plan(np.zeros((0, 2)), math.inf, math.inf, "the start is inside an obstacle")
@@ -257,8 +274,11 @@ def plan_path(
     if not math.isfinite(cost):
         return Plan(np.zeros((0, 2)), math.inf, math.inf, "no path to the goal")
     path = f.path_to(*goal)
-    path[0] = start_xy_m
-    path[-1] = goal_xy_m
+    # The exact points replace their cells' centres, unless they were snapped to another cell.
+    if start == tuple(int(v) for v in spec.to_cell(*start_xy_m)):
+        path[0] = start_xy_m
+    if goal == tuple(int(v) for v in spec.to_cell(*goal_xy_m)):
+        path[-1] = goal_xy_m
     return Plan(path, polyline_length_m(path), cost)
 
 

@@ -50,7 +50,7 @@ class ProxemicParams:
     """
 
     peak: int = 200
-    sigma_m: float = 0.45
+    sigma_m: float = 0.6
     front_stretch: float = 1.0
     speed_stretch_per_mps: float = 1.0
 

@@ -53,7 +53,7 @@ def test_default_goal_is_in_view_in_the_band_and_faces_the_person() -> None:
     assert len(goal.path_m) > 2 and goal.admissible <= goal.candidates
     terms = goal.terms()
     psi = DEFAULT.w_d * goal.distance_m + DEFAULT.w_alpha * goal.alpha_rad
-    psi += DEFAULT.w_path * goal.path_length_m
+    psi += DEFAULT.w_path * (goal.path_cost_m if DEFAULT.path_cost else goal.path_length_m)
     assert terms["psi"] == pytest.approx(psi, abs=1e-3)
 
 
