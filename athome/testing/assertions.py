@@ -20,7 +20,6 @@ import numpy as np
 
 from executive import events as ev
 from skills.matching import contains_phrase
-from world_model.places import point_in_polygon
 
 if TYPE_CHECKING:
     from athome.testing.trial import Trial
@@ -130,6 +129,29 @@ def status(node: str, code: str = "SUCCESS") -> Expect:
     return _StatusExpect(node, code)
 
 
+class _ReachedExpect(Expect):
+    def __init__(self, place: str, tolerance_m: float) -> None:
+        self.place = place
+        self.tolerance_m = tolerance_m
+        self.description = f"the robot reaches {place!r}"
+
+    def occurrences(self, trial: Trial) -> list[Occurrence]:
+        """Every arrival: the robot's centre coming within ``tolerance_m`` of a named location
+        or into a room (the path checked every 5 cm)."""
+        inside = trial.inside(self.place, self.tolerance_m)
+        dense = trial.dense_path()
+        arrivals = np.flatnonzero(inside & ~np.concatenate([[False], inside[:-1]]))
+        return [
+            Occurrence(float(dense[i, 0]), "pose", int(i), f"reached {self.place}")
+            for i in arrivals
+        ]
+
+
+def reached(place: str, tolerance_m: float = 0.5) -> Expect:
+    """The robot arrived at a named location (within ``tolerance_m``) or entered a room."""
+    return _ReachedExpect(place, tolerance_m)
+
+
 def _after(a: Occurrence, prev: Occurrence | None) -> bool:
     """``a`` comes after ``prev``: later in time, or at the same time and later in its stream
     (order between streams within one tick is not asserted)."""
@@ -237,18 +259,18 @@ class TrialAssertions:
     def assert_reached(
         self, place: str, *, within_s: float | None = None, tolerance_m: float = 0.5
     ) -> float:
-        """The robot came within ``tolerance_m`` of location ``place`` (within ``within_s`` of
-        the start if given); returns when [s]."""
-        d = self.distance_to(place)
-        if d.size == 0:
-            raise self.fail("the trace has no robot poses")
-        hit = np.flatnonzero(d <= tolerance_m)
-        if hit.size == 0:
-            raise self.fail(
-                f"expected the robot to reach {place!r} (within {tolerance_m:g} m); "
-                f"closest was {float(np.nanmin(d)):.2f} m"
-            )
-        t = float(self.path.t[hit[0]])
+        """The robot came within ``tolerance_m`` of location ``place``, or into room ``place``
+        (within ``within_s`` of the start if given); returns when [s]."""
+        occ = reached(place, tolerance_m).occurrences(self)
+        if not occ:
+            if self.has_location(place):
+                d = self.distance_to(place)
+                closest = f"closest was {float(np.nanmin(d)):.2f} m" if d.size else "no poses"
+                raise self.fail(
+                    f"expected the robot to reach {place!r} (within {tolerance_m:g} m); {closest}"
+                )
+            raise self.fail(f"expected the robot to enter room {place!r}; it never did")
+        t = occ[0].t
         if within_s is not None and t > within_s:
             raise self.fail(
                 f"expected the robot at {place!r} within {within_s:g} s; it got there at {t:.1f} s"
@@ -257,12 +279,10 @@ class TrialAssertions:
 
     def assert_never_entered(self, room: str) -> None:
         """The robot's centre was never inside room ``room`` (checked every 5 cm of its path)."""
-        poly = self.room_polygon(room)
-        for t, x, y in self.dense_path():
-            if point_in_polygon(float(x), float(y), poly):
-                raise self.fail(
-                    f"the robot entered room {room!r} at {t:.1f} s, at ({x:.2f}, {y:.2f})"
-                )
+        hit = np.flatnonzero(self.in_room(room))
+        if hit.size:
+            t, x, y = self.dense_path()[hit[0]]
+            raise self.fail(f"the robot entered room {room!r} at {t:.1f} s, at ({x:.2f}, {y:.2f})")
 
     def assert_no_collision(self) -> None:
         hits = self.collisions
@@ -304,6 +324,7 @@ class TrialAssertions:
         )  # fmt: skip
         if div is not None:
             raise self.fail(
-                f"the trial departs from the golden trace {golden} (A) ; this run is B\n{div}\n"
-                f"  compare: athome diff-trace {golden} {self.trace.path}"
+                f"the trial departs from the golden trace {golden} (A; this run is B)\n{div}\n"
+                f"  compare: athome diff-trace {golden} {self.trace.path}\n"
+                "  if the change is intended: rerun with --athome-update-golden, check the file in"
             )

@@ -69,6 +69,7 @@ class Trial(TrialAssertions):
         self.scenario: str = str(meta.get("scenario", ""))
         self.params: dict[str, Any] = dict(meta.get("params") or {})
         self._track: Track | None = None
+        self._dense: dict[float, np.ndarray] = {}
         self.result: TrialResult | None = None
         """The runner's result (None for a trial read back with :meth:`from_record`)."""
 
@@ -194,6 +195,31 @@ class Trial(TrialAssertions):
         known = ", ".join(r["name"] for r in (self.trace.arena or {}).get("rooms", []))
         raise KeyError(f"no room {name!r} in the arena (known: {known or 'none'})")
 
+    def has_location(self, name: str) -> bool:
+        return any(loc["name"] == name for loc in (self.trace.arena or {}).get("locations", []))
+
+    def inside(self, place: str, tolerance_m: float = 0.5) -> np.ndarray:
+        """For each point of :meth:`dense_path`: is the robot within ``tolerance_m`` of the
+        named location ``place``, or else inside the room ``place``? (A name that is both is
+        the location.) KeyError if it is neither."""
+        dense = self.dense_path()
+        if self.has_location(place):
+            x, y = self.place(place)
+            return np.hypot(dense[:, 1] - x, dense[:, 2] - y) <= tolerance_m
+        arena = self.trace.arena or {}
+        if not any(r["name"] == place for r in arena.get("rooms", [])):
+            locs = ", ".join(loc["name"] for loc in arena.get("locations", [])) or "none"
+            rooms = ", ".join(r["name"] for r in arena.get("rooms", [])) or "none"
+            raise KeyError(f"no location or room {place!r} (locations: {locs}; rooms: {rooms})")
+        return self.in_room(place)
+
+    def in_room(self, room: str) -> np.ndarray:
+        """For each point of :meth:`dense_path`: is the robot's centre inside room ``room``?"""
+        poly = self.room_polygon(room)
+        return np.array(
+            [point_in_polygon(float(x), float(y), poly) for _, x, y in self.dense_path()], bool
+        )
+
     def room_at(self, t: float) -> str | None:
         """The first arena room containing the robot at time ``t`` [s], or None."""
         pose = self.path.at(t)
@@ -213,6 +239,12 @@ class Trial(TrialAssertions):
     def dense_path(self, step_m: float = 0.05) -> np.ndarray:
         """(M, 3) t [s], x, y [m]: :attr:`path` with points added every ``step_m`` along each
         segment, so a check between samples does not miss a room the robot cut through."""
+        cached = self._dense.get(step_m)
+        if cached is None:
+            cached = self._dense[step_m] = self._densify(step_m)
+        return cached
+
+    def _densify(self, step_m: float) -> np.ndarray:
         trk = self.path.present()
         if len(trk) == 0:
             return np.zeros((0, 3))

@@ -16,6 +16,7 @@ from athome.testing import (
     event,
     heard,
     load,
+    reached,
     run_trial,
     said,
     status,
@@ -96,6 +97,21 @@ def test_place_assertions_fail_with_numbers(trial: Trial) -> None:
         trial.assert_never_entered("garage")
     with pytest.raises(TrialAssertionError, match="closest was"):
         trial.assert_reached("kitchen", tolerance_m=0.3)
+
+
+def test_reached_places_and_rooms_in_order(trial: Trial) -> None:
+    found = trial.assert_in_order(
+        reached("outside"),
+        reached("inspection_point", 0.3),
+        said("my name is"),
+        reached("exit", 0.4),
+    )
+    assert found[0].t == 0.0 and found[1].t < found[2].t < found[3].t
+    assert trial.assert_reached("outside") == 0.0  # a room (the robot starts outside)
+    with pytest.raises(TrialAssertionError, match="reaches 'kitchen'.*it never happened"):
+        trial.assert_in_order(reached("kitchen"))  # a location (it is a room too)
+    with pytest.raises(KeyError, match="no location or room 'garage'"):
+        trial.assert_reached("garage")
 
 
 def test_status_expectations_take_words_or_codes(trial: Trial) -> None:

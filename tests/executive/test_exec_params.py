@@ -95,9 +95,11 @@ def test_runner_merges_scenario_and_caller_params_into_the_trace(tmp_path: Path)
 
 
 def test_cli_param_errors_exit_2(capsys: pytest.CaptureFixture[str]) -> None:
-    assert main(["run", "inspection", "--quiet", "--param", "robot_name=X"]) == 2
+    assert main(["run", "inspection", "--quiet", "--param", "colour=red"]) == 2
     err = capsys.readouterr().err
-    assert err.strip() == "athome: error: task 'inspection' takes no parameters, got robot_name"
+    assert err.strip() == (
+        "athome: error: task 'inspection': parameter colour: unknown parameter (known: robot_name)"
+    )
     assert main(["run", "inspection", "--quiet", "--param", "oops"]) == 2
     assert "expected NAME=VALUE" in capsys.readouterr().err
 

@@ -57,6 +57,14 @@ def test_inspection_succeeds_in_order(seed: int, tmp_path: Path) -> None:
     assert trial.duration_s < 300
 
 
+def test_the_robot_introduces_itself_by_the_name_it_is_given(athome_trial) -> None:  # type: ignore[no-untyped-def]
+    trial = athome_trial("inspection", params={"robot_name": "Robbie"})
+    trial.assert_said("my name is robbie")
+    trial.assert_succeeded()
+    assert trial.params == {"robot_name": "Robbie"}
+    assert "--param robot_name=Robbie" in trial.rerun_command
+
+
 def test_door_never_opens_is_a_clean_failure(tmp_path: Path) -> None:
     trial = run_trial("inspection", "apartment_inspection_door_closed", seed=1, record=tmp_path)
     trial.assert_outcome("FAILURE")
