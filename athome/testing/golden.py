@@ -5,9 +5,9 @@ Two traces make the same decisions when, in order:
 - the header agrees: task, rules, seed, task parameters, tick rate, the tree's nodes;
 - every tree node status change is the same (node name, status, failure reason), at the same
   time within ``time_tol_s``;
-- every event other than pose samples is the same (kind and data; numbers whose name ends in
-  ``_m`` within ``pose_tol_m``, in ``_rad`` within ``angle_tol_rad``, others exact), at the
-  same time within ``time_tol_s``;
+- every event other than pose samples is the same (kind and data: integers, text and booleans
+  exactly, angles (``*_rad``) within ``angle_tol_rad``, other non-integer numbers, metres
+  nearly everywhere in a trace, within ``pose_tol_m``), at the same time within ``time_tol_s``;
 - the robot's poses (ground truth if recorded, else its estimate) are within ``pose_tol_m`` of
   each other at every pose sample of the first trace;
 - the end agrees: outcome, reason, score, every item's count.
@@ -65,15 +65,13 @@ class Tolerances:
 
 
 def _same_value(key: str, a: Any, b: Any, tol: Tolerances) -> bool:
-    if isinstance(a, bool) or isinstance(b, bool):
+    if isinstance(a, bool) or isinstance(b, bool) or (type(a) is int and type(b) is int):
         return a == b
     if isinstance(a, int | float) and isinstance(b, int | float):
-        if key.endswith("_m"):
-            return abs(a - b) <= tol.pose_tol_m
-        if key.endswith("_rad"):
+        if key.endswith("_rad") or key in ("theta", "heading"):
             d = (a - b + math.pi) % (2 * math.pi) - math.pi
             return abs(d) <= tol.angle_tol_rad
-        return a == b
+        return abs(a - b) <= tol.pose_tol_m
     if isinstance(a, Mapping) and isinstance(b, Mapping):
         return a.keys() == b.keys() and all(_same_value(k, a[k], b[k], tol) for k in a)
     if isinstance(a, list) and isinstance(b, list):
@@ -83,10 +81,34 @@ def _same_value(key: str, a: Any, b: Any, tol: Tolerances) -> bool:
     return a == b
 
 
+def _first_field(key: str, a: Any, b: Any, tol: Tolerances) -> tuple[str, Any, Any] | None:
+    """The first data field (as ``a.b[2]``) where ``a`` and ``b`` differ, with both values."""
+    if isinstance(a, Mapping) and isinstance(b, Mapping):
+        for k in list(a) + [k for k in b if k not in a]:
+            if k not in a or k not in b:
+                return (f"{key}.{k}".lstrip("."), a.get(k, "(missing)"), b.get(k, "(missing)"))
+            found = _first_field(f"{key}.{k}".lstrip("."), a[k], b[k], tol)
+            if found is not None:
+                return found
+        return None
+    if isinstance(a, list) and isinstance(b, list) and len(a) == len(b):
+        for i, (x, y) in enumerate(zip(a, b, strict=True)):
+            found = _first_field(f"{key}[{i}]", x, y, tol)
+            if found is not None:
+                return found
+        return None
+    leaf = key.rsplit(".", 1)[-1].split("[", 1)[0]
+    return None if _same_value(leaf, a, b, tol) else (key or "(value)", a, b)
+
+
+def _short(text: str, limit: int = 160) -> str:
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
 def _event_text(e: TraceEvent) -> str:
     if e.kind in (ev.SAID, ev.HEARD, ev.SCORE, ev.COLLISION, ev.NAV_RESULT):
         return describe_event(e)
-    return f"{e.kind} {dict(e.data)}"
+    return _short(f"{e.kind} {dict(e.data)}")
 
 
 def _decisions(trace: Trace) -> list[tuple[float, str, str, tuple[Any, ...]]]:
@@ -130,8 +152,14 @@ def _first_diff(a: Trace, b: Trace, tol: Tolerances, header: bool) -> Iterator[D
     for i, (x, y) in enumerate(zip(da, db, strict=False)):
         same = x[1] == y[1] and _same_key(x[3], y[3], tol)
         if not same:
+            where = f"decision {i + 1} (status changes and events in order)"
+            if x[1] == y[1] == "event" and x[3][0] == y[3][0]:
+                field = _first_field("", dict(x[3][1]), dict(y[3][1]), tol)
+                if field is not None:
+                    va, vb = (_short(repr(v), 60) for v in field[1:])
+                    where += f", {x[3][0]} field {field[0]}: A {va}, B {vb}"
             yield Divergence(
-                f"decision {i + 1} (status changes and events in order)",
+                where,
                 min(x[0], y[0]),
                 f"{x[1]}: {x[2]}",
                 f"{y[1]}: {y[2]}",

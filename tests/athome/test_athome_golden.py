@@ -122,6 +122,7 @@ def test_diff_trace_command(
     out = capsys.readouterr().out
     assert "note: meta field 'seed' differs: A 3, B 9" in out
     assert "A: event: score +100 leave_arena" in out and "B: event: score +0 leave_arena" in out
+    assert "score field points: A 100, B 0:" in out
     assert main(["diff-trace", str(tmp_path / "nope"), str(same)]) == 2
     assert "cannot read trace" in capsys.readouterr().err
     assert main(["diff-trace", str(same), str(same), "--pose-tol-m", "-1"]) == 2
