@@ -1,4 +1,5 @@
-"""laser_scan: wall time of one simulated 772-beam scan in the apartment with five people.
+"""laser_scan: wall time of one simulated scan (default profile: 768 beams) in the apartment
+with five people.
 
 The robot drives a little between scans (so nothing is reused from the previous scan) while
 five people walk in front of it at different gait phases. Two parts are timed: the scan
@@ -21,7 +22,7 @@ from benchmarks.sensor_trial import world_step_ms
 from sim_adapters.sim.body import Aid, ArmPose, Body, BodyParams, BodyState, Posture, laser_scene
 from sim_adapters.sim.doors import DoorState
 from sim_adapters.sim.scenario.loader import SCENARIO_DIR, load_scenario
-from sim_adapters.sim.sensors.laser import SimLaser
+from sim_adapters.sim.sensors.laser import BeamFan, SimLaser
 
 GOAL_MS = 1.0
 SCANS = 400
@@ -70,11 +71,12 @@ def run(repeats: int = 5) -> Figure:
         return scan_ms + scene_ms
 
     total, samples = median_of(repeats, one)
+    beams = BeamFan.from_spec(load_scenario(SCENARIO_DIR / "apartment.yaml").robot.laser).count
     return Figure(
         "laser_scan", total, f"< {GOAL_MS:g}", total < GOAL_MS, "ms per scan",
         {"samples": [round(s, 4) for s in samples], **parts,
          "ratio_vs_world_step": round(total / middle(parts["world_step_ms"]), 1),
-         "beams": 772, "people": 5, "scenario": "apartment"},
+         "beams": beams, "people": 5, "scenario": "apartment"},
     )  # fmt: skip
 
 

@@ -29,12 +29,20 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from enum import StrEnum
+from functools import lru_cache
 from typing import TYPE_CHECKING
 
 import numpy as np
 
+from sim_adapters.sim.leg_shape import (
+    LONG_SKIRT_FLATNESS,
+    OUTLINE_VERTICES,
+    LegShape,
+    ellipse_edges,
+    leg_shape,
+)
 from sim_adapters.sim.scenario.colours import COLOURS, HAIR_COLOURS, SKIN_COLOURS
 
 if TYPE_CHECKING:
@@ -71,6 +79,8 @@ HIP_HALF = 0.2
 LEG_RADIUS_M = 0.06
 """Default shin radius [m]; thighs are :data:`THIGH_SCALE` times thicker."""
 THIGH_SCALE = 1.3
+LONG_SKIRT_EXTRA_M = 0.04
+"""A long skirt's hem reaches this far beyond a leg's own outline [m]."""
 WALK_FOOT_HALF_M = 0.025
 """Half the lateral distance between the ankles at full stride (feet near the line of walk)."""
 SWING_LIFT_M = 0.04
@@ -142,6 +152,8 @@ class BodyParams:
     lower_rgb: RGB
     shoes_rgb: RGB
     glasses: bool
+    lower_type: str = "trousers"
+    """The lower garment's name (trousers, jeans, skirt, shorts...): how legs look to a laser."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -188,12 +200,17 @@ class Capsule:
 @dataclass(frozen=True)
 class LaserScene:
     """Everything of people a horizontal plane cuts: circles ``[x, y, r]`` and thin segments
-    ``[x1, y1, x2, y2]`` [m], each with the id of the person it belongs to (ground truth)."""
+    ``[x1, y1, x2, y2]`` [m], each with the id of the person it belongs to (ground truth);
+    standing people's legs as closed outlines (``outlines``, edges of counter-clockwise
+    polygons, seen from outside only) with their clothing's ``outline_reflectivity`` (0-1)."""
 
     circles: np.ndarray
     segments: np.ndarray
     circle_owner: tuple[str, ...]
     segment_owner: tuple[str, ...]
+    outlines: np.ndarray = field(default_factory=lambda: np.zeros((0, 4)))
+    outline_owner: tuple[str, ...] = ()
+    outline_reflectivity: np.ndarray = field(default_factory=lambda: np.zeros(0))
 
 
 def body_params(spec: PersonSpec) -> BodyParams:
@@ -215,6 +232,7 @@ def body_params(spec: PersonSpec) -> BodyParams:
         lower_rgb=COLOURS[c.lower.colour],
         shoes_rgb=COLOURS[c.shoes_colour],
         glasses=spec.glasses,
+        lower_type=c.lower.type,
     )
 
 
@@ -282,7 +300,7 @@ class _Local:
 
     __slots__ = (
         "body", "j", "posture", "wheelchair", "h", "sw", "hip_half", "thigh", "shin",
-        "upper_arm", "forearm", "head_r", "hand_target", "hip_z",
+        "upper_arm", "forearm", "head_r", "hand_target", "hip_z", "j_map",
     )  # fmt: skip
 
     def __init__(self, body: Body) -> None:
@@ -303,6 +321,7 @@ class _Local:
         self.hip_z = HIP_Z * h
         # Hand targets set by a walking aid (None: the arm pose decides).
         self.hand_target: list[Vec | None] = [None, None]  # right, left
+        self.j_map: np.ndarray | None = None
 
 
 _F: Vec = (1.0, 0.0, 0.0)
@@ -324,7 +343,8 @@ def _gait_feet(sk: _Local) -> tuple[Vec, Vec, float]:
     df, dl = math.cos(st.gait_dir_rad), math.sin(st.gait_dir_rad)
     s, c = math.sin(st.gait_phase_rad), math.cos(st.gait_phase_rad)
     fwd = min(1.0, 2.0 * walk) * df * df  # how much walking narrows the feet (forward only)
-    half = sk.hip_half + (WALK_FOOT_HALF_M - sk.hip_half) * fwd
+    stand = 0.5 * body_leg_shape(sk.body).stance_at_m(st.t_s)
+    half = stand + (WALK_FOOT_HALF_M - stand) * fwd
     ankle_z = ANKLE_Z * h
     amp = st.stride_m
     feet = []
@@ -665,8 +685,14 @@ _SEGMENTS: tuple[tuple[str, int, int, str, str], ...] = (
 _LEG_ROWS = np.array(
     [i for i, s in enumerate(_SEGMENTS) if s[0].startswith(("thigh", "shin", "shoe"))]
 )
+_LEG_CUT_ROWS = np.array([i for i, s in enumerate(_SEGMENTS) if s[0].startswith(("thigh", "shin"))])
+_NOT_LEG_ROWS = np.array([i for i in range(len(_SEGMENTS)) if i not in set(_LEG_CUT_ROWS)])
+_LEG_ONLY_SHOE_ROWS = np.array(
+    [k for k, i in enumerate(_LEG_ROWS) if _SEGMENTS[i][0].startswith("shoe")]
+)
 _SEG_A = np.array([s[1] for s in _SEGMENTS])
 _SEG_B = np.array([s[2] for s in _SEGMENTS])
+_LEG_CUT_JOINTS = tuple((int(_SEG_A[i]), int(_SEG_B[i])) for i in _LEG_CUT_ROWS)
 _RADIUS_KEYS = ("head", "hair", "neck", "torso", "upper_arm", "forearm", "hand", "thigh", "shin",
                 "shoe")  # fmt: skip
 _SEG_RADIUS = np.array([_RADIUS_KEYS.index(s[3]) for s in _SEGMENTS])
@@ -809,12 +835,24 @@ def body_sections(body: Body, height_m: float) -> np.ndarray:
     return _body_sections(body, height_m)[1]
 
 
-def _body_sections(body: Body, height_m: float) -> tuple[_Local, np.ndarray]:
-    """:func:`body_sections` and the skeleton it was cut from."""
+def _body_sections(
+    body: Body, height_m: float, shaped_legs: bool = False
+) -> tuple[_Local, np.ndarray]:
+    """:func:`body_sections` and the skeleton it was cut from (its map-frame joints in
+    ``sk.j_map``); with ``shaped_legs`` a standing body's thighs and shins are left out (the
+    laser cuts them as shaped outlines)."""
     sk, j = _build(body, legs_only=True)
     if height_m >= _upper_body_low_m(sk):
         sk, j = _build(body)
-        return sk, _capsule_circles(*_segment_arrays(sk, j), height_m)
+        a, b, r = _segment_arrays(sk, j)
+        rows = _NOT_LEG_ROWS if shaped_legs and sk.posture is Posture.STANDING else slice(None)
+        sk.j_map = j
+        return sk, _capsule_circles(a[rows], b[rows], r[rows], height_m)
+    sk.j_map = j
+    if shaped_legs and sk.posture is Posture.STANDING:
+        a, b, r = _segment_arrays(sk, j, legs_only=True)
+        shoes = _LEG_ONLY_SHOE_ROWS
+        return sk, _capsule_circles(a[shoes], b[shoes], r[shoes], height_m)
     return sk, _capsule_circles(*_segment_arrays(sk, j, legs_only=True), height_m)
 
 
@@ -854,14 +892,70 @@ def aid_sections(body: Body, height_m: float) -> tuple[np.ndarray, np.ndarray]:
     return _aid_cut(parts, body.state, height_m)
 
 
+def body_leg_shape(body: Body) -> LegShape:
+    """The person's legs as a laser sees them (:mod:`.leg_shape`). The per-person factors
+    are keyed by what the person looks like, never their id (renaming changes no scan)."""
+    return _params_leg_shape(body.params)
+
+
+@lru_cache(maxsize=1024)
+def _params_leg_shape(p: BodyParams) -> LegShape:
+    key = f"{p.height_m:.3f}/{p.shoulder_width_m:.3f}/{p.upper_rgb}/{p.lower_rgb}/{p.hair_rgb}"
+    return leg_shape(key, p.lower_type, p.lower_rgb, p.skin_rgb, p.leg_radius_m, p.height_m)
+
+
+def _leg_ellipses(sk: _Local, j: np.ndarray, height_m: float) -> list[tuple[float, ...]]:
+    """A standing body's thighs and shins cut at ``height_m`` as ellipses
+    ``(x, y, facing, half_width, half_depth, lean_x, lean_y)`` (see :mod:`.leg_shape`)."""
+    shape = body_leg_shape(sk.body)
+    facing = sk.body.state.theta_rad
+    out: list[tuple[float, ...]] = []
+    for ia, ib in _LEG_CUT_JOINTS:
+        ax, ay, az = j[ia]
+        bx, by, bz = j[ib]
+        dz = bz - az
+        if abs(dz) < 1e-6:
+            continue
+        t = (height_m - az) / dz
+        if 0.0 <= t <= 1.0:
+            dx, dy = bx - ax, by - ay
+            n = math.sqrt(dx * dx + dy * dy + dz * dz)
+            out.append((ax + t * dx, ay + t * dy, facing, shape.half_width_m,
+                        shape.half_depth_m, dx / n, dy / n))  # fmt: skip
+    if shape.kind == "long_skirt" and out:
+        cx = sum(e[0] for e in out) / len(out)
+        cy = sum(e[1] for e in out) / len(out)
+        ux, uy = -math.sin(facing), math.cos(facing)
+        half = max(abs((e[0] - cx) * ux + (e[1] - cy) * uy) for e in out)
+        half += shape.half_width_m + LONG_SKIRT_EXTRA_M
+        return [(cx, cy, facing, half, half * LONG_SKIRT_FLATNESS, 0.0, 0.0)]
+    return out
+
+
+def _ellipse_outlines(ellipses: list[tuple[float, ...]]) -> np.ndarray:
+    if not ellipses:
+        return np.zeros((0, 4))
+    e = np.array(ellipses)
+    return ellipse_edges(e[:, :2], e[:, 2], e[:, 3], e[:, 4], e[:, 5:7])
+
+
 def laser_scene(bodies: Sequence[Body], height_m: float) -> LaserScene:
-    """Everything of all ``bodies`` the plane at ``height_m`` cuts, with owners."""
+    """Everything of all ``bodies`` the plane at ``height_m`` cuts, with owners. Standing
+    people's legs are shaped outlines (:mod:`.leg_shape`), everything else circles."""
     circles: list[np.ndarray] = []
     segments: list[np.ndarray] = []
+    ellipses: list[tuple[float, ...]] = []
+    reflect: list[float] = []
     c_owner: list[str] = []
     s_owner: list[str] = []
+    o_owner: list[str] = []
     for body in bodies:
-        sk, cb = _body_sections(body, height_m)
+        sk, cb = _body_sections(body, height_m, shaped_legs=True)
+        if sk.posture is Posture.STANDING:
+            ells = _leg_ellipses(sk, sk.j_map.tolist(), height_m)
+            ellipses += ells
+            o_owner += [body.id] * (len(ells) * OUTLINE_VERTICES)
+            reflect += [body_leg_shape(body).reflectivity] * (len(ells) * OUTLINE_VERTICES)
         parts = _aid_parts(sk)
         if parts is not None:
             ca, sa = _aid_cut(parts, body.state, height_m)
@@ -877,4 +971,7 @@ def laser_scene(bodies: Sequence[Body], height_m: float) -> LaserScene:
         segments=np.concatenate(segments, axis=0) if segments else np.zeros((0, 4)),
         circle_owner=tuple(c_owner),
         segment_owner=tuple(s_owner),
+        outlines=_ellipse_outlines(ellipses),
+        outline_owner=tuple(o_owner),
+        outline_reflectivity=np.array(reflect, dtype=np.float64),
     )

@@ -16,12 +16,14 @@ from sim_adapters.sim.body import (
     Posture,
     aid_sections,
     body_capsules,
+    body_leg_shape,
     body_params,
     effective_posture,
     keypoints_3d,
     laser_scene,
     leg_sections,
 )
+from sim_adapters.sim.leg_shape import OUTLINE_VERTICES, STANCE_DRIFT_M, STANCE_M
 from sim_adapters.sim.scenario.colours import COLOURS, HAIR_COLOURS, SKIN_COLOURS
 from sim_adapters.sim.scenario.schema import PersonSpec
 
@@ -140,16 +142,21 @@ def leg_gap(phase: float, stride: float = 0.32) -> float:
     return float(np.hypot(*(legs[0, :2] - legs[1, :2])))
 
 
-def test_standing_legs_are_hip_width_apart() -> None:
+def test_standing_legs_stand_at_the_person_stance_which_drifts() -> None:
     b = body()
     legs = leg_sections(b, LASER_Z)
     assert legs.shape == (2, 3)
     assert np.allclose(legs[:, 2], 0.06)
-    k = kp(b)
-    hip_width = float(np.linalg.norm(k["r_hip"] - k["l_hip"]))
+    stance = body_leg_shape(b)
     gap = float(np.hypot(*(legs[0, :2] - legs[1, :2])))
-    assert gap == pytest.approx(hip_width, abs=0.02)
-    assert gap > 2 * 0.06, "two separate blobs"
+    # The shins lean in a little from the feet to the hips.
+    assert gap == pytest.approx(stance.stance_at_m(b.state.t_s), abs=0.03)
+    lo, hi = STANCE_M
+    assert lo - STANCE_DRIFT_M <= stance.stance_at_m(0.0) <= hi + STANCE_DRIFT_M
+    later = [stance.stance_at_m(t) for t in np.linspace(0.0, 20.0, 41)]
+    assert max(later) - min(later) > STANCE_DRIFT_M, "the stance shifts over time"
+    other = body_leg_shape(body(p=params(height_m=1.6)))
+    assert other.stance_m != stance.stance_m, "and differs between people"
 
 
 def test_walking_legs_separate_at_the_extremes_and_cross_at_mid_stance() -> None:
@@ -263,11 +270,13 @@ def test_laser_scene_owners() -> None:
     scene = laser_scene(bodies, LASER_Z)
     assert len(scene.circle_owner) == scene.circles.shape[0]
     assert len(scene.segment_owner) == scene.segments.shape[0]
-    assert scene.circle_owner.count("ann") == 2
-    assert scene.circle_owner.count("bob") == 2 + 4, "legs and walker legs"
+    assert scene.outline_owner.count("ann") == 2 * OUTLINE_VERTICES, "two shaped legs"
+    assert scene.outline_owner.count("bob") == 2 * OUTLINE_VERTICES
+    assert scene.circle_owner.count("bob") == 4, "walker legs"
+    assert len(scene.outline_reflectivity) == scene.outlines.shape[0]
     assert set(scene.segment_owner) == {"bob"}
-    ann = scene.circles[np.array(scene.circle_owner) == "ann"]
-    assert np.allclose(ann[:, 0], 1.0)
+    ann = scene.outlines[np.array(scene.outline_owner) == "ann"]
+    assert np.abs(ann[:, 0] - 1.0).max() < 0.1
     empty = laser_scene([], LASER_Z)
     assert empty.circles.shape == (0, 3) and empty.segments.shape == (0, 4)
 

@@ -41,7 +41,11 @@ def room(
 ) -> Scenario:
     """A rectangular room ``[0, width] x [0, depth]`` (wall centre lines, 0.12 m thick)."""
     w, d = width_m, depth_m
-    robot: dict[str, Any] = {"start": list(start), "laser": laser or {}}
+    # The ideal-geometry profile unless a test asks for another (its own tests: test_profiles).
+    robot: dict[str, Any] = {
+        "start": list(start),
+        "laser": {"profile": "generic_772", **(laser or {})},
+    }
     if capabilities is not None:
         robot["capabilities"] = capabilities
     data = {

@@ -18,6 +18,7 @@ from sim_laser_helpers import (
 )
 
 from sim_adapters.sim.body import Aid
+from sim_adapters.sim.leg_shape import OUTLINE_VERTICES
 from sim_adapters.sim.sensors.laser import (
     LEG_INSET_M,
     LEG_RADIUS_M,
@@ -194,14 +195,11 @@ def test_legs_apart_two_clusters_crossing_one() -> None:
     scan = las.scan(ROBOT, apart, 0.1)
     found = clusters_near(scan, (x, y), 0.6)
     assert len(found) == 2
-    for pts, (cx, cy, r) in zip(
-        sorted(found, key=lambda p: p[:, 1].mean()),
-        sorted(apart.circles.tolist(), key=lambda c: c[1]),
-        strict=True,
-    ):
-        ranges = np.hypot(pts[:, 0] - SCANNER_X, pts[:, 1] - 4.0)
-        assert ranges.min() == pytest.approx(math.hypot(cx - SCANNER_X, cy - 4.0) - r, abs=0.05)
-        assert np.hypot(pts[:, 0] - cx, pts[:, 1] - cy).max() < r + 0.07
+    assert apart.outlines.shape[0] == 2 * OUTLINE_VERTICES  # one shaped outline per leg
+    for pts in found:  # each cluster lies on a leg's outline (within the range noise)
+        assert np.all(_distance_to_targets(pts, np.zeros((0, 3)), apart.outlines) < 0.06)
+    centres = sorted(pts[:, 1].mean() for pts in found)
+    assert centres[1] - centres[0] > 0.2
     crossing = scene(body(x, y, math.pi / 2, gait_phase_rad=0.0, stride_m=0.35))
     found = clusters_near(las.scan(ROBOT, crossing, 0.2), (x, y), 0.6)
     assert len(found) == 1
@@ -224,14 +222,15 @@ def _distance_to_targets(pts: np.ndarray, circles: np.ndarray, segs: np.ndarray)
 def test_walking_aids_are_seen_on_their_outline(aid: Aid) -> None:
     las, _ = laser_for(room(8.0, 8.0), **NOISELESS)
     x, y = SCANNER_X + 2.5, 4.0
-    legs = scene(body(x, y, math.pi)).circles  # the same person without the aid
+    legs = scene(body(x, y, math.pi)).outlines  # the same person without the aid
     people = scene(body(x, y, math.pi, aid=aid))  # facing the robot
     pts, _ = points_map(las.scan(ROBOT, people, 0.1))
     pts = pts[np.hypot(pts[:, 0] - x, pts[:, 1] - y) < 1.0]
     # Every return near the person lies on what the plane cuts of them ...
-    assert np.all(_distance_to_targets(pts, people.circles, people.segments) < 1e-6)
+    segs = np.vstack([people.segments, people.outlines])
+    assert np.all(_distance_to_targets(pts, people.circles, segs) < 1e-6)
     # ... and some are on the aid, not on the legs.
-    off_legs = _distance_to_targets(pts, legs, np.zeros((0, 4))) > 0.01
+    off_legs = _distance_to_targets(pts, np.zeros((0, 3)), legs) > 0.01
     assert off_legs.sum() >= 3, aid
 
 
@@ -243,7 +242,7 @@ def test_person_behind_another_is_occluded() -> None:
     back = body(*far_xy, math.pi / 2, pid="back")
     alone = las.scan(ROBOT, scene(back), 0.1)
     pts, _ = points_map(alone)
-    assert np.sum(np.hypot(pts[:, 0] - far_xy[0], pts[:, 1] - far_xy[1]) < 0.3) >= 5
+    assert np.sum(np.hypot(pts[:, 0] - far_xy[0], pts[:, 1] - far_xy[1]) < 0.3) >= 3
     both = las.scan(ROBOT, scene(front, back), 0.2)
     pts, _ = points_map(both)
     assert np.sum(np.hypot(pts[:, 0] - far_xy[0], pts[:, 1] - far_xy[1]) < 0.3) == 0

@@ -164,7 +164,9 @@ def test_noise_parameters_validated() -> None:
 
 
 def test_noise_model_from_spec() -> None:
-    noise = LaserNoise.from_spec(LaserSpec(range_sigma_m=0.02, beam_divergence_deg=1.0))
+    noise = LaserNoise.from_spec(
+        LaserSpec(profile="generic_772", range_sigma_m=0.02, beam_divergence_deg=1.0)
+    )
     assert noise.sigma_m(np.array([0.0, 10.0])) == pytest.approx([0.02, 0.07])
     # Footprint: exit diameter plus the divergence cone, seen from the scanner.
     half = noise.footprint_half_angle_rad(np.array([1.0, 100.0]))

@@ -1,4 +1,5 @@
-"""The real recordings, read once per test session (about 1 s); skipped where absent."""
+"""The real recordings (skipped where absent) and the simulated set, each measured once per
+test session."""
 
 from __future__ import annotations
 
@@ -8,6 +9,7 @@ import pytest
 
 from sim_adapters.sim.realism.leg_stats import LabelledScan, Statistic, measure, statistics
 from sim_adapters.sim.realism.real_set import find_data_dir, real_set
+from sim_adapters.sim.realism.sim_set import sim_set
 
 REPO = Path(__file__).resolve().parents[2]
 
@@ -28,3 +30,9 @@ def real_scans(data_dir: Path) -> list[LabelledScan]:
 @pytest.fixture(scope="session")
 def real_stats(real_scans: list[LabelledScan]) -> dict[str, Statistic]:
     return {s.name: s for s in statistics(measure(real_scans))}
+
+
+@pytest.fixture(scope="session")
+def sim_stats() -> dict[str, Statistic]:
+    """The seeded simulated set (default robot's scanner), measured (a few seconds)."""
+    return {s.name: s for s in statistics(measure(sim_set()))}

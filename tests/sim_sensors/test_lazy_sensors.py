@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 import pytest
@@ -30,10 +31,27 @@ def world(lazy: float | None) -> tuple[SimWorld, SimRobot, Counting, Counting]:
     return w, SimRobot(w), laser, camera
 
 
+STEP_S = 0.05
+
+
+def on_steps(first_due_s: float, period_s: float, until_s: float) -> list[float]:
+    """Capture stamps of a sensor due first at ``first_due_s``: the first physics step at or
+    after each due time, up to ``until_s``."""
+    out, due = [], first_due_s
+    while True:
+        t = round(math.ceil(due / STEP_S - 1e-6) * STEP_S, 3)
+        if t > until_s + 1e-9:
+            return out
+        out.append(t)
+        due += period_s
+
+
 def test_always_on_sensors_capture_at_their_rate_unread() -> None:
     w, _, laser, camera = world(None)
     w.advance_to(1.0)
-    assert laser.stamps == pytest.approx([0.1 * k for k in range(1, 11)])
+    period = w.laser.sensor.period_s  # type: ignore[union-attr]
+    assert period == pytest.approx(1 / 7.5)  # the default profile's scanner
+    assert laser.stamps == pytest.approx(on_steps(period, period, 1.0))
     assert len(camera.stamps) == 10
 
 
@@ -43,18 +61,21 @@ def test_lazy_sensors_capture_only_while_read() -> None:
     w.advance_to(2.0)
     assert laser.stamps == [] and camera.stamps == []
     w.advance_to(2.05)
-    scan = robot.laser.latest_scan()  # wakes the laser: a scan of now, then the 10 Hz grid
+    scan = robot.laser.latest_scan()  # wakes the laser: a scan of now, then its 7.5 Hz grid
     assert scan is not None and scan.stamp_s == pytest.approx(2.05)
+    period = w.laser.sensor.period_s  # type: ignore[union-attr]
+    woke_due = (math.floor(2.05 / period + 1e-9) + 1) * period
     for _ in range(10):  # a skill reading it at 10 Hz for a second
         w.run_for(0.1)
         scan = robot.laser.latest_scan()
-    assert laser.stamps[0] == 2.05 and laser.stamps[1:] == pytest.approx(
-        [round(2.1 + 0.1 * k, 3) for k in range(10)]
-    )
-    assert scan is not None and scan.stamp_s == pytest.approx(3.0)
+    assert laser.stamps[0] == 2.05
+    assert laser.stamps[1:] == pytest.approx(on_steps(woke_due, period, 3.05))
+    assert scan is not None and scan.stamp_s == pytest.approx(laser.stamps[-1])
     assert camera.stamps == [], "the camera was never read"
     n = len(laser.stamps)
-    w.run_for(3.0)  # nobody reads: the laser goes on for 1 s (3.1 ... 4.0 s), then idles
-    assert laser.stamps[n:] == pytest.approx([round(3.1 + 0.1 * k, 3) for k in range(10)])
+    next_due = woke_due + period * (n - 1)
+    w.run_for(3.0)  # nobody reads: the laser goes on for 1 s (to 4.05 s), then idles
+    assert laser.stamps[n:] == pytest.approx(on_steps(next_due, period, 4.05))
+    m = len(laser.stamps)
     w.run_for(2.0)
-    assert len(laser.stamps) == n + 10
+    assert len(laser.stamps) == m

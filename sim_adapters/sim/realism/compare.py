@@ -58,7 +58,9 @@ def compare(real: list[Statistic], sim: list[Statistic]) -> list[Row]:
 def _fmt(v: float, unit: str) -> str:
     if not math.isfinite(v):
         return "-"
-    return f"{100 * v:.1f} %" if unit == "" else f"{v:.1f} {unit}"
+    if unit == "":
+        return f"{100 * v:.1f} %"
+    return f"{v:.1f}" if unit == "points" else f"{v:.1f} {unit}"
 
 
 def format_table(rows: list[Row]) -> str:

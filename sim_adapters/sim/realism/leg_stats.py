@@ -13,7 +13,8 @@ radius, invalid beams inside it, the run of invalid beams beyond each edge, and 
 edge has a mixed point (one beam on its own between the leg and the background). Per
 labelled person: whether all their legs fell in one cluster, and the distance between their
 two leg clusters. Per pair of consecutive scans of a still scanner: range differences of
-beams on still surfaces (wall noise).
+beams on still surfaces (wall noise; beams repeating their neighbour's range in either scan
+are left out, as a repeat mixes in the neighbour's surface).
 """
 
 from __future__ import annotations
@@ -72,16 +73,21 @@ def points_xy(scan: LaserScan) -> np.ndarray:
     return np.column_stack([r * np.cos(a), r * np.sin(a)])
 
 
-def cluster_scan(scan: LaserScan) -> Clusters:
-    """The scan's clusters (see the module docstring)."""
+def _cuts(scan: LaserScan) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Valid beam indices, their points ``(n, 2)`` and where (in those) a new cluster starts."""
     valid = np.flatnonzero(scan.valid_mask())
-    if valid.shape[0] == 0:
-        return Clusters((), ())
     xy = points_xy(scan)[valid]
     r = scan.ranges_m[valid].astype(np.float64)
     step = np.hypot(*(xy[1:] - xy[:-1]).T)
     brk = (np.abs(np.diff(r)) > JUMP_M) | (step > GAP_M)
-    cuts = np.flatnonzero(brk) + 1
+    return valid, xy, np.flatnonzero(brk) + 1
+
+
+def cluster_scan(scan: LaserScan) -> Clusters:
+    """The scan's clusters (see the module docstring)."""
+    valid, xy, cuts = _cuts(scan)
+    if valid.shape[0] == 0:
+        return Clusters((), ())
     return Clusters(tuple(np.split(valid, cuts)), tuple(np.split(xy, cuts)))
 
 
@@ -164,11 +170,15 @@ def _measure_scan(m: Measurements, ls: LabelledScan, chunk: int) -> None:
     m.identical_pairs.append(int(np.count_nonzero(both & (r[1:] == r[:-1]))))
     if not ls.people:
         return
-    cl = cluster_scan(scan)
-    if not cl.beams:
+    valid_i, pts, cuts = _cuts(scan)
+    if valid_i.shape[0] == 0:
         return
-    owner = np.concatenate([np.full(b.shape[0], k) for k, b in enumerate(cl.beams)])
-    pts = np.concatenate(cl.xy)
+    bounds = np.concatenate([[0], cuts, [valid_i.shape[0]]])
+    owner = np.repeat(np.arange(bounds.shape[0] - 1), np.diff(bounds))
+
+    def cluster(k: int) -> tuple[np.ndarray, np.ndarray]:
+        return valid_i[bounds[k] : bounds[k + 1]], pts[bounds[k] : bounds[k + 1]]
+
     for legs in ls.people:
         matched: list[int] = []
         for lx, ly in np.asarray(legs, dtype=np.float64).reshape(-1, 2):
@@ -182,12 +192,12 @@ def _measure_scan(m: Measurements, ls: LabelledScan, chunk: int) -> None:
         m.person_chunk.append(chunk)
         m.person_one_cluster.append(len(distinct) == 1)
         if len(distinct) == 2:
-            c0, c1 = (cl.xy[k].mean(axis=0) for k in distinct)
+            c0, c1 = (cluster(k)[1].mean(axis=0) for k in distinct)
             m.leg_distance_m.append(float(np.hypot(*(c0 - c1))))
         else:
             m.leg_distance_m.append(math.nan)
         for k in distinct:
-            beams, xy = cl.beams[k], cl.xy[k]
+            beams, xy = cluster(k)
             m.leg_chunk.append(chunk)
             m.leg_range_m.append(float(np.hypot(*xy.mean(axis=0))))
             m.leg_points.append(int(beams.shape[0]))
@@ -211,6 +221,7 @@ def _measure_noise(m: Measurements, a: LabelledScan, b: LabelledScan, chunk: int
     still = np.abs(d) <= STILL_M
     still[1:-1] &= still[:-2] & still[2:]  # on a surface, not at its edge
     still[[0, -1]] = False
+    still[1:] &= (ra[1:] != ra[:-1]) & (rb[1:] != rb[:-1])  # not a repeated neighbour
     labels = [p for p in (*a.people, *b.people) if p.shape[0]]
     if labels:
         xy = points_xy(a.scan)
@@ -320,7 +331,7 @@ def statistics(m: Measurements) -> list[Statistic]:
     pts = np.asarray(m.leg_points, dtype=np.float64)
     for b in POINT_BINS_M:
         sel = np.abs(rng - b) <= POINT_BIN_HALF_M
-        out.append(_median(f"points per leg at {b:g} m (median)", "", pts[sel]))
+        out.append(_median(f"points per leg at {b:g} m (median)", "points", pts[sel]))
     cm = [100.0 * w for w in m.leg_width_m]
     out += [
         _median("leg cluster width (median)", "cm", cm),

@@ -24,6 +24,7 @@ from pydantic import (
 from executive.port import Capability
 from sim_adapters.sim.scenario.checks import check_scenario
 from sim_adapters.sim.scenario.colours import HAIR_COLOURS, SKIN_COLOURS, check_colour
+from sim_adapters.sim.scenario.laser_profiles import DEFAULT_PROFILE, PROFILE_FIELDS, with_profile
 from sim_adapters.sim.scenario.shapes import box_polygon, cut_doors, polygon_area_m2
 from sim_adapters.sim.scenario.steps import Step
 from sim_adapters.sim.scenario.strict import Bool, Float, Int
@@ -259,33 +260,48 @@ class HeadSpec(Spec):
     speed_radps: Float = Field(default=1.5, gt=0)
 
 
-class LaserSpec(Spec):
-    """A planar laser scanner on the base (defaults: a typical 270 deg indoor scanner)."""
+_LASER_DEFAULTS = PROFILE_FIELDS[DEFAULT_PROFILE]
 
-    fov_deg: Float = Field(default=270.0, gt=0, le=360)
-    resolution_deg: Float = Field(default=0.35, gt=0, le=10)
-    rate_hz: Float = Field(default=10.0, gt=0, le=100)
-    range_min_m: Float = Field(default=0.05, ge=0)
-    range_max_m: Float = Field(default=11.0, gt=0)
+
+class LaserSpec(Spec):
+    """A planar laser scanner on the base. ``profile`` (:mod:`.laser_profiles`) sets every
+    field not given here, and the scanner's artefacts; the defaults are the default profile's."""
+
+    profile: Literal["hokuyo_768", "hokuyo_512", "generic_772"] = DEFAULT_PROFILE
+
+    fov_deg: Float = Field(default=_LASER_DEFAULTS["fov_deg"], gt=0, le=360)
+    resolution_deg: Float = Field(default=_LASER_DEFAULTS["resolution_deg"], gt=0, le=10)
+    rate_hz: Float = Field(default=_LASER_DEFAULTS["rate_hz"], gt=0, le=100)
+    range_min_m: Float = Field(default=_LASER_DEFAULTS["range_min_m"], ge=0)
+    range_max_m: Float = Field(default=_LASER_DEFAULTS["range_max_m"], gt=0)
     height_m: Float = Field(default=0.30, gt=0, le=2.0)
     """Mounting height of the scan plane above the floor [m]."""
     mount_x_m: Float = Field(default=0.15)
     """Forward offset of the scanner from the base centre [m]."""
-    range_sigma_m: Float = Field(default=0.01, ge=0, le=1.0)
+    range_sigma_m: Float = Field(default=_LASER_DEFAULTS["range_sigma_m"], ge=0, le=1.0)
     """Range noise: constant part of the Gaussian standard deviation [m]."""
-    range_sigma_fraction: Float = Field(default=0.005, ge=0, le=0.2)
+    range_sigma_fraction: Float = Field(
+        default=_LASER_DEFAULTS["range_sigma_fraction"], ge=0, le=0.2
+    )
     """Range noise: part of the standard deviation proportional to the range [m per m]."""
-    dropout_prob: Float = Field(default=0.002, ge=0, le=1)
+    dropout_prob: Float = Field(default=_LASER_DEFAULTS["dropout_prob"], ge=0, le=1)
     """Probability that a beam returns nothing (reported as +inf, like a real driver)."""
-    mixed_pixel_prob: Float = Field(default=0.03, ge=0, le=1)
+    mixed_pixel_prob: Float = Field(default=_LASER_DEFAULTS["mixed_pixel_prob"], ge=0, le=1)
     """Probability that a beam whose footprint straddles a depth edge returns a range between
     the foreground and the background."""
-    beam_divergence_deg: Float = Field(default=0.6, ge=0, le=10)
+    beam_divergence_deg: Float = Field(default=_LASER_DEFAULTS["beam_divergence_deg"], ge=0, le=10)
     """Full divergence angle of the beam [deg]; with the exit diameter it sets the footprint."""
-    beam_exit_diameter_m: Float = Field(default=0.008, ge=0, le=0.1)
+    beam_exit_diameter_m: Float = Field(
+        default=_LASER_DEFAULTS["beam_exit_diameter_m"], ge=0, le=0.1
+    )
     """Diameter of the beam where it leaves the scanner [m]."""
-    range_resolution_m: Float = Field(default=0.001, ge=0, le=0.1)
+    range_resolution_m: Float = Field(default=_LASER_DEFAULTS["range_resolution_m"], ge=0, le=0.1)
     """Ranges are reported in steps of this size (drivers report mm) [m]; 0: unquantised."""
+
+    @model_validator(mode="before")
+    @classmethod
+    def _profile_fields(cls, data: Any) -> Any:
+        return with_profile(data)
 
     @model_validator(mode="after")
     def _range_order(self) -> LaserSpec:

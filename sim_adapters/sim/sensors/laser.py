@@ -32,6 +32,7 @@ import numpy as np
 from executive.port import LaserScan, Pose3D
 from sim_adapters.sim.body import LaserScene, laser_scene
 from sim_adapters.sim.doors import DOOR_LEAF_THICKNESS_M, DoorState
+from sim_adapters.sim.scenario.laser_profiles import ARTEFACTS
 from sim_adapters.sim.scenario.schema import ArenaSpec, LaserSpec
 from sim_adapters.sim.sensors.laser_noise import (
     FaultDraws,
@@ -58,6 +59,13 @@ BODY_REACH_M = 1.5
 """No part of a person (or their walking aid) is farther than this from their position [m];
 people farther than the cast range plus this are not cut by the plane at all."""
 
+DARK_GRAZING = 0.35
+"""How much black clothing raises the incidence cosine below which a leg returns nothing."""
+GRAZING_REF_M = 3.0
+"""Range at which a leg's grazing threshold is the profile's ``grazing_cos`` [m]; it grows
+with the square root of range (a weaker echo needs a steeper incidence)."""
+GRAZING_MAX_COS = 0.9
+
 _TWO_PI = 2.0 * math.pi
 
 
@@ -77,10 +85,10 @@ class BeamFan:
     """Multiples of 2 pi a target's sector is shifted by to meet every beam it covers."""
 
     @staticmethod
-    def from_spec(spec: LaserSpec) -> BeamFan:
+    def from_spec(spec: LaserSpec, offset_beams: float = 0.0) -> BeamFan:
         count = int(round(spec.fov_deg / spec.resolution_deg)) + 1
         inc = math.radians(spec.resolution_deg)
-        a0 = -0.5 * (count - 1) * inc
+        a0 = (-0.5 * (count - 1) + offset_beams) * inc
         angles = a0 + inc * np.arange(count)
         shifts = [0.0, -_TWO_PI] + ([_TWO_PI] if (count - 1) * inc >= _TWO_PI - 1e-9 else [])
         return BeamFan(count, a0, inc, np.cos(angles), np.sin(angles), np.array(shifts))
@@ -111,29 +119,50 @@ class LaserTargets:
     segments: np.ndarray
     one_sided: np.ndarray
     circles: np.ndarray
+    grazing_cos: np.ndarray | None = None
+    """Per target (segments, then circles): a beam meeting it at an incidence cosine below
+    this returns nothing (people's clothing); ``None``: never."""
 
     @staticmethod
-    def of(segments: np.ndarray, circles: np.ndarray, *, one_sided: bool) -> LaserTargets:
+    def of(
+        segments: np.ndarray,
+        circles: np.ndarray,
+        *,
+        one_sided: bool,
+        grazing_cos: np.ndarray | None = None,
+    ) -> LaserTargets:
         seg = np.asarray(segments, dtype=np.float64).reshape(-1, 4)
         circ = np.asarray(circles, dtype=np.float64).reshape(-1, 3)
         if not math.isfinite(float(seg.sum()) + float(circ.sum())):
             raise ValueError("laser targets contain non-finite coordinates")
         if circ.shape[0] and float(circ[:, 2].min()) <= 0.0:
             raise ValueError("laser target circles need positive radii")
-        return LaserTargets(seg, np.full(seg.shape[0], one_sided), circ)
+        return LaserTargets(seg, np.full(seg.shape[0], one_sided), circ, grazing_cos)
 
     @property
     def size(self) -> int:
         return self.segments.shape[0] + self.circles.shape[0]
 
+    def _grazing(self) -> np.ndarray:
+        g = self.grazing_cos
+        return np.zeros(self.size) if g is None else g
+
     def plus(self, other: LaserTargets) -> LaserTargets:
         """Both sets in one (this one's segments and circles first)."""
         if other.size == 0:
             return self
+        if self.size == 0:
+            return other
+        grazing = None
+        if self.grazing_cos is not None or other.grazing_cos is not None:
+            ns, no = self.segments.shape[0], other.segments.shape[0]
+            a, b = self._grazing(), other._grazing()
+            grazing = np.concatenate([a[:ns], b[:no], a[ns:], b[no:]])
         return LaserTargets(
             np.concatenate([self.segments, other.segments]),
             np.concatenate([self.one_sided, other.one_sided]),
             np.concatenate([self.circles, other.circles]),
+            grazing,
         )
 
 
@@ -352,15 +381,63 @@ def find_straddles(fan: BeamFan, hits: FanHits, noise: LaserNoise) -> Straddles:
     fg_fraction = np.where(fl, (h - dj) / (2.0 * h), (h + dj) / (2.0 * h))
     beams, first = np.unique(j[sel], return_index=True)
     rows = np.nonzero(sel)[0][first]
-    return Straddles(beams, r_fg[rows], r_bg[rows], fg_fraction[sel][first])
+    outward = np.where(fl, 1, -1) * np.ones_like(sel, dtype=np.int64)
+    return Straddles(beams, r_fg[rows], r_bg[rows], fg_fraction[sel][first],
+                     outward[sel][first], ~on_fg[sel][first])  # fmt: skip
 
 
 # --------------------------------------------------------------------------- the sensor
 
 
-def people_targets(scene: LaserScene) -> LaserTargets:
-    """People's legs and walking aids as laser targets (their bars seen from both sides)."""
-    return LaserTargets.of(scene.segments, scene.circles, one_sided=False)
+def self_mask(fan: BeamFan, sectors_deg: tuple[tuple[float, float], ...]) -> np.ndarray | None:
+    """Beams ``(N,)`` inside any of these sensor-frame sectors [deg] (the robot's body), or
+    None without sectors."""
+    if not sectors_deg:
+        return None
+    a = np.degrees(fan.angle_min_rad + fan.increment_rad * np.arange(fan.count))
+    out = np.zeros(fan.count, dtype=bool)
+    for lo, hi in sectors_deg:
+        out |= (a >= lo) & (a <= hi)
+    return out
+
+
+def people_targets(scene: LaserScene, grazing_cos: float = 0.0) -> LaserTargets:
+    """People's legs and walking aids as laser targets (aids' bars seen from both sides, legs'
+    outlines from outside). Legs lose beams meeting them at an incidence cosine below
+    ``grazing_cos`` at :data:`GRAZING_REF_M` (the threshold grows with sqrt(range), as the
+    echo weakens), raised on dark clothing (divided by ``1 - DARK_GRAZING (1 - reflectivity)``)."""
+    aids = LaserTargets.of(scene.segments, scene.circles, one_sided=False)
+    if scene.outlines.shape[0] == 0:
+        return aids
+    thr = grazing_cos / (1.0 - DARK_GRAZING * (1.0 - scene.outline_reflectivity))
+    legs = LaserTargets.of(scene.outlines, np.zeros((0, 3)), one_sided=True, grazing_cos=thr)
+    return legs.plus(aids)
+
+
+def incidence_cos(
+    fan: BeamFan, hits: FanHits, targets: LaserTargets, origin_xy: tuple[float, float],
+    heading_rad: float, beams: np.ndarray,
+) -> np.ndarray:  # fmt: skip
+    """``|cos|`` of the angle between each of these beams (all hitting a target) and the
+    surface normal where it hits [0-1]."""
+    cos_b, sin_b = fan.directions(heading_rad)
+    dx, dy = cos_b[beams], sin_b[beams]
+    t = hits.target[beams]
+    n_seg = targets.segments.shape[0]
+    nx, ny = np.zeros(beams.shape[0]), np.zeros(beams.shape[0])
+    s = t < n_seg
+    seg = targets.segments[t[s]]
+    ex, ey = seg[:, 2] - seg[:, 0], seg[:, 3] - seg[:, 1]
+    ln = np.maximum(np.hypot(ex, ey), 1e-12)
+    nx[s], ny[s] = -ey / ln, ex / ln
+    c = ~s
+    circ = targets.circles[t[c] - n_seg]
+    r = hits.range_m[beams[c]]
+    px = origin_xy[0] + r * dx[c] - circ[:, 0]
+    py = origin_xy[1] + r * dy[c] - circ[:, 1]
+    ln = np.maximum(np.hypot(px, py), 1e-12)
+    nx[c], ny[c] = px / ln, py / ln
+    return np.abs(dx * nx + dy * ny)
 
 
 class SimLaser:
@@ -379,8 +456,10 @@ class SimLaser:
     ) -> None:
         self.spec = spec
         self.period_s = 1.0 / spec.rate_hz
-        self.fan = BeamFan.from_spec(spec)
+        self.artefacts = ARTEFACTS[spec.profile]
+        self.fan = BeamFan.from_spec(spec, self.artefacts.angle_offset_beams)
         self.noise = LaserNoise.from_spec(spec)
+        self._masked = self_mask(self.fan, self.artefacts.self_mask_deg)
         self._arena = arena
         self._doors = doors
         self._rng = rng
@@ -405,9 +484,26 @@ class SimLaser:
 
     def ideal_hits(self, robot_xyth: tuple[float, float, float], people: LaserScene) -> FanHits:
         """Noise-free ranges of one scan from the base pose ``robot_xyth``."""
+        return self._cast(robot_xyth, people)[0]
+
+    def _cast(
+        self, robot_xyth: tuple[float, float, float], people: LaserScene
+    ) -> tuple[FanHits, np.ndarray | None]:
+        """The ideal hits and the beams lost to grazing incidence on people (or None)."""
         sx, sy, sth = self.scanner_pose(robot_xyth)
-        targets = self.static_targets().plus(people_targets(people))
-        return cast_fan(self.fan, (sx, sy), sth, targets, self._cast_max_m)
+        targets = self.static_targets().plus(people_targets(people, self.artefacts.grazing_cos))
+        hits = cast_fan(self.fan, (sx, sy), sth, targets, self._cast_max_m)
+        if targets.grazing_cos is None:
+            return hits, None
+        thr = np.where(hits.target >= 0, targets.grazing_cos[np.maximum(hits.target, 0)], 0.0)
+        with np.errstate(invalid="ignore"):
+            thr = np.minimum(thr * hits.range_m / GRAZING_REF_M, GRAZING_MAX_COS)
+        beams = np.flatnonzero(thr > 0.0)
+        grazing = np.zeros(self.fan.count, dtype=bool)
+        if beams.shape[0]:
+            cos = incidence_cos(self.fan, hits, targets, (sx, sy), sth, beams)
+            grazing[beams] = cos < thr[beams]
+        return hits, grazing
 
     # ------------------------------------------------------------------ scans
     def scan(
@@ -415,7 +511,7 @@ class SimLaser:
     ) -> LaserScan:
         """One scan at time ``t_s`` [s] from the base pose ``robot_xyth`` with these people."""
         spec, fan = self.spec, self.fan
-        hits = self.ideal_hits(robot_xyth, people)
+        hits, grazing = self._cast(robot_xyth, people)
         draws = FaultDraws.draw(self._rng, fan.count)
         straddles = (
             find_straddles(fan, hits, self.noise)
@@ -423,8 +519,9 @@ class SimLaser:
             else Straddles.none()
         )
         ranges = apply_faults(
-            self.noise, hits.range_m, straddles, draws, spec.range_min_m, spec.range_max_m
-        )
+            self.noise, hits.range_m, straddles, draws, spec.range_min_m, spec.range_max_m,
+            self.artefacts, grazing, self._masked,
+        )  # fmt: skip
         sx, sy, sth = self.scanner_pose(robot_xyth)
         c, s = math.cos(sth), math.sin(sth)
         pose = Pose3D((sx, sy, spec.height_m), ((c, -s, 0.0), (s, c, 0.0), (0.0, 0.0, 1.0)))
