@@ -20,7 +20,7 @@ from skills.perception.colour_names import ColourName, NamingThresholds, name_co
 
 K_CLUSTERS = 3
 _CRITERIA = (cv2.TERM_CRITERIA_EPS + cv2.TERM_CRITERIA_MAX_ITER, 10, 1e-3)
-MAX_PIXELS = 256
+MAX_PIXELS = 200
 """Regions larger than this are subsampled evenly (the dominant colour does not change)."""
 
 

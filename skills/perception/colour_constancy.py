@@ -19,20 +19,19 @@ DEFAULT_TARGET = 0.62
 """Level [0, 1] the estimated illuminant is mapped to."""
 SATURATED = 250
 """A channel at or above this level (of 255) is taken as saturated by the sensor."""
-_STRIDE = 3
-"""Every third row and column is enough for the estimate (a ninth of the pixels)."""
+_STRIDE = 4
+"""Every fourth row and column is enough for the estimate (a sixteenth of the pixels)."""
 
 
 def illuminant(rgb: np.ndarray, p: float = DEFAULT_P) -> np.ndarray:
     """The estimated illuminant colour (3,) in [0, 1] of an (H, W, 3) uint8 RGB image."""
     if rgb.ndim != 3 or rgb.shape[2] != 3 or rgb.size == 0:
         raise ValueError(f"image must be a non-empty (H, W, 3) array, got shape {rgb.shape}")
-    px = rgb[::_STRIDE, ::_STRIDE].reshape(-1, 3).astype(np.float32) / 255.0
-    lum = px.mean(axis=1)
-    keep = (lum > 0.04) & (px.max(axis=1) < 0.995)
-    if keep.sum() < 16:
+    sub = rgb[::_STRIDE, ::_STRIDE].reshape(-1, 3)
+    keep = (sub.max(axis=1) < 254) & (sub.sum(axis=1, dtype=np.int32) > 30)
+    px = sub[keep].astype(np.float32) * np.float32(1.0 / 255.0)
+    if px.shape[0] < 16:
         return np.full(3, 0.5, dtype=np.float32)
-    px = px[keep]
     if p == 4.0:  # the default: two squarings are much faster than a general power
         sq = px * px
         est = np.sqrt(np.sqrt(np.mean(sq * sq, axis=0)))

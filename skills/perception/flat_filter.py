@@ -49,8 +49,10 @@ class FlatFilter:
     def is_flat(self, body: Body3D) -> bool:
         """True if ``body`` looks like a picture (too little relief); a candidate with fewer
         than ``min_parts`` parts with depth cannot be told and is not called flat."""
+        if int(_relief_parts(body).sum()) < self.min_parts:
+            return False
         relief = depth_relief_m(body)
-        if math.isnan(relief) or int(_relief_parts(body).sum()) < self.min_parts:
+        if math.isnan(relief):
             return False
         return relief < self.threshold_m(body.range_m)
 
@@ -69,13 +71,22 @@ def _relief_parts(body: Body3D) -> np.ndarray:
 
 
 def _plane_residuals(pts: np.ndarray, limit: float) -> np.ndarray:
-    x, y, z = pts[:, 0] - pts[:, 0].mean(), pts[:, 1] - pts[:, 1].mean(), pts[:, 2]
-    a = np.stack([x, y], axis=1)
-    zc = z - z.mean()
-    slopes, *_ = np.linalg.lstsq(a, zc, rcond=None)
-    if np.any(np.abs(slopes) > limit):
-        slopes = np.clip(slopes, -limit, limit)
-    resid = zc - a @ slopes
+    """Residuals of ``z`` about the least-squares plane ``z = a + b x + c y`` through ``pts``
+    (N, 3), its slopes clipped to ``limit`` (2 x 2 normal equations: no lstsq overhead)."""
+    x = pts[:, 0] - pts[:, 0].mean()
+    y = pts[:, 1] - pts[:, 1].mean()
+    zc = pts[:, 2] - pts[:, 2].mean()
+    sxx, syy, sxy = float(x @ x), float(y @ y), float(x @ y)
+    sxz, syz = float(x @ zc), float(y @ zc)
+    det = sxx * syy - sxy * sxy
+    if abs(det) > 1e-12:
+        b = (syy * sxz - sxy * syz) / det
+        c = (sxx * syz - sxy * sxz) / det
+    else:  # the points lie on a line in the image: only the slope along it is defined
+        b = sxz / sxx if sxx > 1e-12 else 0.0
+        c = syz / syy if syy > 1e-12 and sxx <= 1e-12 else 0.0
+    b, c = min(max(b, -limit), limit), min(max(c, -limit), limit)
+    resid = zc - b * x - c * y
     return resid - resid.mean()
 
 
