@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from executive.adapter import AdapterError, AdapterOptions
+from executive.adapter import AdapterError, AdapterOptions, ScenarioError
 from executive.events import EventSink
 from sim_adapters.sim.referee import SimReferee
 from sim_adapters.sim.robot import SimRobot
@@ -36,7 +36,6 @@ class SimSession:
         self.referee = SimReferee(options.score_sheet, scenario.semantic_map())
         self.world.referee = self.referee
         self.robot = SimRobot(self.world)
-        self._closed = False
 
     def semantic_map(self) -> SemanticMap:
         """A fresh copy of the arena as prior knowledge (the robot may add learned places)."""
@@ -58,7 +57,7 @@ class SimSession:
         return {} if self.scenario.trial is None else dict(self.scenario.trial.params)
 
     def close(self) -> None:
-        self._closed = True
+        """Nothing to release: the simulated world holds no files, threads or devices."""
 
 
 def create_session(options: AdapterOptions) -> SimSession:
@@ -68,7 +67,10 @@ def create_session(options: AdapterOptions) -> SimSession:
     name = options.scenario if options.scenario is not None else options.default_scenario
     path = resolve_scenario(str(name))
     scenario = load_scenario(path)
-    return SimSession(scenario, options, source=str(path), config=TRIAL_CONFIG)
+    try:
+        return SimSession(scenario, options, source=str(path), config=TRIAL_CONFIG)
+    except ScenarioError as exc:  # e.g. a grid too large: name the file like the loader does
+        raise ScenarioError(f"{path}: {exc}") from None
 
 
 TRIAL_CONFIG = WorldConfig(lazy_sensor_idle_s=1.0)

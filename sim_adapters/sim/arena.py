@@ -11,6 +11,7 @@ from collections.abc import Mapping
 
 import numpy as np
 
+from executive.adapter import ScenarioError
 from sim_adapters.sim.doors import DOOR_LEAF_THICKNESS_M, DoorState
 from sim_adapters.sim.nav.collision import CollisionWorld
 from sim_adapters.sim.nav.geometry import (
@@ -28,6 +29,8 @@ GRID_PAD_M = 1.0
 """Free margin around the arena's outline in the grids [m]."""
 PERSON_PLAN_MARGIN_M = 0.02
 """Extra inflation for people's walking grid beyond their radius [m]."""
+MAX_GRID_CELLS = 5_000_000
+"""Largest occupancy grid built (each grid and cost field is one array of this many cells)."""
 
 
 class ArenaGeometry:
@@ -89,6 +92,13 @@ class ArenaGeometry:
             max(ys) + GRID_PAD_M,
         )
         self.resolution_m = resolution_m
+        cols = math.ceil((self.bounds_m[2] - self.bounds_m[0]) / resolution_m)
+        rows = math.ceil((self.bounds_m[3] - self.bounds_m[1]) / resolution_m)
+        if cols * rows > MAX_GRID_CELLS:
+            raise ScenarioError(
+                f"arena: its grid at {resolution_m:g} m would be {cols:,} x {rows:,} cells, "
+                f"over {MAX_GRID_CELLS:,}; use a smaller arena or a coarser grid"
+            )
         static = OccupancyGrid.from_geometry(self.bounds_m, walls, polygons, None, resolution_m)
         self._static = static.occupied
         self._origin = static.origin_xy_m

@@ -161,3 +161,92 @@ def test_strict_types(old: str, new: str, expected: str) -> None:
 def test_integers_are_still_fine_where_numbers_are_expected() -> None:
     scenario = parse_scenario(_replaced("height_m: 1.8", "height_m: 2"), "ok.yaml")
     assert scenario.person("referee").height_m == 2.0
+
+
+# --------------------------------------------------------------------------- arena size
+
+OUTSIDE = "[[-3, -3], [7, -3], [7, 6], [-3, 6], [-3, -3],"
+
+
+def _outside(lo: float, hi: float) -> str:
+    return _replaced(
+        OUTSIDE, f"[[{lo}, {lo}], [{hi}, {lo}], [{hi}, {hi}], [{lo}, {hi}], [{lo}, {lo}],"
+    )
+
+
+def test_an_arena_over_the_extent_cap_is_refused_before_any_grid() -> None:
+    started = time.perf_counter()
+    message = _error(_outside(-500, 500))  # 23 GB of grids before the cap
+    assert time.perf_counter() - started < 1.0
+    assert "arena: rooms and walls span 1000 m in x (-500 to 500); at most 100 m" in message
+    assert "span 4e+07 m" in _error(_outside(-2e7, 2e7))  # +-20,000 km: MemoryError before
+
+
+def test_an_arena_at_the_extent_cap_loads() -> None:
+    scenario = parse_scenario(_outside(-45, 55), "ok.yaml")
+    assert scenario.arena.room_at(50.0, 50.0) == "outside"
+
+
+def test_the_grid_size_is_capped_before_allocating() -> None:
+    from sim_adapters.sim.arena import MAX_GRID_CELLS
+    from sim_adapters.sim.world import SimWorld, WorldConfig
+
+    scenario = parse_scenario(_outside(-45, 55), "ok.yaml")  # 102 m with the pad
+    with pytest.raises(ScenarioError) as info:
+        SimWorld(scenario, 0, config=WorldConfig(grid_resolution_m=0.02))
+    assert str(info.value) == (
+        f"arena: its grid at 0.02 m would be 5,100 x 5,100 cells, over {MAX_GRID_CELLS:,}; "
+        "use a smaller arena or a coarser grid"
+    )
+
+
+# --------------------------------------------------------------------------- starts
+
+
+@pytest.mark.parametrize(
+    ("old", "new", "expected"),
+    [
+        (
+            "start: [1.5, 1, 3.14]",
+            "start: [1.5, 0.1, 3.14]",
+            "people[0].start: (1.5, 0.1) is inside a wall (closer than 0.2 m to the wall "
+            "from (1.4, 0) to (2.5, 0))",
+        ),
+        (
+            "start: [1.5, 1, 3.14]",
+            "start: [3.1, 2.1, 3.14]",
+            "people[0].start: point (3.1, 2.1) lies inside 'chair'",
+        ),
+        (
+            "robot:\n  start: [0.95, -1.2, 1.5708]",
+            "robot:\n  start: [1.5, 1.2, 1.5708]",
+            "people[0].start: 'referee' at (1.5, 1) starts inside the robot at (1.5, 1.2)",
+        ),
+        (
+            "robot:\n  start: [0.95, -1.2, 1.5708]",
+            "robot:\n  start: [2.0, -0.2, 1.5708]",
+            "robot.start: (2, -0.2) is inside a wall (closer than 0.25 m to the wall",
+        ),
+    ],
+)
+def test_nobody_starts_inside_something(old: str, new: str, expected: str) -> None:
+    message = _error(_replaced(old, new))
+    assert expected in message, message
+
+
+def test_two_people_may_not_start_in_one_place() -> None:
+    text = MINIMAL + (
+        "  - id: twin\n    name: Twin\n    role: passive\n    clothing:\n"
+        "      upper: {colour: red, type: shirt}\n      lower: {colour: black, type: jeans}\n"
+        "      shoes_colour: black\n    height_m: 1.7\n    age_range: [30, 40]\n"
+        "    hair_colour: brown\n    start: [1.8, 1.1, 0]\n"
+    )
+    message = _error(text)
+    assert "people[1].start: 'twin' at (1.8, 1.1) starts inside 'referee' at (1.5, 1)" in message
+    assert parse_scenario(text.replace("[1.8, 1.1, 0]", "[2.0, 1.0, 0]"), "ok.yaml")
+
+
+def test_a_start_beside_a_doorway_is_fine() -> None:
+    # in the entrance gap (0.5..1.4 on y = 0): no wall there, only the (closed) door
+    scenario = parse_scenario(_replaced("start: [1.5, 1, 3.14]", "start: [0.95, 0.3, 3.14]"), "a")
+    assert scenario.person("referee").start == (0.95, 0.3, 3.14)

@@ -6,11 +6,16 @@ indices) and the problem; the loader prefixes the file name.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterable
 from typing import TYPE_CHECKING
 
 from executive.adapter import ScenarioError
-from sim_adapters.sim.scenario.shapes import door_on_wall, point_near_polygon
+from sim_adapters.sim.scenario.shapes import (
+    distance_to_segment_m,
+    door_on_wall,
+    point_near_polygon,
+)
 from sim_adapters.sim.scenario.steps import (
     ArriveStep,
     CloseDoorStep,
@@ -37,6 +42,12 @@ LIE_ON_KINDS = ("sofa", "bed")
 """Furniture a person may lie down on."""
 ON_FURNITURE_MARGIN_M = 0.05
 """How far a drink may stand beyond the edge of the piece it is on [m]."""
+PERSON_FOOTPRINT_RADIUS_M = 0.2
+"""A standing person's footprint as a disc [m], for where people may start: not in a wall,
+not in another person, not in the robot."""
+MAX_ARENA_EXTENT_M = 100.0
+"""Widest and deepest arena accepted [m] (rooms and walls, each axis): a home with its
+garden and street fits; the simulator's grids at 5 cm then stay near 4 million cells."""
 
 
 class FieldProblem(ScenarioError):
@@ -92,13 +103,65 @@ def _in_free_space(path: str, arena: ArenaSpec, x_m: float, y_m: float) -> None:
 def check_scenario(scenario: Scenario) -> None:
     """Raise :class:`FieldProblem` at the first broken cross-reference."""
     arena = scenario.arena
+    _check_extent(arena)
     _check_tables(scenario)
     _check_doors(arena)
     _check_furniture(arena)
     _check_locations(arena)
     _in_free_space("robot.start", arena, *scenario.robot.start[:2])
+    _clear_of_walls("robot.start", arena, scenario.robot.start[:2], scenario.robot.radius_m)
     for i, person in enumerate(scenario.people):
         _check_person(f"people[{i}]", person, scenario)
+    _check_starts_apart(scenario)
+
+
+def _clear_of_walls(path: str, arena: ArenaSpec, xy: tuple[float, float], radius_m: float) -> None:
+    """A disc of ``radius_m`` at ``xy`` overlaps no wall (doorways cut out)."""
+    for a, b, thickness_m in arena.wall_segments():
+        if distance_to_segment_m(xy, a, b) < thickness_m / 2.0 + radius_m:
+            raise FieldProblem(
+                path,
+                f"{_fmt(*xy)} is inside a wall (closer than {radius_m:g} m to the wall from "
+                f"{_fmt(*a)} to {_fmt(*b)})",
+            )
+
+
+def _check_starts_apart(scenario: Scenario) -> None:
+    """No person starts overlapping the robot or a person listed before them."""
+    robot_xy, robot_r = scenario.robot.start[:2], scenario.robot.radius_m
+    placed: list[tuple[str, tuple[float, float]]] = []
+    for i, person in enumerate(scenario.people):
+        if person.start is None:
+            continue
+        xy = person.start[:2]
+        reach = robot_r + PERSON_FOOTPRINT_RADIUS_M
+        if math.dist(xy, robot_xy) < reach:
+            raise FieldProblem(
+                f"people[{i}].start",
+                f"{person.id!r} at {_fmt(*xy)} starts inside the robot at {_fmt(*robot_xy)} "
+                f"(closer than {reach:g} m)",
+            )
+        for other, other_xy in placed:
+            if math.dist(xy, other_xy) < 2.0 * PERSON_FOOTPRINT_RADIUS_M:
+                raise FieldProblem(
+                    f"people[{i}].start",
+                    f"{person.id!r} at {_fmt(*xy)} starts inside {other!r} at "
+                    f"{_fmt(*other_xy)} (closer than {2.0 * PERSON_FOOTPRINT_RADIUS_M:g} m)",
+                )
+        placed.append((person.id, xy))
+
+
+def _check_extent(arena: ArenaSpec) -> None:
+    points = [p for r in arena.rooms for p in r.polygon]
+    points += [p for w in arena.walls for p in (w.from_, w.to)]
+    for axis, name in ((0, "x"), (1, "y")):
+        lo, hi = min(p[axis] for p in points), max(p[axis] for p in points)
+        if hi - lo > MAX_ARENA_EXTENT_M:
+            raise FieldProblem(
+                "arena",
+                f"rooms and walls span {hi - lo:.6g} m in {name} ({lo:.6g} to {hi:.6g}); "
+                f"at most {MAX_ARENA_EXTENT_M:g} m is simulated",
+            )
 
 
 def _check_tables(scenario: Scenario) -> None:
@@ -200,7 +263,8 @@ _OFFSTAGE_STEPS = (WaitStep, WaitUntilStep, ArriveStep)
 def _check_person(path: str, person: PersonSpec, scenario: Scenario) -> None:
     arena = scenario.arena
     if person.start is not None:
-        _in_some_room(f"{path}.start", arena, *person.start[:2])
+        _in_free_space(f"{path}.start", arena, *person.start[:2])
+        _clear_of_walls(f"{path}.start", arena, person.start[:2], PERSON_FOOTPRINT_RADIUS_M)
     if person.role in ("host", "guest") and person.drink is None:
         raise FieldProblem(f"{path}.drink", f"a {person.role} needs a favourite drink")
     locations = [loc.name for loc in arena.locations]
@@ -263,4 +327,4 @@ def _check_step(
         _ref(f"{at}.on", step.on, beds, "sofa or bed")
 
 
-__all__ = ["FieldProblem", "check_scenario"]
+__all__ = ["MAX_ARENA_EXTENT_M", "FieldProblem", "check_scenario"]

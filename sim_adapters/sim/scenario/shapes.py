@@ -103,16 +103,16 @@ def point_near_polygon(point: Point, polygon: Sequence[Point], margin_m: float) 
     return distance_to_boundary_m(point, polygon) <= margin_m
 
 
+def distance_to_segment_m(point: Point, a: Point, b: Point) -> float:
+    """Distance from ``point`` to the segment ``a``-``b`` [m]."""
+    (px, py), (ax, ay), (bx, by) = point, a, b
+    dx, dy = bx - ax, by - ay
+    seg2 = dx * dx + dy * dy
+    t = 0.0 if seg2 < 1e-18 else max(0.0, min(1.0, ((px - ax) * dx + (py - ay) * dy) / seg2))
+    return math.hypot(px - (ax + t * dx), py - (ay + t * dy))
+
+
 def distance_to_boundary_m(point: Point, polygon: Sequence[Point]) -> float:
     """Distance from ``point`` to the nearest edge of ``polygon`` [m]."""
-    px, py = point
-    best = math.inf
     n = len(polygon)
-    for i in range(n):
-        ax, ay = polygon[i]
-        bx, by = polygon[(i + 1) % n]
-        dx, dy = bx - ax, by - ay
-        seg2 = dx * dx + dy * dy
-        t = 0.0 if seg2 < 1e-18 else max(0.0, min(1.0, ((px - ax) * dx + (py - ay) * dy) / seg2))
-        best = min(best, math.hypot(px - (ax + t * dx), py - (ay + t * dy)))
-    return best
+    return min(distance_to_segment_m(point, polygon[i], polygon[(i + 1) % n]) for i in range(n))
