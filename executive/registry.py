@@ -38,11 +38,6 @@ def task_names() -> list[str]:
     return sorted(_points(TASK_GROUP))
 
 
-def adapter_names() -> list[str]:
-    """Names of the installed adapters, sorted (nothing is imported)."""
-    return sorted(_points(ADAPTER_GROUP))
-
-
 def _load(group: str, name: str, what: str) -> object:
     """Load entry point ``name`` of ``group``; RegistryError if unknown or broken."""
     points = _points(group)

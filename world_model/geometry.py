@@ -5,8 +5,6 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-import numpy as np
-
 
 @dataclass(frozen=True, slots=True)
 class Pose2D:
@@ -19,10 +17,6 @@ class Pose2D:
     def distance_to(self, other: Pose2D | Point3D) -> float:
         """Planar distance to another pose or point [m]."""
         return math.hypot(other.x_m - self.x_m, other.y_m - self.y_m)
-
-    def as_array(self) -> np.ndarray:
-        """``[x_m, y_m, theta_rad]`` as a float64 array."""
-        return np.array([self.x_m, self.y_m, self.theta_rad], dtype=np.float64)
 
 
 @dataclass(frozen=True, slots=True)

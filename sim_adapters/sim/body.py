@@ -545,7 +545,6 @@ class _AidParts:
     tube_rgb: RGB
 
 
-_NO_TUBES = np.zeros((0, 7))
 _NO_WHEELS = np.zeros((0, 5))
 
 

@@ -41,9 +41,6 @@ from sim_adapters.sim.sensors.laser import SimLaser
 from sim_adapters.sim.speech import NoiseConfig, SpeechNoise
 from sim_adapters.sim.speech_room import SpeechRoom, Voices
 
-NOT_SIMULATED: frozenset[Capability] = frozenset()
-"""Parts this simulator does not provide yet; they are never declared."""
-
 
 @dataclass(frozen=True, slots=True)
 class WorldConfig:
@@ -110,7 +107,7 @@ class SimWorld:
 
         spec = scenario.robot
         self.robot_radius_m = spec.radius_m
-        self.capabilities = frozenset(spec.capabilities) - NOT_SIMULATED
+        self.capabilities = frozenset(spec.capabilities)
         self.house = House(
             scenario.arena,
             robot_radius_m=spec.radius_m,
@@ -327,7 +324,6 @@ class SimWorld:
             "person_radius_m": PERSON_RADIUS_M,
             "robot_start": list(self.scenario.robot.start),
             "capabilities": sorted(c.value for c in self.capabilities),
-            "not_simulated": sorted(c.value for c in NOT_SIMULATED),
             "earshot_m": self.speech.earshot_m,
         }
         return out
