@@ -6,7 +6,7 @@ BIN    := $(VENV)/bin
 SEED   ?= 1
 RUN_DIR ?= runs/demo-$(shell date +%Y%m%d-%H%M%S)
 
-.PHONY: demo test lint bench install install-dev clean
+.PHONY: demo test lint bench install install-dev wheel-check clean
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -39,6 +39,19 @@ lint: $(VENV)/.installed-dev
 test: lint $(VENV)/.installed-examples
 	$(BIN)/python -m pytest
 	$(BIN)/python -m pytest examples/greeter/tests
+
+# A non-editable install must run on its own: build the wheel, install it (dependencies from
+# pip's cache) into a fresh venv outside the repository, and run a trial from there.
+WHEEL_DIR := build/wheel-check
+wheel-check: $(VENV)/.installed-dev
+	rm -rf $(WHEEL_DIR) && mkdir -p $(WHEEL_DIR)
+	$(BIN)/python -m pip wheel -q --no-deps --no-build-isolation -w $(WHEEL_DIR) .
+	$(PYTHON) -m venv $(WHEEL_DIR)/venv
+	$(WHEEL_DIR)/venv/bin/python -m pip install -q $(WHEEL_DIR)/athome-*.whl
+	cd $(WHEEL_DIR) && venv/bin/athome run inspection --seed 1 --quiet --json > run.txt
+	tail -n 1 $(WHEEL_DIR)/run.txt | grep -q '"outcome":"SUCCESS"' \
+	  || { echo "wheel-check: the installed wheel did not run inspection:"; cat $(WHEEL_DIR)/run.txt; exit 1; }
+	@echo "wheel-check: the wheel installs and runs inspection"
 
 bench: $(VENV)/.installed-dev
 	$(BIN)/python -m benchmarks

@@ -22,8 +22,8 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 LAYERS = ["world_model", "executive", "skills", "tasks", "sim_adapters", "athome"]
 RANK = {name: i for i, name in enumerate(LAYERS)}
-NON_PRODUCT = {"tests", "benchmarks", "examples", "docs", "scenarios"}
-"""Top-level directories that are not shipped as code (``scenarios`` is data)."""
+NON_PRODUCT = {"tests", "benchmarks", "examples", "docs"}
+"""Top-level directories that are not shipped as code."""
 IGNORED = {"build", "dist", "runs", "node_modules"}
 """Generated or scratch directories (also anything starting with ``.`` or ending ``.egg-info``)."""
 

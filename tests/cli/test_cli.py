@@ -10,6 +10,8 @@ from pathlib import Path
 import pydot
 import pytest
 
+from sim_adapters.sim.scenario import SCENARIO_DIR
+
 ROOT = Path(__file__).resolve().parents[2]
 
 
@@ -92,7 +94,7 @@ def test_record_refuses_to_overwrite_a_trace(tmp_path: Path) -> None:
 
 def test_malformed_scenario_exits_2_with_one_line(tmp_path: Path) -> None:
     bad = tmp_path / "bad.yaml"
-    text = (ROOT / "scenarios" / "apartment_inspection.yaml").read_text()
+    text = (SCENARIO_DIR / "apartment_inspection.yaml").read_text()
     bad.write_text(text + "\nnot_a_field: 1\n")
     out = athome("run", "inspection", "--scenario", str(bad), "--quiet")
     assert out.returncode == 2

@@ -16,10 +16,11 @@ from executive.events import ListSink
 from executive.scoring import ScoreSheet
 from executive.task import TaskContext
 from sim_adapters.sim.adapter import create_session
+from sim_adapters.sim.scenario import SCENARIO_DIR
 from world_model import PersonObservation, Pose2D, WorldModel
 
 ROOT = Path(__file__).resolve().parents[2]
-SCENES = ROOT / "scenarios"
+SCENES = SCENARIO_DIR
 KNOWN_HEADING = np.diag([0.05**2, 0.05**2, 0.1**2])
 
 

@@ -578,3 +578,17 @@ def test_box_polygon_turns_with_yaw() -> None:
     ys = sorted(round(y, 9) for _, y in corners)
     assert (xs[0], xs[-1], ys[0], ys[-1]) == (0.5, 1.5, 0.0, 2.0)
     assert polygon_area_m2(corners) == pytest.approx(2.0)
+
+
+def test_shipped_scenarios_are_package_data() -> None:
+    import tomllib
+
+    import sim_adapters.sim
+
+    assert SCENARIO_DIR == Path(sim_adapters.sim.__file__).parent / "scenarios"
+    root = Path(__file__).resolve().parents[2]
+    assert not (root / "scenarios").exists(), "shipped scenarios live in sim_adapters/sim/"
+    config = tomllib.loads((root / "pyproject.toml").read_text(encoding="utf-8"))
+    data = config["tool"]["setuptools"]["package-data"]["sim_adapters.sim"]
+    assert "scenarios/*.yaml" in data
+    assert all(SCENARIO_DIR.glob(pattern.removeprefix("scenarios/")) for pattern in data)

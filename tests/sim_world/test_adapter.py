@@ -16,6 +16,7 @@ from executive.events import SCORE, TRUTH, ListSink
 from executive.port import Capability, CapabilityMissing, GoalStatus, Point3D, RobotPort
 from executive.scoring import ScoreSheet
 from sim_adapters.sim.adapter import SimSession, create_session
+from sim_adapters.sim.scenario import SCENARIO_DIR
 from tasks.inspection import TASK
 from world_model.places import SemanticMap
 
@@ -57,7 +58,7 @@ def test_default_session() -> None:
 def test_scenario_by_bare_name_or_path() -> None:
     by_name = create_session(options(Path("apartment_inspection_door_closed")))
     assert by_name.world.scenario.name == "apartment_inspection_door_closed"
-    by_path = create_session(options(ROOT / "scenarios" / "apartment.yaml"))
+    by_path = create_session(options(SCENARIO_DIR / "apartment.yaml"))
     assert by_path.world.scenario.name == "apartment"
 
 

@@ -23,9 +23,9 @@ from sim_adapters.sim.scenario.checks import FieldProblem
 from sim_adapters.sim.scenario.schema import Scenario
 from sim_adapters.sim.scenario.steps import STEP_KINDS
 
-REPO_ROOT = Path(__file__).resolve().parents[3]
-SCENARIO_DIR = REPO_ROOT / "scenarios"
-"""Where shipped scenarios live; a bare name ``x`` means ``SCENARIO_DIR / "x.yaml"``."""
+SCENARIO_DIR = Path(__file__).resolve().parents[1] / "scenarios"
+"""Where shipped scenarios live, inside the ``sim_adapters.sim`` package (package data, so a
+wheel install has them too); a bare name ``x`` means ``SCENARIO_DIR / "x.yaml"``."""
 
 MAX_FILE_BYTES = 1_000_000
 """A scenario file larger than this is refused unread (the shipped apartment is ~9 kB)."""
@@ -50,7 +50,7 @@ def _is_bare_name(text: str) -> bool:
 
 def resolve_scenario(name_or_path: str | Path) -> Path:
     """An existing path as is; else a bare name (no ``/``, no ``.yaml``, given as a string or
-    a one-part Path) as ``<repo>/scenarios/<name>.yaml``."""
+    a one-part Path) as a shipped scenario, ``SCENARIO_DIR / "<name>.yaml"``."""
     path = Path(name_or_path)
     if path.exists():
         return path

@@ -2,7 +2,7 @@
 # the referee opens it, the robot drives to the inspection point, introduces itself, waits
 # for the inspection and leaves through the (open) exit door.
 #
-# `extends: apartment` takes everything from scenarios/apartment.yaml and deep-merges this
+# `extends: apartment` takes everything from apartment.yaml (beside this file) and deep-merges this
 # file onto it: mappings merge key by key, lists (doors, people) are replaced as a whole.
 extends: apartment
 name: apartment_inspection
