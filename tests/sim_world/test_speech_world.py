@@ -98,7 +98,7 @@ def test_nobody_in_earshot_means_no_answer() -> None:
 
 def test_robot_does_not_hear_people_beyond_earshot() -> None:
     talk = [{"do": "wait", "duration_s": 1.0}, {"do": "say", "text": "Hello robot"}]
-    near = person("near", "Near", [5.0, 2.6, math.pi], talk)
+    near = person("near", "Near", [5.0, 3.0, math.pi], talk)
     world = world_with([near])
     heard = wait(world, world.speech.listen(5.0), 10.0)
     assert heard.result is not None and heard.result.text == "Hello robot"
@@ -110,7 +110,7 @@ def test_robot_does_not_hear_people_beyond_earshot() -> None:
 
 def test_listen_ignores_what_started_before_it() -> None:
     talk = [{"do": "say", "text": "one two three four five six"}]
-    world = world_with([person("p", "P", [5.0, 2.6, math.pi], talk)])
+    world = world_with([person("p", "P", [5.0, 3.0, math.pi], talk)])
     world.run_for(0.5)  # the sentence (2.4 s) is under way
     heard = wait(world, world.speech.listen(4.0), 10.0)
     assert heard.result is None
@@ -119,7 +119,7 @@ def test_listen_ignores_what_started_before_it() -> None:
 
 def test_listen_waits_for_a_sentence_started_in_time() -> None:
     talk = [{"do": "wait", "duration_s": 1.0}, {"do": "say", "text": "one two three four five"}]
-    world = world_with([person("p", "P", [5.0, 2.6, math.pi], talk)])
+    world = world_with([person("p", "P", [5.0, 3.0, math.pi], talk)])
     heard = wait(world, world.speech.listen(1.5), 10.0)  # the sentence starts at 1 s, ends at 3 s
     assert heard.result is not None and heard.result.text == "one two three four five"
     assert heard.result.stamp_s == pytest.approx(3.0)
