@@ -17,7 +17,7 @@ people:
     age_range: [20, 40]
     hair_colour: black
     skin_colour: brown
-    start: [5.0, 2.45, 3.4]
+    start: [5.45, 2.5, 3.4]   # beside the west armchair (its footprint ends at x = 5.4)
     script: []
   - id: f2
     name: Ben
