@@ -26,11 +26,13 @@ def register(subparsers: Any) -> None:
         default=0.5,
         help="time tolerance of each decision [s]; negative: compare order only",
     )
+    p.add_argument("--all-events", action="store_true",
+                   help="compare diagnostic events too (plans, re-plans, perception)")  # fmt: skip
     p.set_defaults(handler=_handle)
 
 
 def _handle(args: argparse.Namespace) -> int:
-    from athome.testing.golden import first_divergence, header_differences
+    from athome.testing.golden import DIAGNOSTIC_EVENTS, first_divergence, header_differences
     from executive.cli import EXIT_USAGE, CliError
     from executive.trace_reader import TraceError, load_trace
 
@@ -47,6 +49,7 @@ def _handle(args: argparse.Namespace) -> int:
     div = first_divergence(
         a, b, pose_tol_m=args.pose_tol_m, angle_tol_rad=args.angle_tol_rad,
         time_tol_s=None if args.time_tol_s < 0 else args.time_tol_s, header=False,
+        ignore_events=() if args.all_events else DIAGNOSTIC_EVENTS,
     )  # fmt: skip
     print(f"A = {a.path}\nB = {b.path}")
     for h in header_differences(a, b):

@@ -12,6 +12,7 @@ alone with ``--record`` (open the report it writes) and where this trial's trace
 from __future__ import annotations
 
 import math
+from collections.abc import Collection
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -303,11 +304,12 @@ class TrialAssertions:
         pose_tol_m: float = 0.05,
         angle_tol_rad: float = 0.05,
         time_tol_s: float | None = 0.5,
+        ignore_events: Collection[str] | None = None,
     ) -> None:
         """This trial makes the same decisions as the golden trace ``golden`` (see
         :mod:`athome.testing.golden` for what is compared). ``update=True`` (pytest:
         ``--athome-update-golden``) records this trial as the golden trace instead."""
-        from athome.testing.golden import first_divergence, save_golden
+        from athome.testing.golden import DIAGNOSTIC_EVENTS, first_divergence, save_golden
 
         golden = Path(golden)
         if update:
@@ -321,6 +323,7 @@ class TrialAssertions:
         div = first_divergence(
             golden, self.trace, pose_tol_m=pose_tol_m, angle_tol_rad=angle_tol_rad,
             time_tol_s=time_tol_s,
+            ignore_events=DIAGNOSTIC_EVENTS if ignore_events is None else ignore_events,
         )  # fmt: skip
         if div is not None:
             raise self.fail(

@@ -5,9 +5,10 @@ Two traces make the same decisions when, in order:
 - the header agrees: task, rules, seed, task parameters, tick rate, the tree's nodes;
 - every tree node status change is the same (node name, status, failure reason), at the same
   time within ``time_tol_s``;
-- every event other than pose samples is the same (kind and data: integers, text and booleans
-  exactly, angles (``*_rad``) within ``angle_tol_rad``, other non-integer numbers, metres
-  nearly everywhere in a trace, within ``pose_tol_m``), at the same time within ``time_tol_s``;
+- every event other than pose samples and :data:`DIAGNOSTIC_EVENTS` is the same (kind and
+  data: integers, text and booleans exactly, angles (``*_rad``) within ``angle_tol_rad``, other
+  non-integer numbers, metres nearly everywhere in a trace, within ``pose_tol_m``), at the same
+  time within ``time_tol_s``;
 - the robot's poses (ground truth if recorded, else its estimate) are within ``pose_tol_m`` of
   each other at every pose sample of the first trace;
 - the end agrees: outcome, reason, score, every item's count.
@@ -21,7 +22,7 @@ from __future__ import annotations
 
 import json
 import math
-from collections.abc import Iterator, Mapping
+from collections.abc import Collection, Iterator, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -38,6 +39,10 @@ LOCATION_FIELDS = ("meta.scenario", "meta.adapter", "arena.scenario_file")
 """Fields naming files or modules on the machine that ran the trial: never compared."""
 POSE_EVENTS = (ev.TRUTH, ev.ROBOT_POSE)
 """Pose samples: compared as a path within ``pose_tol_m``, not one by one."""
+DIAGNOSTIC_EVENTS = ("nav_plan", "nav_feedback", "perception")
+"""What the robot computed on the way (planner paths and costs, re-plans, world-model
+updates), not what it did: skipped unless asked for (``ignore_events=()``); its effect shows in
+the decisions and the path."""
 
 _META_FIELDS = ("task", "rules", "seed", "params", "tick_hz")
 _STATUS_WORDS = {"R": "RUNNING", "S": "SUCCESS", "F": "FAILURE", "I": "INVALID"}
@@ -62,6 +67,7 @@ class Tolerances:
     pose_tol_m: float = 0.05
     angle_tol_rad: float = 0.05
     time_tol_s: float | None = 0.5
+    ignore_events: tuple[str, ...] = DIAGNOSTIC_EVENTS
 
 
 def _same_value(key: str, a: Any, b: Any, tol: Tolerances) -> bool:
@@ -111,8 +117,11 @@ def _event_text(e: TraceEvent) -> str:
     return _short(f"{e.kind} {dict(e.data)}")
 
 
-def _decisions(trace: Trace) -> list[tuple[float, str, str, tuple[Any, ...]]]:
-    """``(t, stream, text, key)`` in time order: status changes and non-pose events."""
+def _decisions(
+    trace: Trace, ignore: tuple[str, ...]
+) -> list[tuple[float, str, str, tuple[Any, ...]]]:
+    """``(t, stream, text, key)`` in time order: status changes and events (not pose samples,
+    not the ``ignore`` kinds)."""
     out: list[tuple[float, int, int, str, str, tuple[Any, ...]]] = []
     for rec in trace.statuses:
         for c in rec.changes:
@@ -121,7 +130,7 @@ def _decisions(trace: Trace) -> list[tuple[float, str, str, tuple[Any, ...]]]:
                 text += f" ({c.reason})"
             out.append((rec.t, 0, len(out), "status change", text, (c.name, c.status, c.reason)))
     for e in trace.events:
-        if e.kind not in POSE_EVENTS:
+        if e.kind not in POSE_EVENTS and e.kind not in ignore:
             out.append((e.t, 1, len(out), "event", _event_text(e), (e.kind, e.data)))
     out.sort(key=lambda r: (r[0], r[1], r[2]))
     return [(t, stream, text, key) for t, _, _, stream, text, key in out]
@@ -148,7 +157,7 @@ def _first_diff(a: Trace, b: Trace, tol: Tolerances, header: bool) -> Iterator[D
         )
         node = lambda t: f"node {i}: {t[i][1]} {t[i][0]!r}" if i < len(t) else "no such node"  # noqa: E731
         yield Divergence("the behaviour tree", 0.0, node(tree_a), node(tree_b))
-    da, db = _decisions(a), _decisions(b)
+    da, db = _decisions(a, tol.ignore_events), _decisions(b, tol.ignore_events)
     for i, (x, y) in enumerate(zip(da, db, strict=False)):
         same = x[1] == y[1] and _same_key(x[3], y[3], tol)
         if not same:
@@ -253,14 +262,16 @@ def first_divergence(
     angle_tol_rad: float = 0.05,
     time_tol_s: float | None = 0.5,
     header: bool = True,
+    ignore_events: Collection[str] = DIAGNOSTIC_EVENTS,
 ) -> Divergence | None:
     """Where ``b`` first makes another decision than ``a`` (see the module docstring), or
     None if they make the same decisions. Traces or their record dirs / files.
 
-    ``header=False`` skips the run settings (to see where two seeds part ways)."""
+    ``header=False`` skips the run settings (to see where two seeds part ways);
+    ``ignore_events``: event kinds not compared (default :data:`DIAGNOSTIC_EVENTS`)."""
     ta = a if isinstance(a, Trace) else load_trace(a)
     tb = b if isinstance(b, Trace) else load_trace(b)
-    tol = Tolerances(pose_tol_m, angle_tol_rad, time_tol_s)
+    tol = Tolerances(pose_tol_m, angle_tol_rad, time_tol_s, tuple(ignore_events))
     return next(_first_diff(ta, tb, tol, header), None)
 
 

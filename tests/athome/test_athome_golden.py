@@ -141,3 +141,16 @@ def test_no_collision_fails_naming_the_first(recorded: Trial, tmp_path: Path) ->
     hit = Trial.from_record(_edited(recorded, tmp_path / "run" / "trace.jsonl", bump))
     with pytest.raises(TrialAssertionError, match=r"2 collision\(s\), the first with wall at 9"):
         hit.assert_no_collision()
+
+
+def test_diagnostic_events_are_skipped_unless_asked_for(recorded: Trial, tmp_path: Path) -> None:
+    def replan(rec: dict) -> dict:
+        if rec.get("e") == "nav_plan":
+            rec["d"]["cost_m"] += 1.0
+        return rec
+
+    changed = _edited(recorded, tmp_path / "t.jsonl", replan)
+    assert recorded.trace.events_of("nav_plan"), "the trial plans its paths"
+    assert first_divergence(recorded.trace, changed) is None
+    div = first_divergence(recorded.trace, changed, ignore_events=())
+    assert div is not None and "nav_plan field cost_m" in div.where

@@ -121,9 +121,12 @@ GOLDEN = Path(__file__).with_name("data") / "golden" / "inspection_seed1.jsonl"
 
 
 def test_inspection_makes_the_decisions_of_its_golden_trace(athome_trial) -> None:  # type: ignore[no-untyped-def]
-    """Seed 1 as recorded (re-record with --athome-update-golden after an intended change)."""
+    """Seed 1 as recorded (re-record with --athome-update-golden after an intended change).
+
+    Tolerances wider than the defaults (25 cm, 1 s): navigation is tuned often, and this test
+    is about the task's decisions (what it says, hears, aims for and scores, in order)."""
     trial = athome_trial("inspection", "apartment_inspection", seed=1)
-    athome_trial.golden(trial, GOLDEN)
+    athome_trial.golden(trial, GOLDEN, pose_tol_m=0.25, time_tol_s=1.0)
 
 
 @pytest.mark.athome_seeds("1-4")
