@@ -36,6 +36,8 @@ def _handle(args: argparse.Namespace) -> int:
 
     if not 2 <= args.max_distance_m <= 15:
         raise CliError("--max-distance-m must be in [2, 15]", EXIT_USAGE)
+    if args.out.is_dir() or (args.out.parent.exists() and not args.out.parent.is_dir()):
+        raise CliError(f"{args.out}: not a file path that can be written", EXIT_USAGE)
     camera = None
     if args.scenario is not None:
         from executive.adapter import ScenarioError
@@ -61,6 +63,6 @@ def _handle(args: argparse.Namespace) -> int:
         args.out.parent.mkdir(parents=True, exist_ok=True)
         args.out.write_text(json.dumps(table.to_dict(), indent=1) + "\n", encoding="utf-8")
     except OSError as exc:
-        raise CliError(f"{args.out}: cannot write ({exc})") from exc
+        raise CliError(f"{args.out}: cannot write ({exc.strerror or exc})", EXIT_USAGE) from exc
     print(args.out)
     return 0

@@ -127,6 +127,8 @@ def perceive_frame(
         )
     if kps.ndim != 3 or kps.shape[1:] != (18, 3):
         raise ValueError(f"camera frame: keypoints must be (P, 18, 3), got {kps.shape}")
+    if not np.all(np.isfinite(kps)):
+        raise ValueError("camera frame: keypoints contain NaN or inf")
     keep = select_candidates(kps, cfg.min_certainty, cfg.max_people)
     if keep.size == 0:
         return []

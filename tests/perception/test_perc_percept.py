@@ -79,3 +79,7 @@ def test_weak_candidates_are_dropped_and_bad_frames_refused() -> None:
         perceive_frame(replace(frame, rgb=np.zeros((10, 10, 3), dtype=np.uint8)))
     with pytest.raises(ValueError, match="keypoints"):
         perceive_frame(replace(frame, keypoints=np.zeros((1, 17, 3), dtype=np.float32)))
+    bad = frame.keypoints.copy()
+    bad[0, 0, 0] = np.nan
+    with pytest.raises(ValueError, match="NaN"):
+        perceive_frame(replace(frame, keypoints=bad))

@@ -140,6 +140,11 @@ def test_calibrate_distance_bad_arguments_exit_2(tmp_path: Path, capsys) -> None
     assert main(["calibrate-distance", "--out", str(out), "--max-distance-m", "1"]) == 2
     assert main(["calibrate-distance", "--out", str(out), "--frames", "0"]) == 2
     assert main(["calibrate-distance", "--out", str(out), "--scenario", "nowhere"]) == 2
+    assert main(["calibrate-distance", "--out", str(tmp_path)]) == 2  # a directory
+    blocker = tmp_path / "file"
+    blocker.write_text("x")
+    assert main(["calibrate-distance", "--out", str(blocker / "t.json")]) == 2
     err = capsys.readouterr().err
     assert "max-distance-m" in err and "frames" in err and "nowhere" in err
-    assert not out.exists()
+    assert err.count("not a file path") == 2 and "Traceback" not in err
+    assert not out.exists() and blocker.read_text() == "x"
