@@ -187,8 +187,10 @@ def test_false_people_on_chairs_coats_and_pictures_are_skeleton_shaped() -> None
     assert kinds == {"chair", "coat", "display"}
     on, both_frames, n, conf, where = [], 0, 300, [], set()
     previous = None
+    states = []
     for i in range(n):
         frame = shoot(cam, [], t_s=0.1 * i)
+        states.append(cam.detector._anchor_on.copy())
         k = frame.keypoints.shape[0]
         on.append(k)
         if previous is not None and previous > 0 and k > 0:
@@ -207,8 +209,13 @@ def test_false_people_on_chairs_coats_and_pictures_are_skeleton_shaped() -> None
     # detector's thresholds (the small picture 5 m away rarely does).
     assert 0.3 < mean_count < 0.9
     assert len(where) >= 3  # on the chair, the coat stand and the picture
-    # Persistent like a real network's: a false person tends to stay the next frame.
-    assert both_frames / max(1, sum(c > 0 for c in on)) > 0.55
+    # Persistent like a real network's: an object firing stays on with probability 0.6
+    # (its long-run share 0.3), so a false person tends to stay the next frame.
+    st = np.array(states)
+    stay = (st[1:] & st[:-1]).sum() / st[:-1].sum()
+    assert 0.5 < stay < 0.7 and 0.24 < st.mean() < 0.36
+    with_any = sum(c > 0 for c in on)
+    assert both_frames / max(1, with_any) > with_any / n + 0.05
     conf_a = np.array(conf)
     assert 0.2 < conf_a.mean() < 0.5 and (conf_a > 0.5).mean() < 0.35
 

@@ -24,18 +24,19 @@ from __future__ import annotations
 import math
 import zlib
 from collections.abc import Mapping, Sequence
-from dataclasses import replace
+from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING
 
 import cv2
 import numpy as np
 
 from executive.port import CameraFrame, CameraIntrinsics, Pose3D
-from sim_adapters.sim.body import Body, capsules_and_keypoints
+from sim_adapters.sim.body import Body, BodyParams, Capsule, capsules_and_keypoints
 from sim_adapters.sim.doors import DoorState
 from sim_adapters.sim.head import HEAD_HEIGHT_M
 from sim_adapters.sim.scenario.schema import ArenaSpec, CameraSpec
 from sim_adapters.sim.sensors.faces import (
+    LONG_HAIR_CAPSULES,
     FacePainter,
     FaceStyle,
     Head,
@@ -162,7 +163,7 @@ class CameraSensor:
         self._edge_anchor = (2 * e, e)
         self._picture_subjects = self.renderer.display_subjects(self.detector.config.picture_factor)
         self.faces = FacePainter(k)
-        self._styles: dict[str, FaceStyle] = {}
+        self._looks: dict[tuple[str, int, BodyParams], _Look] = {}
 
     # ------------------------------------------------------------------ capture
     def capture(self, world: SimWorld, t_s: float) -> CameraFrame:
@@ -219,44 +220,37 @@ class CameraSensor:
         gains: list[np.ndarray] = []
         subjects: list[Subject] = []
         heads: list[Head] = []
-        folds: list[float] = []
-        phases: list[float] = []
-        absorbs: list[bool] = []
+        folds: list[np.ndarray] = []
+        phases: list[np.ndarray] = []
+        absorbs: list[np.ndarray] = []
         for body in bodies:
             st, pr = body.state, body.params
             gain, light = self.renderer.light_at(st.x_m, st.y_m)
             caps, kp = capsules_and_keypoints(body)
             normals = body_normals(kp, st.theta_rad)
-            n_rows = len(caps)
             rows += [(*c.a_m, *c.b_m, c.radius_m, *c.rgb) for c in caps]
-            folds += [FOLD_DEPTH.get(c.part.split("_")[0], 0.0) for c in caps]
-            absorbs += [c.part not in SKIN_PARTS and max(c.rgb) < DARK_ALBEDO for c in caps]
-            head = next(c for c in caps if c.part == "head")
+            key = (body.id, len(caps), pr)
+            look = self._looks.get(key)
+            if look is None:
+                look = self._looks[key] = _look(body, caps)
+            head = caps[look.head]
             centre = np.array(head.a_m)
             forward, up = head_frame(centre, kp[NECK], normals[NOSE])
-            style = self._styles.get(body.id)
-            if style is None:
-                style = face_style(body.id, pr.glasses)
-                if pr.hair_rgb == pr.skin_rgb and style.hair_style != "short":  # bald
-                    style = replace(style, hair_style="short")
-                self._styles[body.id] = style
-            if style.hair_style == "long":
+            if look.style.hair_style == "long":
                 for a, b, r in long_hair_capsules(centre, head.radius_m, forward, up):
                     rows.append((*a, *b, r, *pr.hair_rgb))
-                    folds.append(0.0)
-                    absorbs.append(max(pr.hair_rgb) < DARK_ALBEDO)
-                    n_rows += 1
-            phases += [(zlib.crc32(f"{body.id}/{j}".encode()) % 6283) / 1000.0
-                       for j in range(n_rows)]  # fmt: skip
-            gains.append(np.broadcast_to(gain, (n_rows, 3)))
+            folds.append(look.folds)
+            phases.append(look.phases)
+            absorbs.append(look.absorbs)
+            gains.append(np.broadcast_to(gain, (look.folds.shape[0], 3)))
             heads.append(
-                Head(centre, head.radius_m, forward, up, pr.skin_rgb, pr.hair_rgb, style, gain)
+                Head(centre, head.radius_m, forward, up, pr.skin_rgb, pr.hair_rgb, look.style, gain)
             )
             subjects.append(Subject(kp, normals, pr.height_m, light, key=body.id))
         arr = np.array(rows, dtype=np.float64)
         rgb = (arr[:, 7:10] * np.concatenate(gains, axis=0)).astype(np.float32)
-        caps_out = Capsules(arr[:, 0:3], arr[:, 3:6], arr[:, 6], rgb, np.array(folds),
-                            np.array(phases), np.array(absorbs, dtype=bool))  # fmt: skip
+        caps_out = Capsules(arr[:, 0:3], arr[:, 3:6], arr[:, 6], rgb, np.concatenate(folds),
+                            np.concatenate(phases), np.concatenate(absorbs))  # fmt: skip
         return caps_out, subjects, heads
 
     # ------------------------------------------------------------------ sensor faults
@@ -309,3 +303,31 @@ class CameraSensor:
         cv2.subtract(valid, blobs, dst=valid)
         np.copyto(out, np.float32(np.nan), where=valid == 0)
         return out
+
+
+@dataclass(frozen=True, slots=True)
+class _Look:
+    """What stays the same about how a person looks (cached per person): the face, the
+    head's row in the capsule list, and per capsule row (long hair last) the cloth's crease
+    depth, the creases' phase and whether the material is black to the depth sensor."""
+
+    style: FaceStyle
+    head: int
+    folds: np.ndarray
+    phases: np.ndarray
+    absorbs: np.ndarray
+
+
+def _look(body: Body, caps: Sequence[Capsule]) -> _Look:
+    pr = body.params
+    style = face_style(body.id, pr.glasses)
+    if pr.hair_rgb == pr.skin_rgb and style.hair_style != "short":  # bald
+        style = replace(style, hair_style="short")
+    folds = [FOLD_DEPTH.get(c.part.split("_")[0], 0.0) for c in caps]
+    absorbs = [c.part not in SKIN_PARTS and max(c.rgb) < DARK_ALBEDO for c in caps]
+    if style.hair_style == "long":
+        folds += [0.0] * LONG_HAIR_CAPSULES
+        absorbs += [max(pr.hair_rgb) < DARK_ALBEDO] * LONG_HAIR_CAPSULES
+    phases = [(zlib.crc32(f"{body.id}/{j}".encode()) % 6283) / 1000.0 for j in range(len(folds))]
+    head = next(i for i, c in enumerate(caps) if c.part == "head")
+    return _Look(style, head, np.array(folds), np.array(phases), np.array(absorbs, dtype=bool))

@@ -37,7 +37,7 @@ SUPERSAMPLE = 4
 """Faces are drawn at this many times the image resolution and averaged down."""
 _SHIFT = 4
 _FIX = float(1 << _SHIFT)
-MIN_RADIUS_PX = 3.5
+MIN_RADIUS_PX = 5.0
 """Heads smaller than this in the image [px] get no face (features under a pixel)."""
 HAIR_STYLES = ("short", "fringe", "side", "long")
 IRIS_RGB = ((55, 35, 22), (95, 62, 35), (80, 110, 150), (90, 112, 78), (110, 115, 120))
@@ -119,6 +119,10 @@ def head_frame(centre_m: np.ndarray, neck_m: np.ndarray, forward: np.ndarray) ->
     if n < 1e-6:
         return forward, up
     return f / n, up
+
+
+LONG_HAIR_CAPSULES = 3
+"""Long hair: one capsule down each side of the head and one down the back."""
 
 
 def long_hair_capsules(
@@ -224,8 +228,14 @@ class FacePainter:
     pixel's ray meets the head sphere, whose front carries the person's face texture."""
 
     def __init__(self, intrinsics: CameraIntrinsics) -> None:
-        self.k = intrinsics
+        self.k = k = intrinsics
         self._textures: dict[int, list[np.ndarray]] = {}
+        xs = (np.arange(k.width_px, dtype=np.float32) - k.cx_px) / k.fx_px
+        ys = (np.arange(k.height_px, dtype=np.float32) - k.cy_px) / k.fy_px
+        dx, dy = np.meshgrid(xs, ys)
+        inv = 1.0 / np.sqrt(dx * dx + dy * dy + 1.0)
+        self._rays = (dx * inv, dy * inv, inv)
+        """Unit ray of every pixel in the optical frame (x, y, z), each (H, W) float32."""
 
     def paint(
         self,
@@ -272,55 +282,51 @@ class FacePainter:
         x1, y1 = min(int(uc + 1.1 * r_px) + 2, w), min(int(vc + 1.5 * r_px) + 2, h)
         if x1 - x0 < 2 or y1 - y0 < 2:
             return 0
-        # Rays of the patch's pixels (optical frame) against the sphere (optical frame).
-        xs = (np.arange(x0, x1, dtype=np.float32) - k.cx_px) / k.fx_px
-        ys = (np.arange(y0, y1, dtype=np.float32) - k.cy_px) / k.fy_px
-        dx, dy = np.meshgrid(xs, ys)
-        inv = 1.0 / np.sqrt(dx * dx + dy * dy + 1.0)
+        # Rays of the patch's pixels (optical frame, unit) against the sphere.
+        rx, ry, rz = (g[y0:y1, x0:x1] for g in self._rays)
         c = pc.astype(np.float32)
-        b = (dx * c[0] + dy * c[1] + c[2]) * inv  # d . c
-        disc = b * b - (float(c @ c) - head.radius_m**2)
+        r = head.radius_m
+        b = rx * c[0] + ry * c[1] + rz * c[2]  # ray . centre
+        disc = b * b - np.float32(float(c @ c) - r * r)
         # Rim pixels the rasteriser drew but the exact sphere just misses count as rim.
-        near_rim = disc > -0.3 * head.radius_m**2
-        t = b - np.sqrt(np.maximum(disc, 0.0))  # distance to the near surface
-        # Surface normal in the map frame -> face coordinates.
-        px_ = (dx * inv * t - c[0]) / head.radius_m
-        py_ = (dy * inv * t - c[1]) / head.radius_m
-        pz_ = (inv * t - c[2]) / head.radius_m
-        left = np.cross(head.up, head.forward)
-        f_o, l_o, u_o = rot.T @ head.forward, rot.T @ left, rot.T @ head.up
-        front = px_ * f_o[0] + py_ * f_o[1] + pz_ * f_o[2]
-        lat = px_ * l_o[0] + py_ * l_o[1] + pz_ * l_o[2]
-        hgt = px_ * u_o[0] + py_ * u_o[1] + pz_ * u_o[2]
-        z_hit = inv * t
+        near_rim = disc > -0.3 * r * r
+        root = np.sqrt(np.maximum(disc, 0.0))
+        t = b - root  # distance to the near surface
+        z_hit = rz * t
         d = depth[y0:y1, x0:x1]
         # (the renderer's head relief is softer than the sphere's: allow for it near the rim)
-        r = head.radius_m
-        on_head = (d > z_hit - 0.75 * r) & (d < z_hit + 0.2 * r)
-        mine = near_rim & (front > 0.0) & on_head
-        if not mine.any():
+        on_head = near_rim & (d > z_hit - 0.75 * r) & (d < z_hit + 0.2 * r)
+        if not on_head.any():
             return 0
-        # Under the chin the neck is in the head's shadow (a ceiling light), fading out
-        # 0.4 radii below it.
-        below = np.sqrt(np.maximum(np.float32(c @ c) - b * b, 0.0)) / r  # ray's miss distance
-        chin = ~near_rim & (hgt < -0.5) & (np.abs(d - float(c[2])) < 0.6 * r) & (below < 1.4)
-        chin_gain = CHIN_SHADOW + (1.0 - CHIN_SHADOW) * np.clip((below - 1.0) / 0.4, 0.0, 1.0)
+        # Surface point relative to the centre, in face coordinates (texture pixels).
+        px_, py_, pz_ = rx * t - c[0], ry * t - c[1], rz * t - c[2]
+        left = np.cross(head.up, head.forward)
         tex_levels = self._pyramid(head)
         level = 0
         while level + 1 < len(tex_levels) and tex_levels[level].shape[0] > 4.0 * r_px:
             level += 1
         tex = tex_levels[level]
-        n = tex.shape[0]
-        map_x = ((lat + 1.0) * 0.5 * n - 0.5).astype(np.float32)
-        map_y = ((1.0 - hgt) * 0.5 * n - 0.5).astype(np.float32)
+        half = 0.5 * tex.shape[0]
+        f_o = (rot.T @ head.forward).astype(np.float32)
+        l_o = (rot.T @ left * (half / r)).astype(np.float32)
+        u_o = (rot.T @ head.up * (-half / r)).astype(np.float32)
+        mine = on_head & (px_ * f_o[0] + py_ * f_o[1] + pz_ * f_o[2] > 0.0)
+        map_x = px_ * l_o[0] + py_ * l_o[1] + pz_ * l_o[2] + np.float32(half - 0.5)
+        map_y = px_ * u_o[0] + py_ * u_o[1] + pz_ * u_o[2] + np.float32(half - 0.5)
+        # Under the chin the neck is in the head's shadow (a ceiling light), fading out
+        # 0.4 radii below it (``below``: how far the ray passes from the centre).
+        below = np.sqrt(np.maximum(np.float32(c @ c) - b * b, 0.0)) * np.float32(1.0 / r)
+        chin = ~near_rim & (map_y > 1.5 * half) & (np.abs(d - c[2]) < 0.6 * r) & (below < 1.4)
         albedo = cv2.remap(tex, map_x, map_y, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
-        # Lit as the renderer lights capsules: 0.7 at the rim to 1 facing the camera, the
-        # room's light, darker with distance.
-        facing = np.clip(-(px_ * dx + py_ * dy + pz_) * inv, 0.0, 1.0)
-        shade = (0.7 + 0.3 * facing) / (1.0 + DISTANCE_SHADING_PER_M * z_hit)
-        lit = albedo * head.gain.astype(np.float32)[None, None, :] * shade[:, :, None]
+        # Lit as the renderer lights capsules: 0.7 at the rim to 1 facing the camera (the
+        # cosine to the ray is root / r), the room's light, darker with distance.
+        shade = (0.7 + (0.3 / r) * root) / (1.0 + DISTANCE_SHADING_PER_M * z_hit)
+        lit = albedo * head.gain.astype(np.float32) * shade[:, :, None]
         patch = rgb[y0:y1, x0:x1]
-        np.copyto(lit, patch.astype(np.float32) * chin_gain[:, :, None], where=chin[:, :, None])
-        out = np.clip(lit, 0.0, 255.0).astype(np.uint8)
-        np.copyto(patch, out, where=(mine | chin)[:, :, None])
+        if chin.any():
+            gain = CHIN_SHADOW + (1.0 - CHIN_SHADOW) * np.clip((below - 1.0) / 0.4, 0.0, 1.0)
+            np.copyto(lit, patch * gain[:, :, None], where=chin[:, :, None], casting="unsafe")
+            mine |= chin
+        np.clip(lit, 0.0, 255.0, out=lit)
+        np.copyto(patch, lit, where=mine[:, :, None], casting="unsafe")
         return 1

@@ -143,8 +143,10 @@ def merge_and_split(
     if d > 1:
         ov = overlap_matrix(boxes(det))
         ov_max = ov.max(axis=1)
-        pairs = np.argwhere(np.triu(ov > min_overlap)) if merge_rate > 0.0 else ()
+        pairs = np.argwhere(ov > min_overlap).tolist() if merge_rate > 0.0 else []
         for i, j in pairs:
+            if j <= i:
+                continue
             o = float(ov[i, j])
             if rng.random() >= merge_rate * o:
                 continue

@@ -274,8 +274,8 @@ class KeypointDetector:
             Subject(a.keypoints_m, body_normals(a.keypoints_m, a.facing_rad), a.height_m, 1.0)
             for a in self.anchors
         ]
-        self._last: dict[str, tuple[float, np.ndarray]] = {}
-        """Per moving subject: the time and pixels (2, 18) of its last frame (motion blur)."""
+        self._last: dict[str, tuple[float, np.ndarray, np.ndarray]] = {}
+        """Per moving subject: the time and pixels u, v (18,) of its last frame (blur)."""
         self.last_errors: dict[str, int] = {}
         """What went wrong in the last frame (for tests): swaps, merges, splits, false."""
 
@@ -391,7 +391,7 @@ class KeypointDetector:
         normals = np.stack([s.normals for s in subjects])
         height = np.array([s.height_m for s in subjects])
         factor = np.array([s.factor * s.light for s in subjects])
-        z_med = np.maximum(np.median(zs, axis=1), 1e-3)
+        z_med = np.maximum(np.sort(zs, axis=1)[:, N_KEYPOINTS // 2], 1e-3)  # (upper) median
         size_px = k.fy_px * height / z_med
         span = cfg.full_size_px - cfg.min_size_px
         size = np.sqrt(np.clip((size_px - cfg.min_size_px) / span, 0.0, 1.0))
@@ -408,16 +408,17 @@ class KeypointDetector:
         inside = (z > 0.1) & (ui >= 0) & (ui < w) & (vi >= 0) & (vi < h)
         buf = np.take(depth_m.reshape(-1), np.where(inside, vi * w + ui, 0))
         hidden = inside & (buf < z - cfg.occlusion_tolerance_m)
-        guess = hidden & (rng.random(hidden.shape) < cfg.occluded_guess)
+        guess = hidden & (rng.random(hidden.shape) < cfg.occluded_guess) if hidden.any() else hidden
         occ = np.where(hidden, cfg.occluded_factor, 1.0)
         border = border_factor(u, v, w, h, cfg.border_margin_frac * w, cfg.border_floor)
         blur_px = self._motion_blur_px(subjects, u, v, t_s, exposure)
         jitter = 1.0 + cfg.jitter * rng.standard_normal((n, N_KEYPOINTS))
         conf = (cfg.base_confidence * factor * size)[:, None] * side * occ * jitter
         conf *= border * blur_factor(blur_px, cfg.blur_reference_px)
-        lo, hi = cfg.occluded_guess_confidence
-        guessed = rng.uniform(lo, hi, size=guess.shape) * np.minimum(factor, 1.0)[:, None]
-        conf = np.where(guess, np.maximum(conf, guessed), conf)
+        if guess.any():
+            lo, hi = cfg.occluded_guess_confidence
+            guessed = rng.uniform(lo, hi, size=guess.shape) * np.minimum(factor, 1.0)[:, None]
+            conf = np.where(guess, np.maximum(conf, guessed), conf)
         if allowed is not None:
             conf = np.where(allowed, conf, 0.0)
         conf = np.where(inside, np.clip(conf, 0.0, 1.0), 0.0)
@@ -444,18 +445,21 @@ class KeypointDetector:
         """Motion blur [px] of every keypoint (S, 18): its image speed since the subject's
         last frame (camera and person motion alike) times the exposure."""
         out = np.zeros_like(u)
+        rows, prev_u, prev_v, scale = [], [], [], []
         for i, s in enumerate(subjects):
             if not s.key:
                 continue
-            uv = np.stack([u[i], v[i]])
             last = self._last.get(s.key)
-            self._last[s.key] = (t_s, uv)
-            if last is None:
-                continue
-            dt = t_s - last[0]
-            if 0.0 < dt <= 0.25:
-                d = uv - last[1]
-                out[i] = np.hypot(d[0], d[1]) * (exposure / dt)
+            self._last[s.key] = (t_s, u[i], v[i])
+            if last is not None and 0.0 < t_s - last[0] <= 0.25:
+                rows.append(i)
+                prev_u.append(last[1])
+                prev_v.append(last[2])
+                scale.append(exposure / (t_s - last[0]))
+        if rows:
+            r = np.array(rows)
+            du, dv = u[r] - np.array(prev_u), v[r] - np.array(prev_v)
+            out[r] = np.sqrt(du * du + dv * dv) * np.array(scale)[:, None]
         return out
 
     def _spurious(self, clutter: np.ndarray, depth_m: np.ndarray) -> np.ndarray | None:

@@ -174,14 +174,10 @@ class PeopleDrawer:
         phase = caps.phase if caps.phase is not None else np.zeros(n_caps)
         length_m = np.linalg.norm(caps.b_m - caps.a_m, axis=1)
         waves = length_m * (2.0 * np.pi / FOLD_WAVELENGTH_M) * (0.75 + 0.5 * ((phase * 7.3) % 1.0))
-        table = np.stack(
-            [uax, uay, ubx - uax, uby - uay, inv_seg * inv_seg, za, zb - za, caps.radius_m,
-             caps.a_m[:, 2], caps.b_m[:, 2] - caps.a_m[:, 2], fold,
-             waves, phase,
-             1.0 / np.maximum(rmax, 0.5), (ubx - uax) * inv_seg, (uby - uay) * inv_seg]
-        ).astype(f32)  # fmt: skip
-        (pax, pay, dx, dy, inv_len2, z0, dz, r_m, wz0, wdz, fold_c, waves, ph, inv_r, dxs,
-         dys) = (np.take(row, ci) for row in table)  # fmt: skip
+        geometry = np.stack(
+            [uax, uay, ubx - uax, uby - uay, inv_seg * inv_seg, za, zb - za, caps.radius_m]
+        ).astype(f32)
+        pax, pay, dx, dy, inv_len2, z0, dz, r_m = np.take(geometry, ci, axis=1)  # one gather
         qx, qy = xs - pax, ys - pay
         tt = (qx * dx + qy * dy) * inv_len2
         np.clip(tt, 0.0, 1.0, out=tt)
@@ -197,26 +193,41 @@ class PeopleDrawer:
         if not bool(vis.all()):
             keep_px = np.flatnonzero(vis)
             flat, ci, zp, bulge = flat[keep_px], ci[keep_px], zp[keep_px], bulge[keep_px]
-            ex, tt, wz0, wdz = ex[keep_px], tt[keep_px], wz0[keep_px], wdz[keep_px]
-            fold_c, waves, ph, inv_r = fold_c[keep_px], waves[keep_px], ph[keep_px], inv_r[keep_px]
-            ey, dxs, dys = ey[keep_px], dxs[keep_px], dys[keep_px]
+            ex, ey, tt = ex[keep_px], ey[keep_px], tt[keep_px]
         d_flat[flat] = zp
         person.reshape(-1)[flat] = True
-        # Shade: round across, lit from the image's left and from above, creased cloth.
-        across = ex * inv_r  # -1..1 across the capsule in the image (x part)
-        shade = (0.7 + 0.3 * bulge) * (1.0 - SIDE_LIGHT * across)
-        height = wz0 + tt * wdz
-        shade *= FLOOR_SHADE + (1.0 - FLOOR_SHADE) * np.minimum(height * f32(0.6), 1.0)
+        # Shade: round across, lit from the image's left, creased cloth (and, per capsule in
+        # the colour table, darker lower down).
+        cloth = np.stack(
+            [fold, waves, phase, 1.0 / np.maximum(rmax, 0.5), (ubx - uax) * inv_seg,
+             (uby - uay) * inv_seg]
+        ).astype(f32)  # fmt: skip
+        fold_c, waves_c, ph, inv_r, dxs, dys = np.take(cloth, ci, axis=1)
+        ex *= inv_r  # -1..1 across the capsule in the image (x part)
+        shade = (0.7 + 0.3 * bulge) * (1.0 - SIDE_LIGHT * ex)
         # Two slanted wave trains (different lengths and slants) make irregular creases.
-        s = tt * waves + ph
-        side = (ey * dxs - ex * dys) * inv_r  # signed offset across the axis, -1..1
-        crease = np.sin(s + f32(1.3) * side) + np.sin(f32(0.45) * s - f32(1.9) * side + ph)
-        crease = f32(0.25) * (crease + f32(2.0))  # 0..1
-        shade *= 1.0 + fold_c * (f32(0.3) - crease * crease)  # ridges lit, troughs dark
-        lit = np.clip(caps.rgb[:, None, :] * self._levels[None, :, None], 0.0, 255.0)
+        tt *= waves_c
+        tt += ph
+        side = ey * inv_r * dxs - ex * dys  # signed offset across the axis, -1..1
+        crease = np.sin(tt + f32(1.3) * side)
+        crease += np.sin(f32(0.45) * tt - f32(1.9) * side + ph)
+        crease += f32(2.0)
+        crease *= f32(0.25)  # 0..1
+        crease *= crease
+        np.subtract(f32(0.3), crease, out=crease)
+        crease *= fold_c
+        crease += f32(1.0)
+        shade *= crease  # ridges lit, troughs dark
+        mid_z = 0.5 * (caps.a_m[:, 2] + caps.b_m[:, 2])
+        height = FLOOR_SHADE + (1.0 - FLOOR_SHADE) * np.minimum(mid_z * 0.6, 1.0)
+        lit = caps.rgb[:, None, :] * (height[:, None, None] * self._levels[None, :, None])
         packed = np.zeros((n_caps, SHADE_LEVELS, 4), dtype=np.uint8)
-        packed[:, :, :3] = lit
+        packed[:, :, :3] = np.clip(lit, 0.0, 255.0)
         table32 = packed.view(np.uint32).reshape(-1)
-        level = (shade - f32(SHADE_MIN)) * f32((SHADE_LEVELS - 1) / (SHADE_MAX - SHADE_MIN))
-        level = np.clip(np.rint(level), 0, SHADE_LEVELS - 1).astype(np.intp)
-        return PeoplePixels(flat, np.take(table32, ci * SHADE_LEVELS + level), ci)
+        shade -= f32(SHADE_MIN)
+        shade *= f32((SHADE_LEVELS - 1) / (SHADE_MAX - SHADE_MIN))
+        shade += f32(0.5)
+        level = shade.astype(np.intp)
+        np.clip(level, 0, SHADE_LEVELS - 1, out=level)
+        level += ci * SHADE_LEVELS
+        return PeoplePixels(flat, np.take(table32, level), ci)
