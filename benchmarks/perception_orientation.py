@@ -6,9 +6,11 @@ in generated rooms under the apartment's lights and random ones. Ground truth is
 person's map heading; its four-way class is the 90 deg sector (toward / left / right /
 backward the robot) it falls in. Each method is scored both ways: the four-way rule's MAE
 uses the centre of its class, the continuous estimate's class is the sector of its angle.
-Three estimates are scored: the four-way rule, eq. 1 as the seed states it, and eq. 1 with
-the sign of psi checked against the head's geometry (what the pipeline reports; it survives
-the pose network's left/right swaps). Each figure's value is the best method's; all are in
+Four estimates are scored: the four-way rule, eq. 1 as the seed states it, eq. 1 with the
+sign of psi checked against the head's geometry (it survives the pose network's left/right
+swaps), and what the pipeline reports: the heading of the 3D shoulder line from depth, its
+side from the face (seed 001's suggested use of depth), where both shoulders are seen, else
+the swap-checked eq. 1. Each figure's value is the best method's; all are in
 the detail. A person the pipeline
 does not report counts as wrong (class) and is left out of the MAE (counted).
 """
@@ -39,10 +41,15 @@ def _measure() -> dict[str, dict[str, float]]:
     samples = person_samples(
         SEED, 40, 5, min_m=1.0, max_m=5.0, postures=(Posture.STANDING, Posture.SITTING)
     )
-    names = ("four_way_seed_001", "continuous_seed_000", "continuous_swap_checked")
+    names = (
+        "four_way_seed_001",
+        "continuous_seed_000",
+        "continuous_swap_checked",
+        "pipeline_rgbd_shoulders",
+    )
     hits = dict.fromkeys(names, 0)
     errs: dict[str, list[float]] = {m: [] for m in names}
-    missed = 0
+    missed = rgbd = 0
     for s in samples:
         st = s.body.state
         p = nearest(perceive_frame(s.frame), st.x_m, st.y_m)
@@ -55,7 +62,9 @@ def _measure() -> dict[str, dict[str, float]]:
         assert p.position_xy_m is not None
         own_los = line_of_sight_rad((cam[0], cam[1]), p.position_xy_m)
         raw = heading_in_map(continuous_relative_rad(p.keypoints, swap_check=False), own_los)
-        estimates = (p.four_way_heading_rad, raw, p.heading_rad)
+        checked = heading_in_map(continuous_relative_rad(p.keypoints), own_los)
+        estimates = (p.four_way_heading_rad, raw, checked, p.heading_rad)
+        rgbd += p.heading_source == "rgbd"
         for method, est in zip(names, estimates, strict=True):
             errs[method].append(abs(math.degrees(wrap_rad(est - st.theta_rad))))
             hits[method] += four_way_of(est - los) is truth
@@ -68,7 +77,7 @@ def _measure() -> dict[str, dict[str, float]]:
             "mae_deg": sum(e) / len(e),
             "median_error_deg": e[len(e) // 2],
         }
-    out["_"] = {"frames": n, "not_detected": missed}
+    out["_"] = {"frames": n, "not_detected": missed, "pipeline_from_3d_shoulders": rgbd}
     return out
 
 

@@ -163,6 +163,43 @@ def continuous_relative_rad(keypoints: np.ndarray, swap_check: bool = True) -> f
     return wrap_rad(alpha * psi + beta)
 
 
+SHOULDER_CONFIDENCE = 0.3
+"""Both shoulders must be seen this well for the 3D shoulder heading."""
+SHOULDER_SPAN_M = (0.2, 0.7)
+"""A plausible 3D distance between the shoulders [m] (else a depth reading is off)."""
+
+
+def shoulder_heading_rad(
+    keypoints: np.ndarray, parts_m: np.ndarray, camera_xy_m: tuple[float, float]
+) -> float | None:
+    """The map heading from the 3D shoulder line (depth), ``None`` if it cannot be had.
+
+    Seed 001 found its orientation errors "considerably high, suggesting that more elaborated
+    methods must be considered, for example by also accounting for depth data": the person
+    faces perpendicular to the line from their right to their left shoulder. A pose network's
+    left/right swap would turn that by 180 deg, so the face decides the side instead of the
+    labels: with the face seen (:func:`front_seen`) the heading is the perpendicular that
+    points toward the camera, otherwise the one that points away.
+    """
+    c = keypoints[:, 2]
+    if c[R_SHOULDER] < SHOULDER_CONFIDENCE or c[L_SHOULDER] < SHOULDER_CONFIDENCE:
+        return None
+    r, lft = parts_m[R_SHOULDER], parts_m[L_SHOULDER]
+    if not (np.all(np.isfinite(r)) and np.all(np.isfinite(lft))):
+        return None
+    dx, dy = float(lft[0] - r[0]), float(lft[1] - r[1])
+    span = math.hypot(dx, dy)
+    if not SHOULDER_SPAN_M[0] <= span <= SHOULDER_SPAN_M[1]:
+        return None
+    heading = math.atan2(-dx, dy)  # right-to-left turned clockwise by 90 deg
+    mid = (0.5 * float(lft[0] + r[0]), 0.5 * float(lft[1] + r[1]))
+    to_cam = math.atan2(camera_xy_m[1] - mid[1], camera_xy_m[0] - mid[0])
+    toward = abs(wrap_rad(heading - to_cam)) < math.pi / 2
+    if toward != front_seen(keypoints):
+        heading += math.pi
+    return wrap_rad(heading)
+
+
 def line_of_sight_rad(camera_xy_m: tuple[float, float], person_xy_m: tuple[float, float]) -> float:
     """Bearing [rad] in the map frame from the camera to the person."""
     return math.atan2(person_xy_m[1] - camera_xy_m[1], person_xy_m[0] - camera_xy_m[0])

@@ -2,8 +2,9 @@
 
 For each detection of a :class:`~executive.port.CameraFrame`: seed 001's certainty filter
 (keeping the ``max_people`` best), 3D body parts and centre from depth, the flat-"person"
-test, position (RGB-D centre, else seed 000's 2D-only estimate), orientation (seed 000's
-continuous estimate and seed 001's four-way class, both turned into the map frame), body and
+test, position (RGB-D centre, else seed 000's 2D-only estimate), orientation (the 3D shoulder
+line with depth, else seed 000's continuous estimate; and seed 001's four-way class, all in
+the map frame), body and
 hand posture, and the shirt and trouser colours under a per-frame colour-constancy
 correction. Nothing here is tracked over time: re-identification, waving
 (:class:`~skills.perception.hand_posture.WaveDetector`) and fusion belong to whoever keeps
@@ -32,6 +33,7 @@ from skills.perception.orientation import (
     four_way,
     heading_in_map,
     line_of_sight_rad,
+    shoulder_heading_rad,
 )
 from skills.perception.position2d import (
     LimbCalibration,
@@ -61,9 +63,11 @@ class PersonPercept:
     """Everything one frame says about one detected person (map frame, SI units).
 
     ``position_xy_m`` is the RGB-D body centre on the floor when depth gave one, else the
-    2D-only estimate (``position_source`` says which); ``heading_rad`` is seed 000's
-    continuous orientation and ``four_way`` seed 001's class (``four_way_heading_rad`` its
-    heading), both in the map frame; colours are ``None`` when the region was not seen.
+    2D-only estimate (``position_source`` says which); ``heading_rad`` is the heading from
+    the 3D shoulder line when depth gives both shoulders (``heading_source`` "rgbd"), else
+    seed 000's continuous orientation ("seed_000"); ``four_way`` is seed 001's class
+    (``four_way_heading_rad`` its heading), all in the map frame; colours are ``None`` when
+    the region was not seen.
     """
 
     keypoints: np.ndarray
@@ -76,6 +80,7 @@ class PersonPercept:
     position_2d: Position2D | None
     range_m: float
     heading_rad: float | None
+    heading_source: str
     four_way: FourWay
     four_way_heading_rad: float | None
     posture: BodyPosture
@@ -164,6 +169,13 @@ def perceive_frame(
         else:
             los, rng_m = None, math.nan
         fw = four_way(kp)
+        heading, heading_source = None, "none"
+        if body_or_none is not None:
+            heading = shoulder_heading_rad(kp, body_or_none.parts_m, cam_xy)
+            heading_source = "rgbd" if heading is not None else "none"
+        if heading is None and los is not None:
+            heading = heading_in_map(continuous_relative_rad(kp), los)
+            heading_source = "seed_000"
         upper = lower = None
         if gain is not None:
             shirt, trousers = clothing_regions(
@@ -184,9 +196,8 @@ def perceive_frame(
                 position_source=source,
                 position_2d=pos2d,
                 range_m=rng_m,
-                heading_rad=None
-                if los is None
-                else heading_in_map(continuous_relative_rad(kp), los),
+                heading_rad=heading,
+                heading_source=heading_source,
                 four_way=fw,
                 four_way_heading_rad=None if los is None else heading_in_map(fw.relative_rad, los),
                 posture=body_posture(

@@ -91,3 +91,35 @@ def test_relative_heading_into_the_map() -> None:
     assert los == pytest.approx(math.pi / 2)
     assert heading_in_map(math.pi, los) == pytest.approx(-math.pi / 2)  # facing the camera
     assert heading_in_map(FourWay.LEFT.relative_rad, los) == pytest.approx(math.pi)
+
+
+def test_heading_from_the_3d_shoulder_line_takes_its_side_from_the_face() -> None:
+    from skills.perception.orientation import shoulder_heading_rad
+
+    parts = np.full((18, 3), np.nan)
+    parts[R_SHOULDER], parts[L_SHOULDER] = (3.0, -0.2, 1.4), (3.0, 0.2, 1.4)  # across +x
+    facing_us = head(nose=0.8, r_eye=0.7, l_eye=0.7, r_sh=0.8, l_sh=0.8)
+    away = head(r_sh=0.8, l_sh=0.8, back=1.0)
+    cam = (0.0, 0.0)
+    assert shoulder_heading_rad(facing_us, parts, cam) == pytest.approx(math.pi)
+    assert shoulder_heading_rad(away, parts, cam) == pytest.approx(0.0)
+    # A left/right swap of the labels does not turn the answer round.
+    swapped = parts.copy()
+    swapped[[R_SHOULDER, L_SHOULDER]] = parts[[L_SHOULDER, R_SHOULDER]]
+    assert shoulder_heading_rad(facing_us, swapped, cam) == pytest.approx(math.pi)
+    # Turned 30 deg: the shoulder line turns with the person.
+    c, s = math.cos(math.radians(30)), math.sin(math.radians(30))
+    turned = parts.copy()
+    turned[R_SHOULDER, :2], turned[L_SHOULDER, :2] = (3 + 0.2 * s, -0.2 * c), (3 - 0.2 * s, 0.2 * c)
+    got = shoulder_heading_rad(facing_us, turned, cam)
+    assert got is not None and math.degrees(got) == pytest.approx(-150.0)
+    # Not usable: a weak shoulder, a missing depth, an implausible span.
+    weak = facing_us.copy()
+    weak[L_SHOULDER, 2] = 0.2
+    assert shoulder_heading_rad(weak, parts, cam) is None
+    hole = parts.copy()
+    hole[L_SHOULDER] = np.nan
+    assert shoulder_heading_rad(facing_us, hole, cam) is None
+    wide = parts.copy()
+    wide[L_SHOULDER, 1] = 1.5
+    assert shoulder_heading_rad(facing_us, wide, cam) is None
