@@ -28,10 +28,11 @@ from executive.port import (
 from executive.scoring import ScoreItem, ScoreSheet, ScoreSheetError, load_score_sheet, sheet_loader
 from executive.skill import ExecutionResult, HandleSkill, SkillBehaviour
 from executive.task import ContextNotBound, TaskContext, TaskDefinition
+from skills.approach import ApproachSocially
 from skills.door import WaitForDoorOpen
-from skills.gaze import LookAt
+from skills.gaze import LookAt, LookWhereGoing, PointAt
 from skills.matching import contains_any, contains_phrase, words
-from skills.navigation import NavigateTo
+from skills.navigate import Guide, NavigateTo
 from skills.speech import Say, WaitForCommand, speaking_time_s
 
 __all__ = [
@@ -58,8 +59,12 @@ __all__ = [
     "Say",
     "WaitForCommand",
     "NavigateTo",
+    "Guide",
+    "ApproachSocially",
     "WaitForDoorOpen",
     "LookAt",
+    "LookWhereGoing",
+    "PointAt",
     "speaking_time_s",
     # writing a skill
     "SkillBehaviour",

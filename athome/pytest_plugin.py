@@ -6,6 +6,7 @@
   alone (``athome run ... --record DIR``) and the pytest command that reruns that seed.
 - ``athome_seed``: a test taking this argument runs once per seed of ``--athome-seeds SPEC``
   (``1-20``, ``1,3,7-9``), else of its ``@pytest.mark.athome_seeds(SPEC)``, else seed 1.
+- at the end of the run, one line per trial of each failed test, with its rerun command;
 - ``--athome-update-golden``: ``athome_trial.golden(trial, path)`` records the golden trace
   instead of comparing against it.
 
@@ -26,6 +27,7 @@ if TYPE_CHECKING:
     from athome.testing.trial import Trial
 
 _TRIALS = pytest.StashKey[list["Trial"]]()
+_FAILED = pytest.StashKey[list[tuple[str, "Trial"]]]()
 
 
 def pytest_addoption(parser: pytest.Parser) -> None:
@@ -131,7 +133,19 @@ def pytest_runtest_makereport(item: pytest.Item, call: pytest.CallInfo[None]) ->
         trials = item.stash.get(_TRIALS, [])
         if trials:
             report.sections.append(("athome trials", _trial_lines(item, trials)))
+            failed = item.config.stash.setdefault(_FAILED, [])
+            failed.extend((item.nodeid, t) for t in trials)
     return report
+
+
+def pytest_terminal_summary(terminalreporter: Any, exitstatus: int, config: pytest.Config) -> None:
+    """One line per trial of a failed test: the test, the seed and the command rerunning it."""
+    failed = config.stash.get(_FAILED, [])
+    if not failed:
+        return
+    terminalreporter.write_sep("=", "athome: trials of failed tests (rerun one alone)")
+    for nodeid, t in failed:
+        terminalreporter.write_line(f"{nodeid}: {t.task} seed {t.seed}: {t.rerun_command}")
 
 
 def _trial_lines(item: pytest.Item, trials: list[Trial]) -> str:

@@ -59,6 +59,10 @@ def test_a_failing_sweep_names_the_seed_and_the_rerun_commands(tmp_path: Path) -
     rerun = "athome run inspection --scenario apartment_inspection --seed 2 --rules 2026"
     assert f"rerun alone: {rerun} --record runs/inspection-seed2" in text
     assert "rerun this test: pytest 'test_inner.py::test_sweep[seed2]' --athome-seeds 2" in text
+    assert "athome: trials of failed tests (rerun one alone)" in text
+    summary = text[text.index("athome: trials of failed tests") :]
+    assert f"test_inner.py::test_sweep[seed2]: inspection seed 2: {rerun}" in summary
+    assert "test_sweep[seed1]" not in summary
     # a plain assert still gets the trial's section
     assert "inspection seed 3: SUCCESS 300/300" in text
     assert (tmp_path / "rec" / "test_inner.py_test_sweep_seed2" / "inspection-seed2").is_dir()
