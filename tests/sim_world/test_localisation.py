@@ -85,6 +85,12 @@ def test_the_port_reports_the_believed_pose_and_sensors_follow_it() -> None:
     handle = robot.base.navigate_to(Pose2D(4.0, 2.6, 0.0))
     wait(world, handle, 40.0)
     world.run_for(0.1)
+    for _ in range(20):  # on to a step where laser (7.5 Hz) and camera (10 Hz) both captured
+        scan, frame = robot.laser.latest_scan(), robot.camera.latest_frame()
+        if (scan is not None and frame is not None and scan.stamp_s == pytest.approx(world.t_s)
+                and frame.stamp_s == pytest.approx(world.t_s)):  # fmt: skip
+            break
+        world.run_for(0.05)
     truth = world.robot_xyth()
     pose = robot.base.pose()
     off_m = math.hypot(pose.x_m - truth[0], pose.y_m - truth[1])
