@@ -47,6 +47,16 @@ def correction_gain(
     return (target / illuminant(rgb, p)).astype(np.float32)
 
 
+def unsaturated(pixels_rgb: np.ndarray, min_share: float = 0.25) -> np.ndarray:
+    """The pixels (N, 3) uint8 none of whose channels the sensor saturated, if they are at
+    least ``min_share`` of them (a saturated channel's true value is unknown, so its hue is
+    wrong: a bright orange with its red clipped reads as yellow); else all of them (a
+    white shirt in a bright room is saturated everywhere)."""
+    ok = pixels_rgb.max(axis=-1) < SATURATED
+    n = int(ok.sum())
+    return pixels_rgb[ok] if n >= max(1, min_share * pixels_rgb.shape[0]) else pixels_rgb
+
+
 def corrected(pixels_rgb: np.ndarray, gain: np.ndarray) -> np.ndarray:
     """``pixels_rgb`` (..., 3) uint8 times ``gain``, as float32 RGB in [0, 1] and beyond (not
     clipped again). A channel the sensor saturated (at or above :data:`SATURATED`) was at

@@ -23,7 +23,7 @@ from skills.perception.body3d import Body3D, body_parts_3d
 from skills.perception.candidates import MIN_CERTAINTY, certainty, select_candidates
 from skills.perception.clothing_colour import region_colour
 from skills.perception.clothing_regions import clothing_regions
-from skills.perception.colour_constancy import corrected, correction_gain
+from skills.perception.colour_constancy import corrected, correction_gain, unsaturated
 from skills.perception.colour_names import ColourName
 from skills.perception.flat_filter import FlatFilter
 from skills.perception.hand_posture import HandPosture, hand_posture
@@ -182,9 +182,9 @@ def perceive_frame(
                 kp, (h, w), frame.depth_m, part_depths_m=body.optical_m[:, 2]
             )
             if shirt.size:
-                upper = region_colour(corrected(flat_rgb[shirt], gain))
+                upper = region_colour(corrected(unsaturated(flat_rgb[shirt]), gain))
             if trousers.size:
-                lower = region_colour(corrected(flat_rgb[trousers], gain))
+                lower = region_colour(corrected(unsaturated(flat_rgb[trousers]), gain))
         out.append(
             PersonPercept(
                 keypoints=kp,

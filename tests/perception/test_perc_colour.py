@@ -119,3 +119,16 @@ def test_depth_keeps_the_body_and_drops_what_is_behind() -> None:
     u = shirt % 320
     assert shirt.size > 50 and u.min() >= 90 and u.max() <= 110
     assert clothing_regions(np.zeros((18, 3)), (240, 320))[0].size == 0
+
+
+def test_saturated_pixels_are_left_out_when_enough_others_remain() -> None:
+    from skills.perception.colour_constancy import unsaturated
+
+    px = np.array([[255, 200, 0]] * 5 + [[200, 120, 0]] * 5, dtype=np.uint8)
+    assert unsaturated(px).tolist() == [[200, 120, 0]] * 5
+    white = np.array([[255, 255, 250]] * 9 + [[200, 200, 200]], dtype=np.uint8)
+    assert unsaturated(white).shape[0] == 10  # saturated nearly everywhere: keep them all
+    # A saturated white under a warm cast does not turn blue once the cast is removed.
+    gain = np.array([0.8, 0.9, 1.2], dtype=np.float32)
+    out = corrected(np.array([[255, 255, 200]], dtype=np.uint8), gain)[0]
+    assert out[0] == pytest.approx(out[2]) and out[1] == pytest.approx(out[2])
