@@ -8,14 +8,17 @@ The factory takes :class:`AdapterOptions` and returns an
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
-from typing import Any, Protocol
+from typing import TYPE_CHECKING, Any, Protocol
 
 from executive.events import EventSink
 from executive.port import RobotPort
 from executive.scoring import Referee, ScoreSheet
 from world_model.places import SemanticMap
+
+if TYPE_CHECKING:
+    from executive.task import TaskDefinition
 
 
 class AdapterError(RuntimeError):
@@ -56,3 +59,43 @@ class AdapterSession(Protocol):
 
 
 AdapterFactory = Callable[[AdapterOptions], AdapterSession]
+
+
+@dataclass(frozen=True)
+class TrialOverrides:
+    """What a session's scenario says about the trial (None: the task's default): a session
+    offers them with an optional ``trial_overrides()`` method; ``source`` names the file."""
+
+    rules: str | None = None
+    time_limit_s: float | None = None
+    source: str = ""
+
+
+def honour_trial(
+    task: TaskDefinition,
+    factory: AdapterFactory,
+    options: AdapterOptions,
+    session: AdapterSession,
+    *,
+    rules_given: bool,
+) -> tuple[AdapterSession, str, float | None]:
+    """Apply the session's :class:`TrialOverrides`: ``(session, rules, time_limit_s)``.
+
+    The scenario's rules replace ``options.rules`` unless the caller chose them
+    (``rules_given``); then the session is made again with that rulebook's score sheet, so
+    the referee scores by it. Rules the task does not support are a :class:`ScenarioError`
+    naming the file either way. ``time_limit_s`` is the scenario's (None: the sheet's).
+    """
+    get = getattr(session, "trial_overrides", None)
+    trial = get() if callable(get) else TrialOverrides()
+    if trial.rules is not None and trial.rules not in task.rules:
+        session.close()
+        raise ScenarioError(
+            f"{trial.source}: trial.rules: task {task.name!r} does not support rules "
+            f"{trial.rules!r} (supported: {', '.join(task.rules)})"
+        )
+    if trial.rules is None or rules_given or trial.rules == options.rules:
+        return session, options.rules, trial.time_limit_s
+    session.close()
+    chosen = replace(options, rules=trial.rules, score_sheet=task.score_sheet(trial.rules))
+    return factory(chosen), trial.rules, trial.time_limit_s

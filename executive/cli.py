@@ -23,7 +23,7 @@ from importlib.metadata import entry_points
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from executive.adapter import AdapterError, AdapterOptions, ScenarioError
+from executive.adapter import AdapterError, AdapterOptions, ScenarioError, honour_trial
 from executive.registry import RegistryError, load_adapter, load_task, task_names
 from executive.scoring import ScoreSheetError
 from executive.task import TaskContext, TaskDefinition
@@ -197,16 +197,20 @@ def cmd_run(args: argparse.Namespace) -> int:
     try:
         sheet = task.score_sheet(rules)
         factory = load_adapter(args.adapter)
-        session = factory(
-            AdapterOptions(
-                task=task.name,
-                rules=rules,
-                score_sheet=sheet,
-                scenario=args.scenario,
-                default_scenario=task.default_scenario,
-                seed=args.seed,
-            )
+        options = AdapterOptions(
+            task=task.name,
+            rules=rules,
+            score_sheet=sheet,
+            scenario=args.scenario,
+            default_scenario=task.default_scenario,
+            seed=args.seed,
         )
+        session = factory(options)
+        session, rules, time_limit_s = honour_trial(  # the scenario's trial: {rules, time_limit_s}
+            task, factory, options, session, rules_given=args.rules is not None
+        )
+        if time_limit_s is not None:
+            config = dataclasses.replace(config, time_limit_s=time_limit_s)
     except (ScenarioError, RegistryError, ScoreSheetError) as exc:
         raise CliError(str(exc), EXIT_USAGE) from exc
     except AdapterError as exc:

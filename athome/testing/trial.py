@@ -22,7 +22,7 @@ import numpy as np
 from athome.testing.assertions import TrialAssertions
 from athome.testing.scenarios import Scenario, write_scenario
 from executive import events as ev
-from executive.adapter import AdapterOptions
+from executive.adapter import AdapterOptions, honour_trial
 from executive.registry import load_adapter, load_task, task_names
 from executive.runner import RunConfig, Runner, TrialResult
 from executive.task import TaskDefinition
@@ -291,6 +291,7 @@ def run_trial(
     already hold a trace). The trial is always recorded: the trace is what a Trial reads.
     """
     definition = load_task(task) if isinstance(task, str) else task
+    rules_given = rules is not None
     rules = rules or definition.default_rules
     record = (
         Path(tempfile.mkdtemp(prefix=f"athome-{definition.name}-"))
@@ -306,20 +307,22 @@ def run_trial(
     else:
         scenario_arg, label = Path(scenario), str(scenario)
     factory = load_adapter(adapter)
-    session = factory(
-        AdapterOptions(
-            task=definition.name,
-            rules=rules,
-            score_sheet=definition.score_sheet(rules),
-            scenario=scenario_arg,
-            default_scenario=definition.default_scenario,
-            seed=seed,
-        )
+    options = AdapterOptions(
+        task=definition.name,
+        rules=rules,
+        score_sheet=definition.score_sheet(rules),
+        scenario=scenario_arg,
+        default_scenario=definition.default_scenario,
+        seed=seed,
     )
+    session, rules, scenario_limit_s = honour_trial(  # the scenario's trial: {rules, time_limit_s}
+        definition, factory, options, factory(options), rules_given=rules_given
+    )
+    limit_s = scenario_limit_s if time_limit_s is None else time_limit_s
     try:
         runner = Runner(
             definition, session, rules=rules, seed=seed, scenario=label, params=params,
-            config=RunConfig(tick_hz=tick_hz, time_limit_s=time_limit_s, record_dir=record),
+            config=RunConfig(tick_hz=tick_hz, time_limit_s=limit_s, record_dir=record),
             adapter=None if adapter == "sim" else adapter,
         )  # fmt: skip
         result: TrialResult = runner.run()

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from executive.adapter import AdapterError, AdapterOptions, ScenarioError
+from executive.adapter import AdapterError, AdapterOptions, ScenarioError, TrialOverrides
 from executive.events import EventSink
 from sim_adapters.sim.referee import SimReferee
 from sim_adapters.sim.robot import SimRobot
@@ -51,6 +51,13 @@ class SimSession:
         if self.scenario.trial is not None:
             out["trial"] = self.scenario.trial.model_dump(exclude_none=True)
         return out
+
+    def trial_overrides(self) -> TrialOverrides:
+        """The scenario's ``trial.rules`` and ``trial.time_limit_s`` (see executive.adapter)."""
+        trial = self.scenario.trial
+        if trial is None:
+            return TrialOverrides(source=self.source)
+        return TrialOverrides(trial.rules, trial.time_limit_s, self.source)
 
     def task_params(self) -> dict[str, Any]:
         """The scenario's ``trial.params`` (the runner validates them with the task's model)."""
