@@ -250,3 +250,14 @@ def test_a_start_beside_a_doorway_is_fine() -> None:
     # in the entrance gap (0.5..1.4 on y = 0): no wall there, only the (closed) door
     scenario = parse_scenario(_replaced("start: [1.5, 1, 3.14]", "start: [0.95, 0.3, 3.14]"), "a")
     assert scenario.person("referee").start == (0.95, 0.3, 3.14)
+
+
+def test_a_long_value_is_never_echoed_whole() -> None:
+    huge = "x" * 500_000
+    for old, new in (
+        ("{do: open_door, door: entrance}", f"{{do: open_door, door: {huge}}}"),
+        ("colour: blue", f"colour: {huge}"),
+        ("{do: open_door, door: entrance}", f"{{do: go_to, target: [{', '.join(['1'] * 5000)}]}}"),
+    ):
+        message = _error(_replaced(old, new))
+        assert len(message) <= 1000, (new[:40], len(message))

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from sim_adapters.sim.scenario.strict import short
+
 COLOURS: dict[str, tuple[int, int, int]] = {
     "black": (0, 0, 0),
     "white": (255, 255, 255),
@@ -65,5 +67,5 @@ def check_colour(name: str, table: dict[str, tuple[int, int, int]] = COLOURS) ->
     """``name`` lower-cased if it is in ``table``; else ValueError listing the known names."""
     key = name.strip().lower()
     if key not in table:
-        raise ValueError(f"unknown colour {name!r} (known: {', '.join(table)})")
+        raise ValueError(f"unknown colour {short(name)} (known: {', '.join(table)})")
     return key

@@ -8,7 +8,6 @@ Every problem is an :class:`executive.adapter.ScenarioError` whose message is on
 from __future__ import annotations
 
 import re
-import reprlib
 import types
 import typing
 from pathlib import Path
@@ -22,6 +21,7 @@ from executive.adapter import ScenarioError
 from sim_adapters.sim.scenario.checks import FieldProblem
 from sim_adapters.sim.scenario.schema import Scenario
 from sim_adapters.sim.scenario.steps import STEP_KINDS
+from sim_adapters.sim.scenario.strict import short
 
 SCENARIO_DIR = Path(__file__).resolve().parents[1] / "scenarios"
 """Where shipped scenarios live, inside the ``sim_adapters.sim`` package (package data, so a
@@ -31,6 +31,8 @@ MAX_FILE_BYTES = 1_000_000
 """A scenario file larger than this is refused unread (the shipped apartment is ~9 kB)."""
 MAX_NESTING = 64
 """Deepest nesting of YAML lists and mappings accepted (a scenario needs under 10)."""
+MAX_MESSAGE_CHARS = 1000
+"""Longest error message [characters]; longer ones (a long name echoed back) are cut."""
 ALIAS_BUDGET_NODES = 10_000
 """How many YAML nodes the aliases (``*name``) of one file may add in all when expanded;
 more is refused before anything is built (a "billion laughs" file expands to 10^9)."""
@@ -247,9 +249,16 @@ def _validate(data: dict[str, Any], source: str) -> Scenario:
         errors = exc.errors(include_url=False)
         n = len(errors) - 1
         more = f" (and {n} more problem{'s' if n > 1 else ''})" if n else ""
-        raise ScenarioError(f"{source}: {format_error(errors[0])}{more}") from None
+        raise ScenarioError(_capped(f"{source}: {format_error(errors[0])}", more)) from None
     except FieldProblem as exc:
-        raise ScenarioError(f"{source}: {exc.path}: {exc.problem}") from None
+        raise ScenarioError(_capped(f"{source}: {exc.path}", f": {exc.problem}")) from None
+
+
+def _capped(head: str, tail: str) -> str:
+    """``head + tail`` on one line of at most :data:`MAX_MESSAGE_CHARS` (a name from the file
+    may be long: the end is cut, not the file and field at the start)."""
+    text = " ".join((head + tail).split())
+    return text if len(text) <= MAX_MESSAGE_CHARS else text[: MAX_MESSAGE_CHARS - 3] + "..."
 
 
 def parse_scenario(text: str, source: str) -> Scenario:
@@ -282,15 +291,7 @@ def _yaml_type(value: Any) -> str:
     }.get(type(value), type(value).__name__)
 
 
-_REPR = reprlib.Repr()
-_REPR.maxlevel, _REPR.maxdict, _REPR.maxlist, _REPR.maxtuple = 2, 4, 4, 4
-_REPR.maxstring = _REPR.maxother = 60
-
-
-def _short(value: Any, limit: int = 60) -> str:
-    """A bounded ``repr`` (at most ``limit`` characters, however large or deep ``value``)."""
-    text = _REPR.repr(value)
-    return text if len(text) <= limit else text[: limit - 3] + "..."
+_short = short
 
 
 def _path(loc: tuple[int | str, ...]) -> str:
@@ -367,7 +368,7 @@ def format_error(error: ErrorDetails) -> str:
         return f"{path}.do: missing step kind 'do' (one of: {', '.join(STEP_KINDS)})"
     if kind == "union_tag_invalid":
         tag = error.get("ctx", {}).get("tag", value)
-        return f"{path}.do: unknown step kind {tag!r} (known: {', '.join(STEP_KINDS)})"
+        return f"{path}.do: unknown step kind {_short(tag)} (known: {', '.join(STEP_KINDS)})"
     if kind == "finite_number":
         return f"{path}: must be a finite number, got {_short(value)}"
     if kind in ("model_type", "model_attributes_type", "dict_type"):

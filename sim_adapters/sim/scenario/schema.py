@@ -27,7 +27,7 @@ from sim_adapters.sim.scenario.colours import HAIR_COLOURS, SKIN_COLOURS, check_
 from sim_adapters.sim.scenario.laser_profiles import DEFAULT_PROFILE, PROFILE_FIELDS, with_profile
 from sim_adapters.sim.scenario.shapes import box_polygon, cut_doors, polygon_area_m2
 from sim_adapters.sim.scenario.steps import Step
-from sim_adapters.sim.scenario.strict import Bool, Float, Int
+from sim_adapters.sim.scenario.strict import Bool, Float, Int, short
 from world_model.geometry import Pose2D
 from world_model.places import (
     Door,
@@ -251,7 +251,7 @@ def _capability(value: Any) -> Capability:
         return Capability(value)
     except ValueError:
         valid = ", ".join(c.value for c in Capability)
-        raise ValueError(f"unknown capability {value!r} (valid: {valid})") from None
+        raise ValueError(f"unknown capability {short(value)} (valid: {valid})") from None
 
 
 class HeadSpec(Spec):

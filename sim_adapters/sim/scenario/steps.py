@@ -11,7 +11,7 @@ from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, PlainValidator, model_validator
 
-from sim_adapters.sim.scenario.strict import Float, Int
+from sim_adapters.sim.scenario.strict import Float, Int, short
 
 Point = tuple[Float, Float]
 
@@ -33,7 +33,9 @@ def _target(value: Any) -> str | Point:
         and all(math.isfinite(v) for v in value)
     ):
         return (float(value[0]), float(value[1]))
-    raise ValueError(f"must be a location name or an [x, y] point of finite numbers, got {value!r}")
+    raise ValueError(
+        f"must be a location name or an [x, y] point of finite numbers, got {short(value)}"
+    )
 
 
 Target = Annotated[str | Point, PlainValidator(_target)]
