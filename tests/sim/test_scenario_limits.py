@@ -261,3 +261,10 @@ def test_a_long_value_is_never_echoed_whole() -> None:
     ):
         message = _error(_replaced(old, new))
         assert len(message) <= 1000, (new[:40], len(message))
+
+
+def test_a_very_deep_line_is_refused_fast() -> None:
+    started = time.perf_counter()
+    message = _error(_replaced("name: minimal", "name: " + "[" * 100_000 + "]" * 100_000))
+    assert time.perf_counter() - started < 1.0
+    assert "nested deeper than 64 levels" in message, message

@@ -10,6 +10,7 @@ from __future__ import annotations
 import re
 import types
 import typing
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -119,16 +120,33 @@ def _read_text(path: Path) -> str:
         raise ScenarioError(f"{path}: cannot read: {exc.strerror or exc}") from None
 
 
+_EVENT_LOADER: Any = getattr(yaml, "CSafeLoader", None) or yaml.SafeLoader
+"""libyaml's parser for the shape pass when installed: PyYAML's own scanner is quadratic in
+the flow nesting depth (a line of 1000 ``[`` takes it seconds); events are the same."""
+
+
 def _check_shape(text: str, source: str) -> None:
     """Refuse, from the event stream alone (nothing built, no recursion), a file too large,
     nested deeper than :data:`MAX_NESTING` or whose aliases expand past
     :data:`ALIAS_BUDGET_NODES`."""
     if len(text) > MAX_FILE_BYTES:
         raise ScenarioError(f"{source}: file too large (over {MAX_FILE_BYTES:,} characters)")
+    try:
+        _check_events(yaml.parse(text, Loader=_EVENT_LOADER), source)
+    except yaml.MarkedYAMLError as exc:
+        if "nesting depth" not in str(exc.problem):  # PyYAML words syntax errors as documented
+            _check_events(yaml.parse(text, Loader=_StrictLoader), source)
+            return
+        mark = exc.problem_mark
+        where = f"line {mark.line + 1}, column {mark.column + 1}" if mark else "YAML"
+        raise ScenarioError(f"{source}: {where}: nested deeper than {MAX_NESTING} levels") from None
+
+
+def _check_events(events: Iterator[yaml.Event], source: str) -> None:
     sizes: dict[str, int] = {}  # anchor -> nodes in its expansion
     stack: list[list[Any]] = []  # open collections: [anchor, nodes so far]
     added = 0
-    for event in yaml.parse(text, Loader=_StrictLoader):
+    for event in events:
         if isinstance(event, yaml.CollectionStartEvent):
             if len(stack) >= MAX_NESTING:
                 mark = event.start_mark
