@@ -25,8 +25,9 @@ SCALE = 2  # images are small (320x240): draw them twice as large
 
 
 def laser_points_map(scan: LaserScan) -> np.ndarray:
-    """Finite returns of a scan as (N, 2) map-frame points [m]."""
-    ok = np.isfinite(scan.ranges_m)
+    """Measured returns of a scan (``valid_mask``: no zeros, error codes or infinities) as
+    (N, 2) map-frame points [m]."""
+    ok = scan.valid_mask()
     r = scan.ranges_m[ok].astype(np.float64)
     a = scan.angles_rad()[ok]
     pts = np.stack([r * np.cos(a), r * np.sin(a), np.zeros_like(r), np.ones_like(r)])

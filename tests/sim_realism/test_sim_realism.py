@@ -8,12 +8,23 @@ percentile band (``realism.compare``).
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
+from executive.bags import read_laser_scans
 from sim_adapters.sim.realism.compare import MEDIAN_TOLERANCE, band, compare
-from sim_adapters.sim.realism.leg_stats import Measurements, Statistic, statistics
+from sim_adapters.sim.realism.leg_stats import (
+    LabelledScan,
+    Measurements,
+    Statistic,
+    measure,
+    statistics,
+)
+from sim_adapters.sim.realism.real_set import DEMO_BAG, DEMO_TOPIC
 from sim_adapters.sim.realism.sim_set import SimSetConfig, sim_set
+from sim_adapters.sim.scenario.schema import LaserSpec
 
 NAMES = [s.name for s in statistics(Measurements())]
 
@@ -51,3 +62,19 @@ def test_the_simulated_set_is_seeded() -> None:
     for s in a:
         (legs,) = s.people
         assert legs.shape == (2, 2) and np.all(np.hypot(*legs.T) < 6.0)
+
+
+def test_demo_scanner_profile_against_the_demo_bag(data_dir: Path) -> None:
+    """The 512-beam profile (no labels in its bag): repeated neighbours, wall noise and the
+    REP 117 encoding as the demo bag has them."""
+    demo = [LabelledScan(s, (), "demo") for s in read_laser_scans(data_dir / DEMO_BAG, DEMO_TOPIC)]
+    real = {s.name: s for s in statistics(measure(demo))}
+    cfg = SimSetConfig(sequences=20, laser=LaserSpec(profile="hokuyo_512"))
+    scans = sim_set(cfg)
+    sim = {s.name: s for s in statistics(measure(scans))}
+    for name in ("identical neighbouring ranges", "wall noise sigma at 1-5 m"):
+        lo, hi = band(real[name])
+        assert lo <= sim[name].value <= hi, (name, sim[name].value, lo, hi)
+    r = np.concatenate([s.scan.ranges_m for s in scans])
+    assert not np.any(r == 0.0) and np.isposinf(r).any()
+    assert 0.001 < np.isnan(r).mean() < 0.02  # the bag: 0.7 % nan
