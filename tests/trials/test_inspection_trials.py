@@ -129,7 +129,7 @@ def test_inspection_makes_the_decisions_of_its_golden_trace(athome_trial) -> Non
     athome_trial.golden(trial, GOLDEN, pose_tol_m=0.25, time_tol_s=1.0)
 
 
-@pytest.mark.athome_seeds("1-4")
+@pytest.mark.athome_seeds("3-4")  # seeds 1, 2 and 7 are in test_inspection_succeeds_in_order
 def test_inspection_sweep_scores_full_marks(athome_trial, athome_seed: int) -> None:  # type: ignore[no-untyped-def]
     trial = athome_trial("inspection")
     assert trial.seed == athome_seed
