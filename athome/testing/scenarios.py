@@ -19,6 +19,7 @@ from pathlib import Path
 from typing import Any
 
 import yaml
+from pydantic import BaseModel
 
 from executive.adapter import ScenarioError
 from sim_adapters.sim.scenario import (
@@ -62,12 +63,26 @@ def _parse(data: Mapping[str, Any], source: str) -> Scenario:
     return parse_scenario(text, source)
 
 
+def _plain(value: Any) -> Any:
+    """``value`` with scenario models (``SpeechSpec(...)``, ``PersonSpec(...)``) turned into
+    the mappings a file would hold, so overrides may be typed objects as well as data."""
+    if isinstance(value, BaseModel):
+        return value.model_dump(mode="json", by_alias=True, warnings=False)
+    if isinstance(value, Mapping):
+        return {k: _plain(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [_plain(v) for v in value]
+    return value
+
+
 def derive(base: Scenario, override: Mapping[str, Any], *, name: str | None = None) -> Scenario:
     """``base`` with ``override`` deep-merged onto it (as ``extends`` does), validated.
 
-    ``name`` renames the result (default: ``<base>+override``).
+    Values may be plain data or scenario models (``{"speech": SpeechSpec(error_rate=0)}``; a
+    model replaces the whole mapping it stands for, defaults included). ``name`` renames the
+    result (default: ``<base>+override``).
     """
-    data = deep_merge(scenario_data(base), dict(override))
+    data = deep_merge(scenario_data(base), _plain(dict(override)))
     data["name"] = name or str(override.get("name") or f"{base.name}+override")
     return _parse(data, f"<derived from {base.name}>")
 

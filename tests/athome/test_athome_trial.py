@@ -133,6 +133,8 @@ def test_overrides_are_validated_like_files() -> None:
     quiet = derive(base, {"speech": {"error_rate": 0.0}})
     assert quiet.speech.error_rate == 0.0 and base.speech.error_rate == 0.1
     assert quiet.arena == base.arena
+    typed = derive(base, {"speech": base.speech.model_copy(update={"error_rate": 0.0})})
+    assert typed.speech == quiet.speech
     with pytest.raises(ScenarioError, match=r"speech\.error_rate: .*less than or equal to 1"):
         derive(base, {"speech": {"error_rate": 2}})
     with pytest.raises(ScenarioError, match=r"robot\.wheels: unknown field"):
