@@ -51,6 +51,7 @@ class ScoreSheet(BaseModel):
 
     task: str
     rules: str
+    source: str | None = Field(default=None, description="where the sheet was transcribed from")
     time_limit_s: float = Field(gt=0)
     items: tuple[ScoreItem, ...]
 
