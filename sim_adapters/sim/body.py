@@ -300,7 +300,7 @@ class _Local:
 
     __slots__ = (
         "body", "j", "posture", "wheelchair", "h", "sw", "hip_half", "thigh", "shin",
-        "upper_arm", "forearm", "head_r", "hand_target", "hip_z", "j_map",
+        "upper_arm", "forearm", "head_r", "hand_target", "hip_z", "j_map", "leg_shape",
     )  # fmt: skip
 
     def __init__(self, body: Body) -> None:
@@ -322,6 +322,7 @@ class _Local:
         # Hand targets set by a walking aid (None: the arm pose decides).
         self.hand_target: list[Vec | None] = [None, None]  # right, left
         self.j_map: np.ndarray | None = None
+        self.leg_shape: LegShape | None = None
 
 
 _F: Vec = (1.0, 0.0, 0.0)
@@ -343,7 +344,8 @@ def _gait_feet(sk: _Local) -> tuple[Vec, Vec, float]:
     df, dl = math.cos(st.gait_dir_rad), math.sin(st.gait_dir_rad)
     s, c = math.sin(st.gait_phase_rad), math.cos(st.gait_phase_rad)
     fwd = min(1.0, 2.0 * walk) * df * df  # how much walking narrows the feet (forward only)
-    stand = 0.5 * body_leg_shape(sk.body).stance_at_m(st.t_s)
+    sk.leg_shape = body_leg_shape(sk.body)
+    stand = 0.5 * sk.leg_shape.stance_at_m(st.t_s)
     half = stand + (WALK_FOOT_HALF_M - stand) * fwd
     ankle_z = ANKLE_Z * h
     amp = st.stride_m
@@ -686,6 +688,7 @@ _LEG_ROWS = np.array(
 )
 _LEG_CUT_ROWS = np.array([i for i, s in enumerate(_SEGMENTS) if s[0].startswith(("thigh", "shin"))])
 _NOT_LEG_ROWS = np.array([i for i in range(len(_SEGMENTS)) if i not in set(_LEG_CUT_ROWS)])
+_NO_CIRCLES = np.zeros((0, 3))
 _LEG_ONLY_SHOE_ROWS = np.array(
     [k for k, i in enumerate(_LEG_ROWS) if _SEGMENTS[i][0].startswith("shoe")]
 )
@@ -849,6 +852,8 @@ def _body_sections(
         return sk, _capsule_circles(a[rows], b[rows], r[rows], height_m)
     sk.j_map = j
     if shaped_legs and sk.posture is Posture.STANDING:
+        if height_m > SWING_LIFT_M + 2.0 * SHOE_RADIUS * sk.h:  # above the shoes
+            return sk, _NO_CIRCLES
         a, b, r = _segment_arrays(sk, j, legs_only=True)
         shoes = _LEG_ONLY_SHOE_ROWS
         return sk, _capsule_circles(a[shoes], b[shoes], r[shoes], height_m)
@@ -906,7 +911,7 @@ def _params_leg_shape(p: BodyParams) -> LegShape:
 def _leg_ellipses(sk: _Local, j: np.ndarray, height_m: float) -> list[tuple[float, ...]]:
     """A standing body's thighs and shins cut at ``height_m`` as ellipses
     ``(x, y, facing, half_width, half_depth, lean_x, lean_y)`` (see :mod:`.leg_shape`)."""
-    shape = body_leg_shape(sk.body)
+    shape = sk.leg_shape if sk.leg_shape is not None else body_leg_shape(sk.body)
     facing = sk.body.state.theta_rad
     out: list[tuple[float, ...]] = []
     for ia, ib in _LEG_CUT_JOINTS:
@@ -954,7 +959,8 @@ def laser_scene(bodies: Sequence[Body], height_m: float) -> LaserScene:
             ells = _leg_ellipses(sk, sk.j_map.tolist(), height_m)
             ellipses += ells
             o_owner += [body.id] * (len(ells) * OUTLINE_VERTICES)
-            reflect += [body_leg_shape(body).reflectivity] * (len(ells) * OUTLINE_VERTICES)
+            shape = sk.leg_shape if sk.leg_shape is not None else body_leg_shape(body)
+            reflect += [shape.reflectivity] * (len(ells) * OUTLINE_VERTICES)
         parts = _aid_parts(sk)
         if parts is not None:
             ca, sa = _aid_cut(parts, body.state, height_m)

@@ -143,7 +143,7 @@ def _bad_runs(
     art: ScannerArtefacts, seeds: np.ndarray, way: np.ndarray, draws: FaultDraws, n: int
 ) -> tuple[np.ndarray, np.ndarray]:
     """Beams ``(M,)`` of the bad-reading runs started at ``seeds`` and whether each reads as
-    an error (else no return); a beam in several runs takes the first one's kind. ``way``
+    an error (else no return); a beam in several runs takes the last one's kind. ``way``
     (per seed): 0 a run centred on its seed, +-1 a run from the seed that way, 2 the seed
     alone."""
     if seeds.shape[0] == 0:
@@ -156,8 +156,7 @@ def _bad_runs(
     beams = np.repeat(start - np.cumsum(length) + length, length) + np.arange(int(length.sum()))
     is_err = np.repeat(draws.kind[seeds] < art.error_share, length)
     keep = (beams >= 0) & (beams < n)
-    beams, first = np.unique(beams[keep], return_index=True)
-    return beams, is_err[keep][first]
+    return beams[keep], is_err[keep]
 
 
 def apply_faults(
@@ -220,9 +219,7 @@ def apply_faults(
     too_close = -np.inf if math.isinf(art.no_return_m) else art.error_codes_m[0]
     out = np.where(noisy < range_min_m, too_close, noisy)
     out[(noisy > range_max_m) | ~hit | (draws.dropout < noise.dropout_prob)] = art.no_return_m
-    seed = np.concatenate(seeds)
-    seed, first = np.unique(seed, return_index=True)
-    bad, is_err = _bad_runs(art, seed, np.concatenate(ways)[first], draws, n)
+    bad, is_err = _bad_runs(art, np.concatenate(seeds), np.concatenate(ways), draws, n)
     if bad.shape[0]:
         codes = np.asarray(art.error_codes_m)
         pick = np.minimum((draws.code[bad] * codes.shape[0]).astype(np.int64), codes.shape[0] - 1)
