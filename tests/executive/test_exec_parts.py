@@ -37,3 +37,17 @@ def test_a_skill_reaches_its_parts_typed() -> None:
     skill = Idle(bound_ctx(robot))
     assert skill.parts.base is robot.base
     assert skill.parts.speech_in is robot.speech_in
+
+
+def test_skills_and_tasks_need_no_union_attr_ignores() -> None:
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[2]
+    found = [
+        f"{path.relative_to(root)}:{i}"
+        for package in ("skills", "tasks", "athome")
+        for path in sorted((root / package).rglob("*.py"))
+        for i, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1)
+        if "type: ignore[union-attr]" in line
+    ]
+    assert not found, f"use self.parts / Parts(robot) instead: {', '.join(found)}"
