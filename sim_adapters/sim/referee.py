@@ -310,6 +310,10 @@ def default_registry() -> JudgeRegistry:
     reg.register("robot_stopped_at", RobotStoppedAt)
     reg.register("collision", CollisionJudge)
     reg.register("said_contains", SaidContains)
+    from sim_adapters.sim.judges_receptionist import JUDGES  # imports this module
+
+    for name, judge_type in JUDGES.items():
+        reg.register(name, judge_type)
     return reg
 
 

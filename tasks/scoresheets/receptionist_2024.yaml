@@ -11,31 +11,37 @@ items:
     points: 15
     times: 2
     what: "guide the guest to the other guests"
+    judge: {type: guide_to_room, room: living_room}
   - id: look_nav_direction
     kind: main
     points: 50
     times: 2
     what: "look in the direction of navigation or at the goal"
+    judge: {type: look_nav_direction}
   - id: introduce
     kind: main
     points: 50
     times: 2
     what: "introduce the new guest to every other guest and the host"
+    judge: {type: introduced, to: everyone}
   - id: offer_seat
     kind: main
     points: 100
     times: 2
     what: "offer a free seat to the new guest (point at it)"
+    judge: {type: guest_seated_as_offered}
   - id: look_at_talker
     kind: main
     points: 25
     times: 2
     what: "look at the person talking"
+    judge: {type: look_at_talker}
   - id: look_at_introduced
     kind: main
     points: 50
     times: 2
     what: "look at the person the guest is introduced to"
+    judge: {type: introduced, to: everyone, while_looking: true}
   - id: social_performance
     kind: main
     points: 50
@@ -61,6 +67,7 @@ items:
     points: 50
     times: 1
     what: "continue with a wrong name or drink"
+    judge: {type: wrong_info, names: [Adel, Angel, Axel, Charlie, Jane, Jules, Morgan, Paris, Robin, Simone], drinks: [water, cola, milk, orange juice, apple juice, tea, coffee, iced tea, lemonade, beer, wine, soda]}
   - id: inappropriate_gaze
     kind: penalty
     points: 50
@@ -71,6 +78,7 @@ items:
     points: 10
     times: 1
     what: "persistent gaze not in the direction of navigation while moving"
+    judge: {type: look_nav_direction, penalise: true, min_share: 0.5}
   - id: alternative_hri
     kind: deus
     points: 75

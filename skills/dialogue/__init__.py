@@ -1,0 +1,1 @@
+"""Dialogue with people: asking for facts and understanding misheard answers."""

@@ -1,0 +1,128 @@
+"""Ask a person for one fact (name, drink, interest) until the answer is certain.
+
+Each answer is matched against the vocabulary (:func:`best_match`). An answer is *sure* when
+its certainty reaches ``sure_at``; a less certain one is kept as a candidate and the robot asks
+again (``confirm=True``: naming what it understood, "Could you tell me your name again? I
+understood Robin."; ``confirm=False``: only repeating the question, for rulebooks that forbid
+non-essential confirmation questions). Two answers naming the same entry make it sure too. The
+robot never continues with an unsure value while it may still ask: after ``attempts`` questions
+it takes the best candidate if it heard one (``settled="best guess"``) or fails.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import ClassVar, Literal
+
+from executive import events
+from executive.port import ActionHandle, Capability, GoalStatus, Parts, Utterance
+from executive.skill import ExecutionResult, SkillBehaviour
+from executive.task import TaskContext
+from skills.dialogue.vocabulary_match import VocabularyMatch, best_match
+
+Topic = Literal["name", "drink", "interest"]
+
+QUESTIONS: dict[str, str] = {
+    "name": "What is your name?",
+    "drink": "What is your favourite drink?",
+    "interest": "What is your interest?",
+}
+WHAT: dict[str, str] = {"name": "your name", "drink": "your favourite drink",
+                        "interest": "your interest"}  # fmt: skip
+
+
+class AskFor(SkillBehaviour):
+    """Ask the person in front of the robot for ``topic``; the answer ends up in :attr:`value`."""
+
+    requires: ClassVar[tuple[Capability, ...]] = (Capability.SPEECH_OUT, Capability.SPEECH_IN)
+    waits_for_people: ClassVar[bool] = True
+
+    def __init__(
+        self,
+        ctx: TaskContext,
+        topic: Topic,
+        vocabulary: Sequence[str],
+        *,
+        confirm: bool,
+        attempts: int = 4,
+        sure_at: float = 0.8,
+        listen_s: float = 7.0,
+        question: str | None = None,
+        name: str | None = None,
+        timeout_s: float = 90.0,
+    ) -> None:
+        super().__init__(name or f"Ask for the {topic}", ctx, timeout_s)
+        if not vocabulary:
+            raise ValueError(f"AskFor {topic}: the vocabulary is empty")
+        self.topic = topic
+        self.vocabulary = tuple(vocabulary)
+        self.confirm = confirm
+        self.attempts = attempts
+        self.sure_at = sure_at
+        self.listen_s = listen_s
+        self.question = question or QUESTIONS[topic]
+        self.value: str | None = None
+        self.settled: str = ""
+        self._asked = 0
+        self._heard: list[VocabularyMatch] = []
+        self._speaking: ActionHandle[None] | None = None
+        self._listening: ActionHandle[Utterance] | None = None
+
+    def start(self) -> None:
+        self.value, self.settled, self._asked, self._heard = None, "", 0, []
+        self._ask(self.question)
+
+    def _ask(self, text: str) -> None:
+        self._asked += 1
+        self.ctx.emit(events.SAID, {"text": text})
+        self._speaking = self.track(Parts(self.ctx.robot).speech_out.say(text))
+        self._listening = None
+        self.feedback(f"asked for {self.topic} ({self._asked}/{self.attempts})")
+
+    def _again(self) -> str:
+        what = WHAT[self.topic]
+        if self.confirm and self._heard:
+            return f"Could you tell me {what} again? I understood {self._heard[-1].value}."
+        return f"Sorry, I did not understand. Could you tell me {what} again?"
+
+    def step(self) -> ExecutionResult | None:
+        if self._speaking is not None:
+            if not self._speaking.status.done:
+                return None
+            self._speaking = None
+            self._listening = self.track(self.parts.speech_in.listen(self.listen_s))
+            return None
+        handle = self._listening
+        assert handle is not None
+        if not handle.status.done:
+            return None
+        if handle.status is not GoalStatus.SUCCEEDED:
+            return ExecutionResult.failure(f"listening failed: {handle.message}")
+        utt = handle.result
+        match = None if utt is None else best_match(utt.text, self.vocabulary, utt.confidence)
+        self.ctx.emit(
+            events.HEARD,
+            {"text": None if utt is None else utt.text,
+             "confidence": None if utt is None else utt.confidence,
+             "topic": self.topic, "match": None if match is None else match.value,
+             "certainty": None if match is None else round(match.certainty, 3)},
+        )  # fmt: skip
+        if match is not None:
+            if match.certainty >= self.sure_at and match.runner_up < match.similarity:
+                return self._settle(match.value, "sure")
+            if any(h.value == match.value for h in self._heard):
+                return self._settle(match.value, "heard twice")
+            self._heard.append(match)
+        if self._asked < self.attempts:
+            self._ask(self._again())
+            return None
+        if self._heard:
+            best = max(self._heard, key=lambda h: h.certainty)
+            return self._settle(best.value, "best guess")
+        return ExecutionResult.failure(
+            f"did not understand the {self.topic} after {self._asked} questions"
+        )
+
+    def _settle(self, value: str, how: str) -> ExecutionResult:
+        self.value, self.settled = value, how
+        return ExecutionResult.success(f"{self.topic} is {value} ({how})")

@@ -1,0 +1,204 @@
+"""The Receptionist's own steps: thin behaviours over the skills whose targets are only known
+during the trial (the guest's track, the seat seen free, the names heard)."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+
+from executive.port import ActionHandle, Point3D, Pose2D
+from executive.skill import ExecutionResult, SkillBehaviour
+from executive.task import TaskContext
+from skills.dialogue.ask import AskFor, Topic
+from skills.gaze import LookAt, PointAt
+from skills.navigate import NavigateTo
+from skills.people_watch import FindFreeSeat, WaitForPersonNear
+from skills.speech import Say
+from tasks.receptionist.state import Person, Reception, head_of, remember
+from world_model.people import Role
+
+TALK_DISTANCE_M = 1.1
+"""How far from a guest the robot stops to talk [m]."""
+
+
+class LookAtSpot(LookAt):
+    """Look at a point decided when the step starts (fails if there is none)."""
+
+    def __init__(self, ctx: TaskContext, where: Callable[[], Point3D | None], name: str) -> None:
+        super().__init__(ctx, Point3D(0.0, 0.0, 0.0), name=name)
+        self.where = where
+        self._missing = False
+
+    def start(self) -> None:
+        point = self.where()
+        self._missing = point is None
+        if point is not None:
+            self.target = point
+            super().start()
+
+    def step(self) -> ExecutionResult | None:
+        if self._missing:
+            return ExecutionResult.failure("nobody to look at")
+        return super().step()
+
+
+class PointAtSpot(PointAt):
+    """Point at a point decided when the step starts."""
+
+    def __init__(self, ctx: TaskContext, where: Callable[[], Point3D | None], name: str) -> None:
+        super().__init__(ctx, Point3D(0.0, 0.0, 0.0), name=name)
+        self.where = where
+
+    def resolve(self) -> Point3D | str:
+        point = self.where()
+        return "nothing to point at" if point is None else point
+
+
+class SayNow(Say):
+    """Say a sentence composed when the step starts (from what the robot has learned)."""
+
+    def __init__(self, ctx: TaskContext, text: Callable[[], str], name: str) -> None:
+        super().__init__(ctx, "...", name=name, timeout_s=40.0)
+        self.compose = text
+
+    def send(self) -> ActionHandle[None]:
+        self.text = self.compose()
+        return super().send()
+
+
+class WatchDoor(WaitForPersonNear):
+    """Wait until a person is seen at the door spot; they become guest ``index``'s track."""
+
+    def __init__(self, ctx: TaskContext, state: Reception, index: int, at: str) -> None:
+        super().__init__(ctx, (0.0, 0.0), name=f"Wait for guest {index + 1} at the door")
+        self.state, self.index, self.at = state, index, at
+
+    def start(self) -> None:
+        pose = self.ctx.world.places.pose_of(self.at)
+        self.point = (pose.x_m, pose.y_m)
+        super().start()
+
+    def step(self) -> ExecutionResult | None:
+        result = super().step()
+        if result is not None and result.ok and self.person is not None:
+            guest = self.state.guest(self.index)
+            guest.track_id, guest.seated = self.person.id, False
+        return result
+
+
+class GoToGuest(NavigateTo):
+    """Drive to :data:`TALK_DISTANCE_M` in front of guest ``index``, facing them."""
+
+    def __init__(self, ctx: TaskContext, state: Reception, index: int) -> None:
+        super().__init__(ctx, Pose2D(0.0, 0.0, 0.0), name=f"Go to guest {index + 1}",
+                         tolerance_m=0.25)  # fmt: skip
+        self.state, self.index = state, index
+
+    def start(self) -> None:
+        head = head_of(self.ctx, self.state.guest(self.index))
+        pose = self.parts.base.pose()
+        if head is not None:
+            dx, dy = pose.x_m - head.x_m, pose.y_m - head.y_m
+            d = max(math.hypot(dx, dy), 1e-6)
+            stand = min(TALK_DISTANCE_M, d)
+            x, y = head.x_m + dx / d * stand, head.y_m + dy / d * stand
+            self.target = Pose2D(x, y, math.atan2(-dy, -dx))
+        else:
+            self.target = pose
+        super().start()
+
+
+class AskGuest(AskFor):
+    """Ask guest ``index`` for one fact and note the answer."""
+
+    def __init__(
+        self,
+        ctx: TaskContext,
+        state: Reception,
+        index: int,
+        topic: Topic,
+        vocabulary: Sequence[str],
+        *,
+        confirm: bool,
+        question: str | None = None,
+    ) -> None:
+        super().__init__(ctx, topic, vocabulary, confirm=confirm, question=question,
+                         name=f"Ask guest {index + 1} for the {topic}")  # fmt: skip
+        self.state, self.index = state, index
+
+    def _settle(self, value: str, how: str) -> ExecutionResult:
+        guest = self.state.guest(self.index)
+        setattr(guest, "drink" if self.topic == "drink" else self.topic, value)
+        return super()._settle(value, how)
+
+
+class FindSeatFor(FindFreeSeat):
+    """Find a free seat and keep it in the shared state; name the host on the way."""
+
+    def __init__(self, ctx: TaskContext, state: Reception, room: str) -> None:
+        super().__init__(ctx, room, survey=True, name="Look at the seats")
+        self.state = state
+
+    def start(self) -> None:
+        self.state.seat_point, self.state.seat_id = None, None
+        super().start()
+
+    def step(self) -> ExecutionResult | None:
+        result = super().step()
+        if result is not None and result.ok:
+            self.state.seat_point, self.state.seat_id = self.seat_point, self.seat
+        return result
+
+
+class WatchSeatTaken(WaitForPersonNear):
+    """After pointing: wait until someone sits on the offered seat; that is the guest."""
+
+    def __init__(self, ctx: TaskContext, state: Reception, index: int) -> None:
+        super().__init__(ctx, (0.0, 0.0), within_m=0.5, timeout_s=25.0,
+                         name=f"Watch guest {index + 1} sit down")  # fmt: skip
+        self.state, self.index = state, index
+        self.waits_for_people = True
+
+    def start(self) -> None:
+        p = self.state.seat_point
+        self.point = (p.x_m, p.y_m) if p is not None else (math.nan, math.nan)
+        super().start()
+
+    def step(self) -> ExecutionResult | None:
+        result = super().step()
+        if result is not None and result.ok and self.person is not None:
+            guest = self.state.guest(self.index)
+            remember(self.ctx, guest, self.person, Role.GUEST)
+            guest.seated = True
+        return result
+
+
+class FindHost(SkillBehaviour):
+    """Name the host, if the robot has not yet: the unnamed person seen in the room who is no
+    guest (the seats were just looked at)."""
+
+    def __init__(self, ctx: TaskContext, state: Reception, room: str) -> None:
+        super().__init__("Recognise the host", ctx, 5.0)
+        self.state, self.room = state, room
+
+    def step(self) -> ExecutionResult | None:
+        host = self.state.host
+        if host.track_id is not None and host.track_id in self.ctx.world.people:
+            return ExecutionResult.success("host already known")
+        exclude = {g.track_id for g in self.state.guests}
+        since = self.ctx.now_s() - 20.0
+        for track in self.ctx.world.people.in_room(self.room, self.ctx.world.places):
+            if track.name is None and track.id not in exclude and track.last_seen_s >= since:
+                remember(self.ctx, host, track, Role.HOST)
+                host.seated = True
+                return ExecutionResult.success(f"host is person {track.id}")
+        return ExecutionResult.failure(f"nobody unnamed seen in {self.room}")
+
+
+def introduction(who: Person, to: Person) -> str:
+    """Introduce ``who`` to ``to`` (said while looking at ``to``)."""
+    return (
+        f"{to.name}, this is {who.name}. {who.name}'s favourite drink is {who.drink}."
+        if to.name is not None
+        else f"This is {who.name}. {who.name}'s favourite drink is {who.drink}."
+    )
