@@ -18,12 +18,14 @@ from world_model.people import (
     Role,
     WalkingAid,
 )
+from world_model.people_tracker import PeopleTracker, TrackerConfig
 from world_model.places import SemanticMap
 
 __all__ = [
     "Clothing",
     "PeopleEvent",
     "PeopleModel",
+    "PeopleTracker",
     "PersonObservation",
     "PersonTrack",
     "Point3D",
@@ -31,6 +33,7 @@ __all__ = [
     "Posture",
     "Role",
     "SemanticMap",
+    "TrackerConfig",
     "WalkingAid",
     "WorldModel",
 ]

@@ -121,8 +121,22 @@ class PersonObservation:
     age_range: tuple[int, int] | None = None
     walking_aid: WalkingAid | None = None
     source: str = "unknown"
+    upper_lab: tuple[float, float, float] | None = None
+    """Shirt colour in CIELAB (L* in [0, 100]) for the tracker's colour score."""
+    lower_lab: tuple[float, float, float] | None = None
+    """Trouser colour in CIELAB."""
 
     def __post_init__(self) -> None:
+        for attr in ("upper_lab", "lower_lab"):
+            lab = getattr(self, attr)
+            if lab is not None:
+                vals = tuple(float(v) for v in lab)
+                if len(vals) != 3 or not all(math.isfinite(v) for v in vals):
+                    raise ValueError(
+                        f"PersonObservation.{attr} must be three finite numbers (L*, a*, b*), "
+                        f"got {lab!r}"
+                    )
+                object.__setattr__(self, attr, vals)
         if self.pose_cov is not None:
             object.__setattr__(
                 self, "pose_cov", _checked_cov(self.pose_cov, "PersonObservation.pose_cov")
@@ -268,12 +282,17 @@ class PeopleModel:
         self._emit(PeopleEvent("added", track.id, t_s, tuple(changed)))
         return track
 
-    def update(self, track_id: int, obs: PersonObservation, t_s: float) -> PersonTrack:
+    def update(
+        self, track_id: int, obs: PersonObservation, t_s: float, ttl_s: float | None = None
+    ) -> PersonTrack:
         """Merge an observation into a track: every observed (non-``None``) field replaces the
         old value (clothing attribute by attribute), a face embedding is appended (keeping the
         most recent ``max_face_embeddings``), and ``last_seen_s`` advances to ``t_s`` (never
-        backwards)."""
+        backwards). ``ttl_s`` (> 0), when given, becomes the track's new time to live (the
+        tracker's forgetting curve lengthens it with every update)."""
         track = self._track(track_id)
+        if ttl_s is not None and not ttl_s > 0:
+            raise ValueError(f"update(track {track_id}): ttl_s must be > 0 [s], got {ttl_s!r}")
         faces = track.face_embeddings
         if obs.face_embedding is not None and faces and faces[-1].shape != obs.face_embedding.shape:
             raise ValueError(
@@ -289,6 +308,9 @@ class PeopleModel:
             track.pose_cov = obs.pose_cov
             changed.append("pose_cov")
         self._merge(track, obs, changed)
+        if ttl_s is not None and float(ttl_s) != track.ttl_s:
+            track.ttl_s = float(ttl_s)
+            changed.append("ttl_s")
         if t_s > track.last_seen_s:
             track.last_seen_s = t_s
             changed.append("last_seen_s")

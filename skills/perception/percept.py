@@ -16,6 +16,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
+import cv2
 import numpy as np
 
 from executive.port import CameraFrame
@@ -102,8 +103,18 @@ class PersonPercept:
             )
         return PersonObservation(
             pose=Pose2D(*self.position_xy_m, theta), posture=posture, clothing=clothing,
-            source=source,
+            source=source, upper_lab=_lab(self.upper_colour), lower_lab=_lab(self.lower_colour),
         )  # fmt: skip
+
+
+def _lab(colour: ColourName | None) -> tuple[float, float, float] | None:
+    """The CIELAB colour (L* in [0, 100]) of a named colour's HSV, for the tracker."""
+    if colour is None:
+        return None
+    hsv = np.array([[colour.hsv]], dtype=np.float32)
+    rgb = np.clip(cv2.cvtColor(hsv, cv2.COLOR_HSV2RGB), 0.0, 1.0)
+    lab = cv2.cvtColor(rgb, cv2.COLOR_RGB2Lab)[0, 0]
+    return float(lab[0]), float(lab[1]), float(lab[2])
 
 
 def _box(kp: np.ndarray) -> tuple[float, float, float, float]:

@@ -58,6 +58,9 @@ def test_two_people_found_and_the_picture_dropped() -> None:
     obs = a.observation()
     assert obs is not None and obs.posture is not None and obs.posture.value == "standing"
     assert obs.clothing is not None and obs.clothing.upper_colour == a.upper_colour.name
+    # the tracker's colours: a blue shirt has b* < 0 in CIELAB, black trousers a low L*
+    assert obs.upper_lab is not None and obs.upper_lab[2] < -20
+    assert obs.lower_lab is not None and obs.lower_lab[0] < 30
 
 
 def test_a_raised_hand_is_seen() -> None:
