@@ -11,6 +11,7 @@ bearing to them is within :data:`GAZE_HALF_ANGLE_RAD` of it.
 from __future__ import annotations
 
 import math
+from collections import deque
 from collections.abc import Sequence
 from typing import Any, Literal, Protocol
 
@@ -129,11 +130,13 @@ class Introduced(Judge):
     earshot counts as having heard it). ``guest``: only that guest (1 = first)."""
 
     class Params(JudgeParams):
-        to: Literal["everyone", "host", "pair"] = "everyone"
+        to: Literal["everyone", "host", "pair", "each_other"] = "everyone"
         mention: list[Literal["name", "drink", "interest"]] = Field(
             default_factory=lambda: ["name", "drink"], min_length=1
         )
         while_looking: bool = False
+        seated: bool = False
+        """Only while the guest sits (2023: introduce and offer a seat is one item)."""
         guest: int | None = Field(default=None, ge=1)
         earshot_m: float = Field(default=4.0, gt=0)
 
@@ -162,7 +165,7 @@ class Introduced(Judge):
             i = self._guests.index(g.id)
             if i is None or (self.p.guest is not None and i + 1 != self.p.guest):
                 continue
-            if not self._mentions(text, g):
+            if not self._mentions(text, g) or (self.p.seated and g.seat is None):
                 continue
             if self.p.while_looking:
                 seen = looked_at(truth)
@@ -180,6 +183,16 @@ class Introduced(Judge):
                         self._awarded.add((g.id, q.id))
                         return f"introduced {g.id} to {q.id}"
                 continue
+            if self.p.to == "each_other":
+                if len(self._guests.order) < 2 or (g.id, "") in self._awarded:
+                    continue
+                first, second = self._guests.order[:2]
+                if second in self._heard_by.get(first, set()) and first in self._heard_by.get(
+                    second, set()
+                ):
+                    self._awarded.add((g.id, ""))
+                    return f"introduced {first} and {second} to each other"
+                continue
             wanted = self._audience(people, g)
             if wanted and wanted <= heard and (g.id, "") not in self._awarded:
                 self._awarded.add((g.id, ""))
@@ -195,23 +208,36 @@ class Introduced(Judge):
 
 class LookNavDirection(Judge):
     """Gaze while driving: a drive of at least ``min_path_m`` (ended by a stop of ``stop_s``)
-    with the gaze within :data:`GAZE_HALF_ANGLE_RAD` of the heading for at least ``min_share``
-    of its moving time earns (``penalise=false``); with ``penalise=true``, a drive below
-    ``min_share`` is the penalty."""
+    with the gaze within :data:`GAZE_HALF_ANGLE_RAD` of where the robot went for at least
+    ``min_share`` of its moving time earns (``penalise=false``); with ``penalise=true``, a
+    drive below ``min_share`` is the penalty. Where it went: the bearing from each moving
+    sample to the robot's position ``ahead_s`` later (so looking into a curve counts)."""
 
     class Params(JudgeParams):
         min_path_m: float = Field(default=2.0, gt=0)
         min_share: float = Field(default=0.8, ge=0, le=1)
         stop_s: float = Field(default=1.0, gt=0)
+        ahead_s: float = Field(default=1.5, gt=0)
         penalise: bool = False
 
     def __init__(self, params: Params, ctx: JudgeContext) -> None:
         self.p = params
         self._last: tuple[float, float, float] | None = None
+        self._pending: deque[tuple[float, float, float, float, float]] = deque()
         self._path_m = 0.0
         self._moving_s = 0.0
         self._aligned_s = 0.0
         self._still_s = 0.0
+
+    def _judge_pending(self, t: float, x: float, y: float, flush: bool) -> None:
+        while self._pending and (flush or t - self._pending[0][0] >= self.p.ahead_s):
+            _, px, py, gaze, dt = self._pending.popleft()
+            if math.hypot(x - px, y - py) < 0.05:
+                continue
+            went = math.atan2(y - py, x - px)
+            self._moving_s += dt
+            if abs(math.remainder(went - gaze, math.tau)) <= GAZE_HALF_ANGLE_RAD:
+                self._aligned_s += dt
 
     def on_step(self, truth: TruthView) -> str | None:
         x, y, _ = truth.robot_xyth()
@@ -222,25 +248,24 @@ class LookNavDirection(Judge):
             return None
         dt = t - last[0]
         v, _ = truth.robot_speed()
+        self._judge_pending(t, x, y, flush=False)
         if abs(v) > MOVING_MPS:
             self._still_s = 0.0
             self._path_m += math.hypot(x - last[1], y - last[2])
-            self._moving_s += dt
-            head = getattr(truth, "head", None)
-            pan = head.pan_rad if head is not None else 0.0
-            if abs(math.remainder(pan, math.tau)) <= GAZE_HALF_ANGLE_RAD:
-                self._aligned_s += dt
+            self._pending.append((t, x, y, _gaze_rad(truth), dt))
             return None
         self._still_s += dt
-        if self._still_s < self.p.stop_s or self._moving_s <= 0:
+        if self._still_s < self.p.stop_s or (self._moving_s <= 0 and not self._pending):
             return None
-        path, share = self._path_m, self._aligned_s / self._moving_s
+        self._judge_pending(t, x, y, flush=True)
+        path, moving = self._path_m, self._moving_s
+        share = self._aligned_s / moving if moving > 0 else 0.0
         self._path_m = self._moving_s = self._aligned_s = 0.0
         if path < self.p.min_path_m:
             return None
         ok = share >= self.p.min_share
         if ok != self.p.penalise:
-            return f"drove {path:.1f} m looking ahead {share:.0%} of the time"
+            return f"drove {path:.1f} m looking where it went {share:.0%} of the time"
         return None
 
 
@@ -346,7 +371,72 @@ class WrongInfo(Judge):
         return None
 
 
+class ReactToDoorbell(Judge):
+    """A guest arrived at the door (rang) and the robot set off toward them within
+    ``within_s`` (it moved ``moved_m`` closer), once per guest."""
+
+    class Params(JudgeParams):
+        within_s: float = Field(default=15.0, gt=0)
+        moved_m: float = Field(default=0.3, gt=0)
+
+    def __init__(self, params: Params, ctx: JudgeContext) -> None:
+        self.p = params
+        self._arrived: dict[str, tuple[float, float]] = {}
+        self._done: set[str] = set()
+
+    def on_step(self, truth: TruthView) -> str | None:
+        rx, ry, _ = truth.robot_xyth()
+        for p in _people(truth):
+            if not p.present or p.spec.role != "guest" or p.id in self._done:
+                continue
+            d = math.hypot(p.x_m - rx, p.y_m - ry)
+            if p.id not in self._arrived:
+                self._arrived[p.id] = (truth.t_s, d)
+                continue
+            t0, d0 = self._arrived[p.id]
+            if truth.t_s - t0 > self.p.within_s:
+                self._done.add(p.id)
+            elif d0 - d >= self.p.moved_m:
+                self._done.add(p.id)
+                return f"went to {p.id} {truth.t_s - t0:.1f} s after they rang"
+        return None
+
+
+class NoConfirmationQuestions(Judge):
+    """At the end: one award per fact the robot asked a guest for (``per_guest`` each, for the
+    guests it seated or introduced) minus one per confirmation question it asked (a question
+    repeating what it understood: "Did you say ...", "I understood ...")."""
+
+    class Params(JudgeParams):
+        per_guest: int = Field(default=2, ge=1)
+        phrases: list[str] = Field(
+            default_factory=lambda: ["did you say", "i understood", "did i understand", "you said"]
+        )
+
+    def __init__(self, params: Params, ctx: JudgeContext) -> None:
+        self.p = params
+        self._confirmations = 0
+        self._received: set[str] = set()
+
+    def on_step(self, truth: TruthView) -> str | None:
+        for p in _people(truth):
+            if p.present and p.spec.role == "guest" and p.seat is not None:
+                self._received.add(p.id)
+        return None
+
+    def on_robot_said(self, truth: TruthView, text: str) -> str | None:
+        if any(referee_heard(text, phrase) for phrase in self.p.phrases):
+            self._confirmations += 1
+        return None
+
+    def on_finish(self, truth: TruthView | None, outcome: str) -> list[str]:
+        n = max(0, len(self._received) * self.p.per_guest - self._confirmations)
+        return [f"no confirmation question ({self._confirmations} asked)"] * n
+
+
 JUDGES: dict[str, type[Judge]] = {
+    "react_to_doorbell": ReactToDoorbell,
+    "no_confirmation_questions": NoConfirmationQuestions,
     "guest_seated_as_offered": GuestSeatedAsOffered,
     "introduced": Introduced,
     "look_nav_direction": LookNavDirection,

@@ -2,7 +2,7 @@
 
 The RoboCup@Home committee publishes the name list before the competition; these are the lists
 of the years' GPSR/Receptionist command generators as we know them (a team overrides them with
-``--param names=[...]``). Drinks and interests are the usual objects and hobbies lists.
+``--param names=[...]``); we could not verify the 2019 list, so 2019 takes both. Drinks and interests are the usual objects and hobbies lists.
 """
 
 from __future__ import annotations
@@ -16,7 +16,7 @@ NAMES_2023 = (
 )  # fmt: skip
 
 NAMES: dict[str, tuple[str, ...]] = {
-    "2019": NAMES_2019,
+    "2019": tuple(dict.fromkeys(NAMES_2019 + NAMES_2023)),
     "2023": NAMES_2023,
     "2024": NAMES_2023,
     "2025": NAMES_2023,

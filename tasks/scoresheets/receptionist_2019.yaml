@@ -12,26 +12,31 @@ items:
     points: 100
     times: 1
     what: "introduce the 1st guest to the host (John)"
+    judge: {type: introduced, to: host, guest: 1}
   - id: seat_guest1
     kind: main
     points: 150
     times: 1
     what: "offer an empty seat to the 1st guest"
+    judge: {type: guest_seated_as_offered, guest: 1}
   - id: introduce_guest2
     kind: main
     points: 100
     times: 1
     what: "introduce the 2nd guest to the host and the 1st guest"
+    judge: {type: introduced, to: everyone, guest: 2}
   - id: seat_guest2
     kind: main
     points: 150
     times: 1
     what: "offer an empty seat to the 2nd guest"
+    judge: {type: guest_seated_as_offered, guest: 2}
   - id: misunderstood_name
     kind: penalty
     points: 50
     times: 2
     what: "continue with a misunderstood guest name"
+    judge: {type: wrong_info, names: [Alex, Charlie, Elizabeth, Francis, Jennifer, Linda, Mary, Patricia, Robin, Skyler, James, John, Michael, Robert, William, Adel, Angel, Axel, Jane, Jules, Morgan, Paris, Simone]}
   - id: open_door
     kind: bonus
     points: 200

@@ -11,26 +11,31 @@ items:
     points: 250
     times: 2
     what: "introduce the new guest to every other guest and offer a seat"
+    judge: {type: introduced, to: everyone, seated: true}
   - id: look_at_talker
     kind: main
     points: 50
     times: 1
     what: "look at the person talking"
+    judge: {type: look_at_talker}
   - id: look_at_introduced
     kind: main
     points: 50
     times: 1
     what: "look at the person the guest is introduced to"
+    judge: {type: introduced, to: everyone, while_looking: true}
   - id: look_nav_direction
     kind: main
     points: 50
     times: 1
     what: "look in the direction of navigation"
+    judge: {type: look_nav_direction}
   - id: wrong_info
     kind: penalty
     points: 50
     times: 2
     what: "continue with a wrong name or drink"
+    judge: {type: wrong_info, names: [Adel, Angel, Axel, Charlie, Jane, Jules, Morgan, Paris, Robin, Simone], drinks: [water, cola, milk, orange juice, apple juice, tea, coffee, iced tea, lemonade, beer, wine, soda]}
   - id: inappropriate_gaze
     kind: penalty
     points: 50
@@ -41,6 +46,7 @@ items:
     points: 50
     times: 1
     what: "persistent gaze not in the direction of navigation while moving"
+    judge: {type: look_nav_direction, penalise: true, min_share: 0.5}
   - id: open_door
     kind: bonus
     points: 100
@@ -56,8 +62,10 @@ items:
     points: 75
     times: 2
     what: "alternative HRI used to understand a guest"
+    judge: {type: said_contains, any_of: ["i need help to understand"]}
   - id: not_recognizing_people
     kind: deus
     points: 200
     times: 2
     what: "robot asks for help to identify people"
+    judge: {type: said_contains, any_of: ["i need help to find"]}

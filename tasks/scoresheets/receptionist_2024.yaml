@@ -84,8 +84,10 @@ items:
     points: 75
     times: 2
     what: "alternative HRI used to understand a guest"
+    judge: {type: said_contains, any_of: ["i need help to understand"]}
   - id: not_recognizing_people
     kind: deus
     points: 200
     times: 2
     what: "robot asks for help to identify people"
+    judge: {type: said_contains, any_of: ["i need help to find"]}

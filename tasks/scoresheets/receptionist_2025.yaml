@@ -12,16 +12,19 @@ items:
     points: 100
     times: 2
     what: "offer a free seat to the new guest (point at it)"
+    judge: {type: guest_seated_as_offered}
   - id: show_around
     kind: main
     points: 30
     times: 2
     what: "guide the guest to the beverage area, then the living room"
+    judge: {type: guide_to_room, room: living_room}
   - id: look_nav_direction
     kind: main
     points: 15
     times: 2
     what: "look in the direction of navigation or at the goal"
+    judge: {type: look_nav_direction}
   - id: tell_drink_position
     kind: main
     points: 20
@@ -32,11 +35,13 @@ items:
     points: 75
     times: 2
     what: "keep looking at the person talking while they pace left and right"
+    judge: {type: look_at_talker}
   - id: introduce_both
     kind: main
     points: 180
     times: 1
     what: "introduce both guests to each other (name, drink, interest)"
+    judge: {type: introduced, to: each_other, mention: [name, drink, interest]}
   - id: open_door
     kind: bonus
     points: 200
@@ -57,6 +62,7 @@ items:
     points: 20
     times: 6
     what: "continue with a wrong name, drink or interest"
+    judge: {type: wrong_info, names: [Adel, Angel, Axel, Charlie, Jane, Jules, Morgan, Paris, Robin, Simone], drinks: [water, cola, milk, orange juice, apple juice, tea, coffee, iced tea, lemonade, beer, wine, soda]}
   - id: describe_trait_wrong
     kind: penalty
     points: 30
@@ -72,8 +78,10 @@ items:
     points: 75
     times: 2
     what: "alternative HRI used to understand a guest"
+    judge: {type: said_contains, any_of: ["i need help to understand"]}
   - id: not_recognizing_people
     kind: deus
     points: 200
     times: 2
     what: "robot asks for help to identify people"
+    judge: {type: said_contains, any_of: ["i need help to find"]}
