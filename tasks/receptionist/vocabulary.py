@@ -2,7 +2,8 @@
 
 The RoboCup@Home committee publishes the name list before the competition; these are the lists
 of the years' GPSR/Receptionist command generators as we know them (a team overrides them with
-``--param names=[...]``); we could not verify the 2019 list, so 2019 takes both. Drinks and interests are the usual objects and hobbies lists.
+``--param names=[...]``); we could not verify the 2019 list, so 2019 takes both. Drinks
+and interests are the usual objects and hobbies lists.
 """
 
 from __future__ import annotations
