@@ -404,6 +404,7 @@ class Runner:
         self.ticks = 0
         self.tree: py_trees.trees.BehaviourTree | None = None
         self.ticker: TreeTicker | None = None
+        self._ctx: TaskContext | None = None
         self.writer: TraceWriter | None = None
         self.progress = ProgressMonitor(self.config.no_progress_s)
         self.steps = StepTracker()
@@ -490,6 +491,8 @@ class Runner:
 
     def _setup_tree(self, robot: Any, world: WorldModel) -> None:
         ctx = TaskContext(self.task.name, self.rules, self.params)
+        ctx.deadline_s = self._t0 + self.time_limit_s
+        self._ctx = ctx
         try:
             root = self.task.build_tree(ctx)
             ctx.bind(robot, world, self.sink)
@@ -517,9 +520,10 @@ class Runner:
         if self._outcome is not None:
             return self._outcome
         now = self._clock.now_s()
-        if now - self._t0 >= self.time_limit_s:
+        extra_s = self._ctx.extra_time_s if self._ctx is not None else 0.0
+        if now - self._t0 >= self.time_limit_s + extra_s:
             return self._set_outcome(
-                Outcome.TIMEOUT, f"time limit of {self.time_limit_s:g} s reached"
+                Outcome.TIMEOUT, f"time limit of {self.time_limit_s + extra_s:g} s reached"
             )
         if self.progress.stalled(now):
             return self._set_outcome(

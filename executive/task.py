@@ -9,10 +9,12 @@ runner starts a trial, before ``setup()``.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, TypeVar
 
+from executive import events
 from executive.events import Event, EventSink, NullSink
 from executive.params import ParamsError, TaskParams
 from executive.scoring import ScoreSheet
@@ -25,6 +27,10 @@ if TYPE_CHECKING:
 
 
 P = TypeVar("P", bound=TaskParams)
+
+
+MAX_EXTRA_TIME_S = 180.0
+"""The most extra time a robot may ask for, once per test (rulebook: 3 minutes)."""
 
 
 class ContextNotBound(RuntimeError):
@@ -42,6 +48,10 @@ class TaskContext:
         self._robot: RobotPort | None = None
         self._world: WorldModel | None = None
         self._sink: EventSink = NullSink()
+        self.deadline_s = math.inf
+        """When the task's time limit runs out on the robot's clock (set by the runner)."""
+        self.extra_time_s = 0.0
+        """Extra time granted by :meth:`ask_extra_time` (at most once per trial)."""
 
     def bind(self, robot: RobotPort, world: WorldModel, sink: EventSink) -> None:
         self._robot, self._world, self._sink = robot, world, sink
@@ -81,6 +91,19 @@ class TaskContext:
                 f"not {model.__name__}"
             )
         return self.params
+
+    def time_left_s(self) -> float:
+        """Time until the limit (with any extra time granted) [s]; ``inf`` without a limit."""
+        return self.deadline_s + self.extra_time_s - self.now_s()
+
+    def ask_extra_time(self, seconds: float) -> bool:
+        """The rulebook's extra time: once per trial, at most :data:`MAX_EXTRA_TIME_S`; the
+        robot must say how long it asks for (the caller does). False if refused."""
+        if self.extra_time_s > 0 or not 0 < seconds <= MAX_EXTRA_TIME_S:
+            return False
+        self.extra_time_s = float(seconds)
+        self.emit(events.EXTRA_TIME, {"seconds": self.extra_time_s})
+        return True
 
     def now_s(self) -> float:
         return self.robot.clock.now_s()

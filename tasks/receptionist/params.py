@@ -20,6 +20,10 @@ class ReceptionistParams(TaskParams):
     """Where a guest stands at the door (a named location outside the entrance)."""
     living_room: str = "living_room"
     """Where guests are led (a named location)."""
+    beverage_spot: str = "beverage_table"
+    """2025: where the guest is shown the drinks (a named location)."""
+    exit_spot: str = "exit"
+    """Where the robot leaves the arena (a named location)."""
     room: str = "living_room"
     """The room whose seats are offered (a room of the map)."""
     names: list[str] | None = None

@@ -196,9 +196,19 @@ class FindHost(SkillBehaviour):
 
 
 def introduction(who: Person, to: Person) -> str:
-    """Introduce ``who`` to ``to`` (said while looking at ``to``)."""
-    return (
-        f"{to.name}, this is {who.name}. {who.name}'s favourite drink is {who.drink}."
-        if to.name is not None
-        else f"This is {who.name}. {who.name}'s favourite drink is {who.drink}."
-    )
+    """Introduce ``who`` to ``to`` (said while looking at ``to``), with the interest if known."""
+    likes = f" {who.name} likes {who.interest}." if who.interest else ""
+    facts = f"{who.name}'s favourite drink is {who.drink}.{likes}"
+    return f"{to.name}, this is {who.name}. {facts}" if to.name else f"This is {who.name}. {facts}"
+
+
+def shared_interest(people: list[Person]) -> str | None:
+    """A remark on an interest two or more of ``people`` share, if any."""
+    by_interest: dict[str, list[str]] = {}
+    for p in people:
+        if p.interest and p.name:
+            by_interest.setdefault(p.interest.lower(), []).append(p.name)
+    for interest, names in by_interest.items():
+        if len(names) >= 2:
+            return f"{' and '.join(names)}, you all like {interest}."
+    return None

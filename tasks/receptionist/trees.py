@@ -14,16 +14,18 @@ what differs between years is a subtree chosen here by name, never a flag inside
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 
 import py_trees
 from py_trees.behaviour import Behaviour
 
-from executive.idioms import retry, sequence
+from executive.idioms import retry, selector, sequence
 from executive.port import Point3D
 from executive.task import TaskContext
+from skills.dialogue.ask import Topic
 from skills.gaze import LookWhereGoing
 from skills.navigate import NavigateTo
+from skills.rules import AskForExtraTime, AskForHelp, TimeRunningOut
 from skills.speech import Say
 from tasks.receptionist.params import ReceptionistParams
 from tasks.receptionist.state import Person, Reception, head_of
@@ -38,6 +40,7 @@ from tasks.receptionist.steps import (
     WatchDoor,
     WatchSeatTaken,
     introduction,
+    shared_interest,
 )
 from tasks.receptionist.vocabulary import DRINKS, INTERESTS, NAMES
 
@@ -50,10 +53,10 @@ def optional(child: Behaviour) -> Behaviour:
     return py_trees.decorators.FailureIsSuccess(name=f"Try: {child.name}", child=child)
 
 
-def while_moving(ctx: TaskContext, drive: Behaviour) -> Behaviour:
+def while_moving(ctx: TaskContext, drive: Behaviour, name: str | None = None) -> Behaviour:
     """``drive`` with the head looking where the robot goes."""
     par = py_trees.composites.Parallel(
-        name=f"{drive.name}, looking ahead",
+        name=name or f"{drive.name}, looking ahead",
         policy=py_trees.common.ParallelPolicy.SuccessOnSelected(children=[drive]),
     )
     par.add_children([drive, LookWhereGoing(ctx)])
@@ -69,8 +72,21 @@ def receive_at_door(ctx: TaskContext, st: Reception, i: int, p: ReceptionistPara
         f"Receive guest {i + 1} at the door",
         while_moving(ctx, retry(NavigateTo(ctx, p.wait_spot, name="Go to the door"), 2)),
         LookAtSpot(ctx, lambda: _door_point(ctx, p), name="Look at the entrance"),
-        WatchDoor(ctx, st, i, p.door_spot),
+        _watch_door(ctx, st, i, p),
         while_moving(ctx, GoToGuest(ctx, st, i)),
+    )
+
+
+def _watch_door(ctx: TaskContext, st: Reception, i: int, p: ReceptionistParams) -> Behaviour:
+    """Watch the door; when nobody comes, ask for help finding the guest and watch again."""
+    return selector(
+        f"Find guest {i + 1}",
+        WatchDoor(ctx, st, i, p.door_spot),
+        sequence(
+            f"Help to find guest {i + 1}",
+            AskForHelp(ctx, "find the guest", "Please ask the guest to stand at the door."),
+            WatchDoor(ctx, st, i, p.door_spot),
+        ),
     )
 
 
@@ -80,8 +96,8 @@ def receive_from_start(ctx: TaskContext, st: Reception, i: int, p: ReceptionistP
         f"Receive guest {i + 1} from the start spot",
         while_moving(ctx, retry(NavigateTo(ctx, p.wait_spot, name="Back to the start spot"), 2)),
         LookAtSpot(ctx, lambda: _door_point(ctx, p), name="Look at the entrance"),
-        WatchDoor(ctx, st, i, p.door_spot),
-        while_moving(ctx, GoToGuest(ctx, st, i)),
+        _watch_door(ctx, st, i, p),
+        while_moving(ctx, GoToGuest(ctx, st, i), name=f"Go to guest {i + 1} at once"),
     )
 
 
@@ -90,26 +106,71 @@ def _door_point(ctx: TaskContext, p: ReceptionistParams) -> Point3D:
     return Point3D(pose.x_m, pose.y_m, 1.5)
 
 
-def learn(ctx: TaskContext, st: Reception, i: int, rules: str, p: ReceptionistParams) -> Behaviour:
-    confirm = rules in CONFIRMING_YEARS
-    names = p.names or NAMES[rules]
-    drinks = p.drinks or DRINKS
-    steps: list[Behaviour] = [
+def ask(
+    ctx: TaskContext, st: Reception, i: int, topic: Topic, vocab: Sequence[str], confirm: bool
+) -> Behaviour:
+    """Ask for one fact; if the answer stays unclear, ask loudly for help and ask again."""
+    what = {"name": "your name", "drink": "your favourite drink", "interest": "your interest"}
+    return selector(
+        f"Learn the {topic} of guest {i + 1}",
+        AskGuest(ctx, st, i, topic, vocab, confirm=confirm),
+        sequence(
+            f"Help with the {topic} of guest {i + 1}",
+            AskForHelp(ctx, f"understand {what[topic]}", "Please say it slowly, in one word."),
+            AskGuest(ctx, st, i, topic, vocab, confirm=confirm),
+        ),
+    )
+
+
+def greet(ctx: TaskContext, st: Reception, i: int) -> Behaviour:
+    return sequence(
+        f"Greet guest {i + 1}",
         optional(LookAtSpot(ctx, lambda: head_of(ctx, st.guest(i)), name="Look at the guest")),
-        Say(ctx, "Hello, welcome! I am the receptionist robot.", name=f"Greet guest {i + 1}"),
-        AskGuest(ctx, st, i, "name", names, confirm=confirm),
-        AskGuest(ctx, st, i, "drink", drinks, confirm=confirm),
-    ]
-    if rules == "2025":
-        steps.append(AskGuest(ctx, st, i, "interest", p.interests or INTERESTS, confirm=confirm))
-    steps.append(
+        Say(ctx, "Hello, welcome! I am the receptionist robot.", name=f"Welcome guest {i + 1}"),
+    )
+
+
+def follow_me(ctx: TaskContext, st: Reception, i: int) -> Behaviour:
+    return SayNow(
+        ctx,
+        lambda: f"Nice to meet you, {st.guest(i).name}. Please follow me.",
+        name=f"Tell guest {i + 1} to follow",
+    )
+
+
+def learn(ctx: TaskContext, st: Reception, i: int, rules: str, p: ReceptionistParams) -> Behaviour:
+    """2019-2024, 2026: name and drink at the door."""
+    confirm = rules in CONFIRMING_YEARS
+    return sequence(
+        f"Learn about guest {i + 1}",
+        greet(ctx, st, i),
+        ask(ctx, st, i, "name", p.names or NAMES[rules], confirm),
+        ask(ctx, st, i, "drink", p.drinks or DRINKS, confirm),
+        follow_me(ctx, st, i),
+    )
+
+
+def learn_2025(
+    ctx: TaskContext, st: Reception, i: int, rules: str, p: ReceptionistParams
+) -> Behaviour:
+    """2025: name and interest at the door, then the drink at the beverage table."""
+    return sequence(
+        f"Learn about guest {i + 1} (2025)",
+        greet(ctx, st, i),
+        ask(ctx, st, i, "name", p.names or NAMES[rules], True),
+        ask(ctx, st, i, "interest", p.interests or INTERESTS, True),
+        follow_me(ctx, st, i),
+        while_moving(
+            ctx, retry(NavigateTo(ctx, p.beverage_spot, name="Lead to the beverage table"), 2)
+        ),
+        Say(ctx, "Here are the drinks.", name="Show the drinks"),
+        ask(ctx, st, i, "drink", p.drinks or DRINKS, True),
         SayNow(
             ctx,
-            lambda: f"Nice to meet you, {st.guest(i).name}. Please follow me.",
-            name=f"Tell guest {i + 1} to follow",
-        )  # fmt: skip
+            lambda: f"Thank you. Let me take you to the living room, {st.guest(i).name}.",
+            name=f"Tell guest {i + 1} about the living room",
+        ),
     )
-    return sequence(f"Learn about guest {i + 1}", *steps)
 
 
 def guide(ctx: TaskContext, st: Reception, i: int, p: ReceptionistParams) -> Behaviour:
@@ -137,6 +198,40 @@ def introduce(ctx: TaskContext, st: Reception, i: int, p: ReceptionistParams) ->
     return sequence(f"Introduce guest {i + 1}", *steps)
 
 
+def introduce_2025(ctx: TaskContext, st: Reception, i: int, p: ReceptionistParams) -> Behaviour:
+    """2025: as every year (the interest is part of each introduction), then a remark on an
+    interest shared by the people present, if there is one."""
+    remark = py_trees.composites.Selector(
+        name="Shared interest",
+        memory=True,
+        children=[
+            sequence(
+                "Remark on a shared interest",
+                _HasSharedInterest(st, i),
+                SayNow(
+                    ctx,
+                    lambda: shared_interest([*st.present_before(i), st.guest(i)]) or "",
+                    name="Say the shared interest",
+                ),
+            ),
+            py_trees.behaviours.Success(name="No shared interest"),
+        ],
+    )
+    return sequence(f"Introduce guest {i + 1} (2025)", introduce(ctx, st, i, p), remark)
+
+
+class _HasSharedInterest(py_trees.behaviour.Behaviour):
+    """Succeeds when guest ``i`` and the people present share an interest."""
+
+    def __init__(self, st: Reception, i: int) -> None:
+        super().__init__(name="Shared interest?")
+        self.st, self.i = st, i
+
+    def update(self) -> py_trees.common.Status:
+        found = shared_interest([*self.st.present_before(self.i), self.st.guest(self.i)])
+        return py_trees.common.Status.SUCCESS if found else py_trees.common.Status.FAILURE
+
+
 def _introduce_pair(
     ctx: TaskContext, st: Reception, guest: Callable[[], Person], other: Person, tag: str
 ) -> Behaviour:
@@ -151,14 +246,31 @@ def _introduce_pair(
 
 # --------------------------------------------------------------------------- years
 
-Receive = Callable[[TaskContext, Reception, int, ReceptionistParams], Behaviour]
-RECEIVE: dict[str, Receive] = {
+Step = Callable[[TaskContext, Reception, int, ReceptionistParams], Behaviour]
+RECEIVE: dict[str, Step] = {
     "2019": receive_at_door,
     "2023": receive_at_door,
     "2024": receive_at_door,
     "2025": receive_at_door,
     "2026": receive_from_start,
 }
+LearnStep = Callable[[TaskContext, Reception, int, str, ReceptionistParams], Behaviour]
+LEARN: dict[str, LearnStep] = {"2025": learn_2025}
+INTRODUCE: dict[str, Step] = {"2025": introduce_2025}
+
+EXTRA_TIME_S = 120.0
+ASK_EXTRA_TIME_AT_S = 75.0
+LEAVE_AT_S = 45.0
+"""With this much time left the robot asks for extra time (once), then stops and leaves."""
+
+
+def keep_time(ctx: TaskContext) -> Behaviour:
+    return sequence(
+        "Keep the time",
+        TimeRunningOut(ctx, ASK_EXTRA_TIME_AT_S),
+        optional(AskForExtraTime(ctx, EXTRA_TIME_S)),
+        TimeRunningOut(ctx, LEAVE_AT_S),
+    )
 
 
 def build(ctx: TaskContext) -> Behaviour:
@@ -167,17 +279,31 @@ def build(ctx: TaskContext) -> Behaviour:
     p = ctx.params_of(ReceptionistParams)
     st = Reception(host=Person("host", name=p.host_name, drink=p.host_drink,
                                interest=p.host_interest))  # fmt: skip
+    learn_step = LEARN.get(rules, learn)
+    introduce_step = INTRODUCE.get(rules, introduce)
     guests = []
     for i in range(p.guests):
         st.guest(i)
         guests.append(
-            sequence(
-                f"Guest {i + 1}",
-                RECEIVE[rules](ctx, st, i, p),
-                learn(ctx, st, i, rules, p),
-                guide(ctx, st, i, p),
-                seat(ctx, st, i, p),
-                introduce(ctx, st, i, p),
+            optional(
+                sequence(
+                    f"Guest {i + 1}",
+                    RECEIVE[rules](ctx, st, i, p),
+                    learn_step(ctx, st, i, rules, p),
+                    guide(ctx, st, i, p),
+                    seat(ctx, st, i, p),
+                    introduce_step(ctx, st, i, p),
+                )
             )
         )
-    return sequence(f"Receptionist {rules}", *guests)
+    task = py_trees.composites.Parallel(
+        name="Receive the guests in time",
+        policy=py_trees.common.ParallelPolicy.SuccessOnOne(),
+        children=[sequence("Guests", *guests), keep_time(ctx)],
+    )
+    return sequence(
+        f"Receptionist {rules}",
+        task,
+        Say(ctx, "I am done. I am leaving the arena now.", name="Announce leaving"),
+        while_moving(ctx, retry(NavigateTo(ctx, p.exit_spot, name="Leave the arena"), 2)),
+    )

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from athome.testing import run_trial
+from athome.testing import load, never_answers, run_trial, said
 
 
 @pytest.fixture(scope="module")
@@ -46,3 +46,43 @@ def test_2026_reacts_at_once_and_asks_no_confirmation_question() -> None:
     t.assert_scored("no_nonessential_questions", times=4)
     t.assert_never_said("I understood")
     assert t.items["bag_handover"] == 0  # no arm: not attainable in the simulator
+
+
+def test_2023_introduces_and_seats_both_guests() -> None:
+    t = run_trial("receptionist", "apartment", seed=2, rules="2023")
+    t.assert_succeeded()
+    t.assert_scored("introduce_and_seat", times=2)
+    t.assert_reached("exit")  # leaves the arena when done
+
+
+def test_2025_drinks_at_the_beverage_table_interests_and_both_introduced() -> None:
+    t = run_trial(
+        "receptionist", "apartment", seed=2, rules="2025", params={"host_interest": "football"}
+    )
+    t.assert_succeeded()
+    t.assert_scored("offer_seat", times=2)
+    t.assert_scored("show_around", times=2)
+    t.assert_scored("introduce_both", times=1)
+    t.assert_said("Angel likes robotics")
+    t.assert_in_order(said("Here are the drinks"), said("What is your favourite drink"))
+    t.assert_never_said("you all like")  # nobody in the apartment shares an interest
+
+
+def test_a_guest_who_never_answers_gets_a_loud_help_request_counted_as_deus_ex_machina() -> None:
+    scenario = never_answers(load("apartment"), "guest_1")
+    t = run_trial("receptionist", scenario, seed=1, rules="2024", params={"guests": 1})
+    t.assert_said("I need help to understand your name")
+    t.assert_scored("alternative_hri", times=1)
+    t.assert_never_said("Nice to meet you")  # never goes on with a name it did not understand
+    t.assert_reached("exit")
+
+
+def test_extra_time_is_asked_once_saying_how_long_then_the_robot_leaves() -> None:
+    t = run_trial(
+        "receptionist", "apartment", seed=1, rules="2024", params={"guests": 1},
+        time_limit_s=90.0,
+    )  # fmt: skip
+    t.assert_said("May I have 2 more minutes")
+    assert sum("more minutes" in line.text for line in t.said) == 1
+    t.assert_scored("offer_seat", times=1)
+    t.assert_reached("exit")
