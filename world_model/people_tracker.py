@@ -7,7 +7,8 @@ scan) at time ``t_s`` and writes it into the shared :class:`~world_model.people.
    ``t_s``;
 2. **active** tracks (seen within ``coast_s``) are scored against every observation with seed
    000's weighted similarity ``Σ w_i · cost_i / Σ w_i`` over the terms both sides have: pose
-   (Mahalanobis distance to the prediction, over the gate), colour (CIELAB ΔE to the track's
+   (distance to the prediction over ``gate_m``; plain distance, since a Mahalanobis cost
+   would favour the track whose uncertainty grew while unseen), colour (CIELAB ΔE to the track's
    running average, over ``colour_scale_de``) and face (one minus the share of the track's
    face set the observation's face matches; left out when either has no face). Pairs outside
    the pose gate (``gate_sigma`` standard deviations or ``gate_m``) are impossible; the
@@ -29,7 +30,7 @@ the baseline of ``benchmarks/people_tracking.py``.
 
 from __future__ import annotations
 
-import dataclasses
+import copy
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -60,6 +61,10 @@ class TrackerConfig:
     """ΔE*ab at which the colour cost reaches 1 (clothes under other lighting: ~5-15)."""
     face_match_distance: float = FACE_MATCH_DISTANCE
     max_cost: float = 0.6
+    """Highest weighted cost accepted when appearance is scored (pose alone: the gate)."""
+    min_hits: int = 3
+    """A track seen fewer times than this is dropped the first frame it is missed (unless
+    named): a spurious detection or a duplicate does not linger as a rival track."""
     coast_s: float = 3.0
     """Unseen for longer than this, a track is lost: only re-identification can take it."""
     reid_max_cost: float = 0.3
@@ -112,10 +117,16 @@ class PeopleTracker:
         left = obs_idx
         if active and left:
             cost = self.costs([observations[i] for i in left], [t.id for t in active])
-            left = self._assign(cost, left, active, observations, t_s, c.max_cost, result)
+            limit = c.max_cost if c.appearance else _INFEASIBLE / 2
+            left = self._assign(cost, left, active, observations, t_s, limit, result)
         if lost and left:
             cost = self.reid_costs([observations[i] for i in left], [t.id for t in lost])
             left = self._assign(cost, left, lost, observations, t_s, c.reid_max_cost, result)
+        updated = set(result)
+        for t in active:
+            if t.id not in updated and t.name is None and self._state[t.id].hits < c.min_hits:
+                self.model.remove(t.id, t_s)
+                del self._state[t.id]
         for i in left:
             result[i] = self._birth(observations[i], t_s)
         return result
@@ -146,7 +157,7 @@ class PeopleTracker:
         s_inv = np.linalg.inv(cov[None, :, :, :] + r[:, None, :, :])
         maha = np.sqrt(np.einsum("oti,otij,otj->ot", diff, s_inv, diff))
         dist = np.hypot(diff[..., 0], diff[..., 1])
-        pose_cost = np.minimum(maha / c.gate_sigma, 1.0)
+        pose_cost = np.minimum(dist / c.gate_m, 1.0)
         total = c.pose_weight * pose_cost
         weight = np.full_like(total, c.pose_weight)
         if c.appearance:
@@ -197,18 +208,25 @@ class PeopleTracker:
                 owner.append(k)
         if not faces:
             return
-        gallery = np.asarray(faces)
-        owner_arr = np.asarray(owner)
-        counts = np.bincount(owner_arr, minlength=len(track_ids))
+        gallery = np.asarray(faces)  # (F, D)
+        onehot = np.zeros((len(faces), len(track_ids)))
+        onehot[np.arange(len(faces)), owner] = 1.0
+        counts = onehot.sum(axis=0)
+        rows = [
+            i
+            for i, o in enumerate(observations)
+            if o.face_embedding is not None and o.face_embedding.shape[0] == gallery.shape[1]
+        ]
+        if not rows:
+            return
+        q = np.asarray([observations[i].face_embedding for i in rows])  # (Q, D)
+        d2 = (q * q).sum(1)[:, None] + (gallery * gallery).sum(1)[None, :] - 2.0 * q @ gallery.T
+        match = (d2 < c.face_match_distance**2).astype(np.float64)  # (Q, F)
         with_faces = counts > 0
-        for i, o in enumerate(observations):
-            if o.face_embedding is None or o.face_embedding.shape[0] != gallery.shape[1]:
-                continue
-            match = np.linalg.norm(gallery - o.face_embedding, axis=1) < c.face_match_distance
-            share = np.bincount(owner_arr, weights=match, minlength=len(track_ids))
-            share = np.divide(share, counts, out=np.zeros(len(track_ids)), where=with_faces)
-            total[i] += np.where(with_faces, c.face_weight * (1.0 - share), 0.0)
-            weight[i] += np.where(with_faces, c.face_weight, 0.0)
+        share = np.divide(match @ onehot, counts, out=np.zeros((len(rows), len(track_ids))),
+                          where=with_faces)  # fmt: skip
+        total[rows] += np.where(with_faces, c.face_weight * (1.0 - share), 0.0)
+        weight[rows] += np.where(with_faces, c.face_weight, 0.0)
 
     # track changes --------------------------------------------------------------------------
     def _cov2(self, obs: PersonObservation) -> np.ndarray:
@@ -257,10 +275,13 @@ class PeopleTracker:
         pose_cov = np.zeros((3, 3))
         pose_cov[:2, :2] = st.kalman.position_cov_m2
         pose_cov[2, 2] = math.pi**2 if obs.pose_cov is None else obs.pose_cov[2, 2]
-        filtered = dataclasses.replace(
-            obs, pose=Pose2D(x, y, obs.pose.theta_rad), pose_cov=pose_cov,
-            velocity_mps=st.kalman.velocity_mps,
-        )  # fmt: skip
+        pose_cov.setflags(write=False)
+        # a copy of the (validated) observation with the filtered state; built field by field
+        # rather than by dataclasses.replace, which would validate and copy the arrays again
+        filtered = copy.copy(obs)
+        object.__setattr__(filtered, "pose", Pose2D(x, y, obs.pose.theta_rad))
+        object.__setattr__(filtered, "pose_cov", pose_cov)
+        object.__setattr__(filtered, "velocity_mps", st.kalman.velocity_mps)
         self.model.update(track_id, filtered, t_s, ttl_s=self._ttl(st.hits))
         return track_id
 

@@ -8,6 +8,8 @@ the distance of an observation to the predicted state.
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import numpy as np
 from filterpy.common import Q_discrete_white_noise
 from filterpy.kalman import KalmanFilter
@@ -15,6 +17,18 @@ from filterpy.kalman import KalmanFilter
 _H = np.array([[1.0, 0.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0]])
 MAX_SPEED_MPS = 2.0
 """Estimated speeds are clipped to this (people walk at ~1.4 m/s)."""
+
+
+@lru_cache(maxsize=64)
+def _transition(dt_s: float, accel_sigma_mps2: float) -> tuple[np.ndarray, np.ndarray]:
+    """(F, Q) for a time step (cached: a camera's steps repeat; read-only arrays)."""
+    f = np.array(
+        [[1.0, dt_s, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, dt_s], [0.0, 0.0, 0.0, 1.0]]
+    )
+    q = Q_discrete_white_noise(dim=2, dt=dt_s, var=accel_sigma_mps2**2, block_size=2)
+    f.setflags(write=False)
+    q.setflags(write=False)
+    return f, q
 
 
 class PersonKalman:
@@ -45,10 +59,7 @@ class PersonKalman:
         if dt <= 0.0:
             return
         kf = self._kf
-        kf.F = np.array(
-            [[1.0, dt, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, dt], [0.0, 0.0, 0.0, 1.0]]
-        )
-        kf.Q = Q_discrete_white_noise(dim=2, dt=dt, var=self.accel_sigma_mps2**2, block_size=2)
+        kf.F, kf.Q = _transition(round(dt, 6), self.accel_sigma_mps2)
         kf.predict()
         self.t_s = t_s
 
@@ -72,4 +83,4 @@ class PersonKalman:
     @property
     def position_cov_m2(self) -> np.ndarray:
         """The 2x2 covariance of the position estimate [m^2]."""
-        return self._kf.P[np.ix_((0, 2), (0, 2))]
+        return self._kf.P[::2, ::2].copy()  # rows and columns 0 and 2

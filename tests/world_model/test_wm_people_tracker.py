@@ -83,12 +83,15 @@ def test_a_person_who_left_for_30_s_gets_the_old_track_and_name_back() -> None:
 
 
 def test_gating_rejects_far_observations() -> None:
-    tracker = PeopleTracker(PeopleModel())
-    (a,) = tracker.step([obs(0.0, 0.0, RED)], 0.0)
-    (b,) = tracker.step([obs(5.0, 0.0, RED)], 0.1)  # same clothes, but 5 m away in 0.1 s
+    model = PeopleModel()
+    tracker = PeopleTracker(model)
+    for k in range(3):
+        (a,) = tracker.step([obs(0.0, 0.0, RED)], 0.1 * k)
+    (b,) = tracker.step([obs(5.0, 0.0, RED)], 0.3)  # same clothes, but 5 m away in 0.1 s
     assert b != a
-    (c,) = tracker.step([obs(0.1, 0.0, RED)], 0.2)
+    (c,) = tracker.step([obs(0.1, 0.0, RED)], 0.4)
     assert c == a
+    assert b not in model  # seen once, then missed: a spurious detection does not linger
 
 
 def test_unnamed_tracks_are_forgotten_after_their_ttl_which_grows_with_hits() -> None:
