@@ -100,6 +100,8 @@ class ArenaGeometry:
                 f"over {MAX_GRID_CELLS:,}; use a smaller arena or a coarser grid"
             )
         static = OccupancyGrid.from_geometry(self.bounds_m, walls, polygons, None, resolution_m)
+        self.static_grid = static
+        """Walls and furniture only, every doorway free: the prior map a robot is given."""
         self._static = static.occupied
         self._origin = static.origin_xy_m
         self._door_masks = {

@@ -1,9 +1,11 @@
 """The simulated base's controller: velocity commands, navigation goals and given paths.
 
-Like Nav2 in miniature: ``navigate`` plans on the inflated occupancy grid and follows the path
-with pure pursuit, planning again when a door opens or closes or when a person has blocked the
-path for a while; ``follow`` drives along given waypoints without planning. One goal at a time:
-a new goal or a velocity command pre-empts the old goal (it fails, saying so).
+Like Nav2 in miniature: ``navigate`` plans on the costmap (the prior map plus what the laser
+sees, :mod:`.nav.costmap`) and follows the path with pure pursuit; when the laser sees
+something in the way it waits, and after a while plans around what it sees; ``follow`` drives
+along given waypoints without planning. One goal at a time: a new goal or a velocity command
+pre-empts the old goal (it fails, saying so). Its messages say only what a robot can know
+("path blocked by an obstacle", "no path to the goal").
 """
 
 from __future__ import annotations
@@ -21,13 +23,13 @@ from sim_adapters.sim.nav.planner import PlanResult
 from world_model.geometry import Pose2D
 
 BLOCKED_REPLAN_S = 2.0
-"""After the path has been blocked by a person this long, plan around people [s]."""
+"""After the path has been blocked this long, plan around the obstacles the laser sees [s]."""
 BLOCKED_TIMEOUT_S = 20.0
 """A goal whose path stays blocked this long fails [s]."""
 STUCK_S = 10.0
 """A goal during which the robot has not moved for this long is re-planned, then fails [s]."""
 CHECK_AHEAD_M = 1.0
-"""How far along the path ahead people are looked for [m]."""
+"""How far along the path ahead obstacles are looked for [m]."""
 AHEAD_SAMPLES = 11
 MOVED_M = 0.05
 TURNED_RAD = 0.1
@@ -44,18 +46,21 @@ class NavHost(Protocol):
     def robot_xyth(self) -> tuple[float, float, float]: ...
 
     def plan_robot(
-        self, start_xy: tuple[float, float], goal_xy: tuple[float, float], tolerance_m: float,
-        around_people: bool,
-    ) -> PlanResult: ...  # fmt: skip
+        self,
+        start_xy: tuple[float, float],
+        goal_xy: tuple[float, float],
+        tolerance_m: float,
+        around_obstacles: bool,
+    ) -> PlanResult:
+        """A path on the map, and around the obstacles the laser sees if asked."""
+        ...  # fmt: skip
 
-    def closed_doors(self) -> list[str]: ...
-
-    def person_blocking(self, points_xy: np.ndarray) -> str | None:
-        """Id of a person whose body (grown by the robot's radius) covers any of the points."""
+    def obstacle_blocking(self, points_xy: np.ndarray) -> bool:
+        """Whether the robot at any of the points would run into an obstacle the laser sees."""
         ...
 
-    def grid_blocked(self, points_xy: np.ndarray) -> bool:
-        """Whether any point lies in an occupied cell of the robot's inflated grid."""
+    def map_blocked(self, points_xy: np.ndarray) -> bool:
+        """Whether any point lies in an occupied cell of the robot's inflated prior map."""
         ...
 
 
@@ -70,10 +75,9 @@ class BaseController:
         self._follower: PathFollower | None = None
         self._goal: Pose2D | None = None
         self._tol = (0.15, 0.3)
-        self._replan = False
         self._blocked_since: float | None = None
         self._blocked_by = ""
-        self._planned_around_people = False
+        self._planned_around_obstacles = False
         self._still_since = 0.0
         self._anchor = (0.0, 0.0, 0.0)
         self._stuck_replans = 0
@@ -113,7 +117,7 @@ class BaseController:
         self.handle, self.mode, self._goal = handle, "navigate", goal
         self._tol = (tolerance_m, tolerance_rad)
         self._reset_watchdogs(host)
-        self._plan(host, around_people=False)
+        self._plan(host, around_obstacles=False)
         return handle
 
     def follow(self, host: NavHost, path: Sequence[Pose2D]) -> ActionHandle[None]:
@@ -148,11 +152,6 @@ class BaseController:
         self.mode = "idle"
         self._cmd = (0.0, 0.0)
 
-    def doors_changed(self) -> None:
-        """A door opened or closed: a navigation goal plans again next step."""
-        if self.mode == "navigate":
-            self._replan = True
-
     # ------------------------------------------------------------------ per step
     def command(self, host: NavHost) -> tuple[float, float]:
         """The velocity command [m/s, rad/s] for this step."""
@@ -161,10 +160,6 @@ class BaseController:
         if self.mode == "idle" or self.handle is None:
             self.mode = "idle"
             return (0.0, 0.0)
-        if self._replan:
-            self._replan = False
-            if not self._plan(host, around_people=self._planned_around_people):
-                return (0.0, 0.0)
         follower = self._follower
         if follower is None:
             return (0.0, 0.0)
@@ -178,12 +173,13 @@ class BaseController:
             if self.mode == "navigate" and self._stuck_replans < 1:
                 self._stuck_replans += 1
                 self._still_since = t
-                if not self._plan(host, around_people=True):
+                if not self._plan(host, around_obstacles=True):
                     return (0.0, 0.0)
             else:
                 self._finish_failed(f"the robot is stuck: it has not moved for {STUCK_S:.0f} s")
                 return (0.0, 0.0)
-        # People (or, on a given path, closed doors) in the way: wait, then plan around them.
+        # Something the laser sees (or, on a given path, the map) in the way: wait, then plan
+        # around what the laser sees.
         blocker = self._blocked(host)
         if blocker is not None:
             if self._blocked_since is None:
@@ -196,9 +192,9 @@ class BaseController:
             if (
                 self.mode == "navigate"
                 and waited >= BLOCKED_REPLAN_S
-                and not self._planned_around_people
+                and not self._planned_around_obstacles
             ):
-                self._plan(host, around_people=True)
+                self._plan(host, around_obstacles=True)
             return (0.0, 0.0)
         if self._blocked_since is not None:
             self._blocked_since = None
@@ -214,9 +210,8 @@ class BaseController:
 
     # ------------------------------------------------------------------ internals
     def _reset_watchdogs(self, host: NavHost) -> None:
-        self._replan = False
         self._blocked_since = None
-        self._planned_around_people = False
+        self._planned_around_obstacles = False
         self._still_since = host.t_s
         self._anchor = host.robot_xyth()
         self._stuck_replans = 0
@@ -228,20 +223,18 @@ class BaseController:
         if handle is not None:
             handle.fail(reason)
 
-    def _plan(self, host: NavHost, around_people: bool) -> bool:
+    def _plan(self, host: NavHost, around_obstacles: bool) -> bool:
         goal = self._goal
         assert goal is not None
         x, y, _ = host.robot_xyth()
         tol_m = self._tol[0]
-        result = host.plan_robot((x, y), (goal.x_m, goal.y_m), tol_m + 0.1, around_people)
-        if not result.ok and around_people:
+        result = host.plan_robot((x, y), (goal.x_m, goal.y_m), tol_m + 0.1, around_obstacles)
+        if not result.ok and around_obstacles:
             return False  # people may move; keep waiting on the old path
         if not result.ok:
-            closed = host.closed_doors()
-            doors = f" (closed doors: {', '.join(closed)})" if closed else ""
-            self._finish_failed(f"no path: {result.reason}{doors}")
+            self._finish_failed(f"no path to the goal: {result.reason}")
             return False
-        self._planned_around_people = around_people
+        self._planned_around_obstacles = around_obstacles
         self._blocked_since = None
         self._start_following(result.path_m)
         if self.handle is not None:
@@ -266,9 +259,8 @@ class BaseController:
         pts = follower.path_ahead(CHECK_AHEAD_M, AHEAD_SAMPLES) if follower is not None else None
         if pts is None:
             return None
-        who = host.person_blocking(pts[1:])
-        if who is not None:
-            return who
-        if self.mode == "path" and host.grid_blocked(pts[1:]):
+        if host.obstacle_blocking(pts[1:]):
             return "an obstacle"
+        if self.mode == "path" and host.map_blocked(pts[1:]):
+            return "the map's walls or furniture"
         return None

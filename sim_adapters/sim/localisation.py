@@ -21,12 +21,19 @@ from __future__ import annotations
 
 import math
 from collections import deque
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
+from typing import TYPE_CHECKING, Generic, TypeVar
 
 import numpy as np
 
-from executive.port import Pose3D
+from executive.port import CameraFrame, LaserScan, Pose3D
 from sim_adapters.sim.nav.diff_drive import wrap_angle
+
+if TYPE_CHECKING:
+    from sim_adapters.sim.sensors import Scheduled
+    from sim_adapters.sim.world import SimWorld
+
+R = TypeVar("R", LaserScan, CameraFrame)
 
 
 @dataclass(frozen=True, slots=True)
@@ -151,3 +158,26 @@ class Localisation:
             float(m[0, 0] * x_m + m[0, 1] * y_m + m[0, 3]),
             float(m[1, 0] * x_m + m[1, 1] * y_m + m[1, 3]),
         )
+
+
+class ToldReading(Generic[R]):
+    """A sensor's newest reading as the robot is told it: measured from the true pose, with
+    its pose field (``pose_field``) where the robot believes the sensor is (one copy per
+    reading, made on its first read)."""
+
+    def __init__(self, world: SimWorld, entry: Scheduled[R] | None, pose_field: str) -> None:
+        self._world = world
+        self._entry = entry
+        self._field = pose_field
+        self._seen: tuple[R, R] | None = None
+
+    def latest(self) -> R | None:
+        w = self._world
+        reading = self._entry.read(w, w.t_s) if self._entry is not None else None
+        if reading is None:
+            return None
+        if self._seen is None or self._seen[0] is not reading:
+            true_pose = getattr(reading, self._field)
+            pose = w.localisation.to_believed(true_pose, reading.stamp_s)
+            self._seen = (reading, replace(reading, **{self._field: pose}))
+        return self._seen[1]

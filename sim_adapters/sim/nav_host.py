@@ -1,4 +1,10 @@
-"""The world as the base's navigation sees it (:class:`~sim_adapters.sim.base_control.NavHost`)."""
+"""The world as the base's navigation sees it (:class:`~sim_adapters.sim.base_control.NavHost`).
+
+Like Nav2 on a robot: it steers and plans from the pose the robot believes it has, on the
+prior map (walls and furniture, every doorway free) plus what the robot's own laser sees
+(:mod:`.nav.costmap`). It reads no person, door state or other ground truth, and it reads
+the laser only while a goal is active (like a subscriber, it keeps a lazy laser capturing).
+"""
 
 from __future__ import annotations
 
@@ -6,8 +12,10 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from executive.port import LaserScan
+from sim_adapters.sim.localisation import ToldReading
+from sim_adapters.sim.nav.costmap import LaserCostmap
 from sim_adapters.sim.nav.planner import PlanResult
-from sim_adapters.sim.people import PERSON_RADIUS_M
 
 if TYPE_CHECKING:
     from sim_adapters.sim.world import SimWorld
@@ -18,6 +26,9 @@ class WorldNavHost:
 
     def __init__(self, world: SimWorld) -> None:
         self._w = world
+        g = world.house.geometry
+        self.costmap = LaserCostmap(g.static_grid, g.robot_inflation_m)
+        self._laser: ToldReading[LaserScan] = ToldReading(world, world.laser, "sensor_pose")
 
     @property
     def t_s(self) -> float:
@@ -27,33 +38,21 @@ class WorldNavHost:
         """The pose the robot believes it has: Nav2 plans and steers on its localisation."""
         return self._w.believed_xyth()
 
-    def closed_doors(self) -> list[str]:
-        return self._w.house.closed_doors()
+    def _see(self) -> LaserCostmap:
+        self.costmap.update(self._laser.latest())
+        return self.costmap
 
     def plan_robot(
         self,
         start_xy: tuple[float, float],
         goal_xy: tuple[float, float],
         tolerance_m: float,
-        around_people: bool,
+        around_obstacles: bool,
     ) -> PlanResult:
-        people = None
-        if around_people:
-            people = np.array(
-                [[p.x_m, p.y_m, PERSON_RADIUS_M] for p in self._w.crowd.present()],
-                dtype=np.float64,
-            ).reshape(-1, 3)
-        return self._w.house.geometry.plan_robot(start_xy, goal_xy, tolerance_m, people)
+        return self._see().plan(start_xy, goal_xy, tolerance_m, around_obstacles)
 
-    def person_blocking(self, points_xy: np.ndarray) -> str | None:
-        w = self._w
-        r = w.robot
-        reach = PERSON_RADIUS_M + w.robot_radius_m + 0.05
-        for p in w.crowd.near(r.x_m, r.y_m, reach + 1.5):
-            d2 = (points_xy[:, 0] - p.x_m) ** 2 + (points_xy[:, 1] - p.y_m) ** 2
-            if float(d2.min()) < reach * reach:
-                return f"person {p.id}"
-        return None
+    def obstacle_blocking(self, points_xy: np.ndarray) -> bool:
+        return self._see().blocked(points_xy)
 
-    def grid_blocked(self, points_xy: np.ndarray) -> bool:
-        return self._w.house.geometry.robot_grid_blocked(points_xy)
+    def map_blocked(self, points_xy: np.ndarray) -> bool:
+        return self.costmap.map_blocked(points_xy)

@@ -6,8 +6,6 @@ A part is present only if the scenario's ``robot.capabilities`` declares it.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import replace
-from typing import Generic, TypeVar
 
 from executive.port import (
     ActionHandle,
@@ -22,11 +20,9 @@ from executive.port import (
     Utterance,
 )
 from sim_adapters.sim.head import look_at_angles
-from sim_adapters.sim.sensors import Scheduled
+from sim_adapters.sim.localisation import ToldReading
 from sim_adapters.sim.world import SimWorld
 from world_model.geometry import Pose2D
-
-R = TypeVar("R", LaserScan, CameraFrame)
 
 
 class SimClock:
@@ -90,35 +86,12 @@ class SimHead:
         return self._world.head.move_to(pan, tilt, kind="look_at")
 
 
-class _Told(Generic[R]):
-    """A sensor's newest reading as the robot is told it: measured from the true pose, with
-    its pose field (``pose_field``) where the robot believes the sensor is (one copy per
-    reading, made on its first read)."""
-
-    def __init__(self, world: SimWorld, entry: Scheduled[R] | None, pose_field: str) -> None:
-        self._world = world
-        self._entry = entry
-        self._field = pose_field
-        self._seen: tuple[R, R] | None = None
-
-    def latest(self) -> R | None:
-        w = self._world
-        reading = self._entry.read(w, w.t_s) if self._entry is not None else None
-        if reading is None:
-            return None
-        if self._seen is None or self._seen[0] is not reading:
-            true_pose = getattr(reading, self._field)
-            pose = w.localisation.to_believed(true_pose, reading.stamp_s)
-            self._seen = (reading, replace(reading, **{self._field: pose}))
-        return self._seen[1]
-
-
 class SimLaserPort:
     """The base laser: the scanner's newest scan (``None`` before its first, at one period),
     its ``sensor_pose`` where the robot believes the scanner is."""
 
     def __init__(self, world: SimWorld) -> None:
-        self._told = _Told(world, world.laser, "sensor_pose")
+        self._told = ToldReading(world, world.laser, "sensor_pose")
 
     def latest_scan(self) -> LaserScan | None:
         return self._told.latest()
@@ -129,7 +102,7 @@ class SimCameraPort:
     ``camera_pose`` where the robot believes the camera is."""
 
     def __init__(self, world: SimWorld) -> None:
-        self._told = _Told(world, world.camera, "camera_pose")
+        self._told = ToldReading(world, world.camera, "camera_pose")
 
     def latest_frame(self) -> CameraFrame | None:
         return self._told.latest()

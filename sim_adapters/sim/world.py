@@ -143,7 +143,6 @@ class SimWorld:
         self.speech = SpeechRoom(self, voices, noise, np.random.default_rng(answer_seed))
         self.gestures = Gestures(self, cfg.point_duration_s)
         self.people_host = WorldPeopleHost(self)
-        self.nav = WorldNavHost(self)
 
         # Sensors (laser, camera) register here; see sim_adapters.sim.sensors.
         self.sensors = SensorSchedule(cfg.lazy_sensor_idle_s)
@@ -155,6 +154,7 @@ class SimWorld:
         self.camera: Scheduled[CameraFrame] | None = None
         if Capability.CAMERA in self.capabilities:
             self.camera = self.sensors.add(CameraSensor(spec.camera, arena, doors, camera_seed))
+        self.nav = WorldNavHost(self)
 
     # ================================================================== time
     @property
@@ -290,7 +290,6 @@ class SimWorld:
             return
         door.is_open = is_open
         self.house.geometry.update_doors()
-        self.motion.base.doors_changed()
         for p in self.crowd.people:
             if p.runner is not None:
                 p.runner.doors_changed()

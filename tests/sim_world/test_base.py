@@ -34,7 +34,10 @@ def test_navigate_through_a_doorway() -> None:
     assert world.robot.x_m > 3.0
 
 
-def test_closed_door_makes_the_goal_unreachable_with_a_reason() -> None:
+def test_closed_doors_are_seen_by_the_laser_not_known() -> None:
+    # The map has no door states: the base plans through the closed door, its laser sees the
+    # leaf, it stops short of it, finds no way around what it sees, and gives up saying only
+    # what a robot knows.
     doors = scenario({"people": []}).arena.doors
     closed = [
         {"name": d.name, "from": list(d.from_), "to": list(d.to), "rooms": list(d.rooms),
@@ -43,20 +46,25 @@ def test_closed_door_makes_the_goal_unreachable_with_a_reason() -> None:
     ]  # fmt: skip
     world = empty_apartment(arena={"doors": closed})
     handle = world.base.navigate(world.nav, LIVING_ROOM, 0.15, 0.3)
+    assert run_until(world, lambda: handle.message == "waiting: path blocked by an obstacle", 5.0)
+    assert handle.status is GoalStatus.ACTIVE
+    wait(world, handle, 30.0)
     assert handle.status is GoalStatus.FAILED
-    assert "no path" in handle.message
-    assert "entrance" in handle.message and "hallway_living_room" in handle.message
+    assert handle.message == "path blocked by an obstacle for 20 s"
+    assert not world.collisions and world.robot.x_m < 3.0 - world.robot_radius_m
 
 
-def test_a_door_closing_on_the_way_makes_the_robot_replan_or_fail() -> None:
+def test_a_door_closing_on_the_way_stops_the_robot_short_of_it() -> None:
     world = empty_apartment()
     handle = world.base.navigate(world.nav, LIVING_ROOM, 0.15, 0.3)
     world.run_for(1.0)
     world.set_door("entrance", False, by="test")
     world.set_door("hallway_living_room", False, by="test")
-    world.run_for(0.1)
-    assert handle.status is GoalStatus.FAILED
-    assert "hallway_living_room" in handle.message
+    assert run_until(world, lambda: "blocked by an obstacle" in handle.message, 5.0)
+    assert handle.status is GoalStatus.ACTIVE
+    wait(world, handle, 30.0)
+    assert handle.status is GoalStatus.FAILED and "door" not in handle.message
+    assert not world.collisions
 
 
 def test_a_door_closing_leads_to_a_detour() -> None:
