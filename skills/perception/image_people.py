@@ -8,7 +8,10 @@
   non-maximum suppression (IoU ``nms_iou``).
 - Each face is given to the HOG body whose upper :data:`HEAD_SPAN` it lies in (the largest
   such face per body); a face no body claims (a portrait: HOG needs the whole body) becomes a
-  person of its own, its box derived from the face with the proportions below.
+  person of its own, its box derived from the face with the proportions below; a HOG body
+  with at least half its area (:data:`INSIDE_FACE_PERSON`) inside such a person's box is
+  dropped: it is part of that person, whom HOG saw only in part, or something in front of
+  them (a helmet on a lap).
 
 Boxes are ``(x, y, w, h)`` in pixels, clipped to the image.
 """
@@ -29,6 +32,9 @@ BODY_HEIGHT_FACES = 7.5
 """...and this many face heights tall from the top of the head (an adult is ~7.5 heads)."""
 HEAD_TOP_FACES = 0.25
 """The detector's face box starts at the eyebrows; the head begins this many face heights above."""
+
+INSIDE_FACE_PERSON = 0.5
+"""A HOG body with this share of its area inside a face-derived person's box is dropped."""
 
 Box = tuple[int, int, int, int]
 
@@ -150,7 +156,22 @@ def detect_people(rgb: np.ndarray, params: DetectParams | None = None) -> list[I
                 claimed.add(i)
                 break
         people.append(ImagePerson(box, "hog", score, face))
-    for i, face in enumerate(faces):
-        if i not in claimed:
-            people.append(ImagePerson(face_body_box(face, shape), "face", None, face))
-    return people
+    from_faces = [
+        ImagePerson(face_body_box(face, shape), "face", None, face)
+        for i, face in enumerate(faces)
+        if i not in claimed
+    ]
+    people = [
+        p
+        for p in people
+        if p.face is not None
+        or all(_inside_share(p.box, q.box) < INSIDE_FACE_PERSON for q in from_faces)
+    ]
+    return people + from_faces
+
+
+def _inside_share(a: Box, b: Box) -> float:
+    """The share of box ``a``'s area that lies inside box ``b``."""
+    w = min(a[0] + a[2], b[0] + b[2]) - max(a[0], b[0])
+    h = min(a[1] + a[3], b[1] + b[3]) - max(a[1], b[1])
+    return max(0, w) * max(0, h) / max(1, a[2] * a[3])

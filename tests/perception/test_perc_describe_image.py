@@ -134,3 +134,32 @@ def test_cli_bad_files_exit_2_with_one_line(tmp_path: Path, kind: str, capsys) -
     assert main(["describe", str(path)]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and str(path) in err[0] and "Traceback" not in err[0], err
+
+
+def test_faces_are_given_to_bodies_and_parts_of_face_people_dropped(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    from skills.perception import image_people
+
+    bodies = [((100, 100, 100, 300), 1.2), ((400, 330, 60, 120), 0.9), ((550, 50, 80, 160), 0.7)]
+    faces = [(420, 60, 60, 60), (130, 120, 40, 40)]  # largest first, as detect_faces gives
+    monkeypatch.setattr(image_people, "detect_bodies", lambda grey, p: bodies)
+    monkeypatch.setattr(image_people, "detect_faces", lambda grey, p: faces)
+    people = image_people.detect_people(np.zeros((480, 640, 3), dtype=np.uint8))
+    # Body 1 claims the face in its head span; body 2 lies inside the box the unclaimed face
+    # (420, 60) implies and is dropped; body 3 stays, faceless; the face becomes a person.
+    assert [(p.source, p.box, p.face) for p in people] == [
+        ("hog", (100, 100, 100, 300), (130, 120, 40, 40)),
+        ("hog", (550, 50, 80, 160), None),
+        ("face", image_people.face_body_box((420, 60, 60, 60), (480, 640)), (420, 60, 60, 60)),
+    ]
+
+
+def test_astronaut_photo_one_person_in_an_orange_suit() -> None:
+    from skimage import data
+
+    people = describe_image(data.astronaut())
+    assert len(people) == 1 and people[0].face is not None
+    fx, fy, fw, _ = people[0].face
+    assert 180 < fx + fw / 2 < 270 and fy < 150  # her face, upper left of centre
+    assert people[0].shirt is not None and people[0].shirt.basic in {"orange", "red", "brown"}
