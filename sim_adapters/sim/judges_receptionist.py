@@ -10,7 +10,9 @@ bearing to them is within :data:`GAZE_HALF_ANGLE_RAD` of it.
 
 from __future__ import annotations
 
+import colorsys
 import math
+import re
 from collections import deque
 from collections.abc import Sequence
 from typing import Any, Literal, Protocol
@@ -18,6 +20,7 @@ from typing import Any, Literal, Protocol
 from pydantic import Field
 
 from sim_adapters.sim.referee import Judge, JudgeContext, JudgeParams, TruthView, referee_heard
+from sim_adapters.sim.scenario.colours import COLOURS
 
 GAZE_HALF_ANGLE_RAD = math.radians(20.0)
 SEAT_POINT_M = 0.6
@@ -434,7 +437,66 @@ class NoConfirmationQuestions(Judge):
         return [f"no confirmation question ({self._confirmations} asked)"] * n
 
 
+_BASIC_HUES = ((15, "red"), (45, "orange"), (70, "yellow"), (170, "green"), (200, "cyan"),
+               (260, "blue"), (320, "purple"), (345, "pink"), (361, "red"))  # fmt: skip
+
+
+def basic_colour(rgb: tuple[int, int, int]) -> str:
+    """The referee's own coarse name of an sRGB colour (black, white, grey, brown or a hue)."""
+    h, s, v = colorsys.rgb_to_hsv(*(c / 255.0 for c in rgb))
+    if s < 0.2 or v < 0.2:
+        return "black" if v < 0.3 else ("white" if v > 0.85 else "grey")
+    hue = h * 360.0
+    if 10 <= hue < 45 and v < 0.7:
+        return "brown"
+    if (hue < 15 or hue >= 345) and s < 0.4 and v > 0.8:
+        return "pink"
+    return next(name for limit, name in _BASIC_HUES if hue < limit)
+
+
+class DescribeTraits(Judge):
+    """The robot described the 1st guest to the 2nd (who is present): a sentence with the 1st
+    guest's true name and "<colour> top" or "<colour> trousers" (one trait per sentence). The
+    trait is right when the colour's last word is the referee's basic name of the true
+    clothing colour (or the true name itself); ``wrong=true`` scores the wrong ones."""
+
+    class Params(JudgeParams):
+        wrong: bool = False
+
+    _PART = re.compile(r"([a-z]+) (top|trousers)\b")
+
+    def __init__(self, params: Params, ctx: JudgeContext) -> None:
+        self.wrong = params.wrong
+        self._guests = _Guests()
+        self._judged: set[str] = set()
+
+    def on_step(self, truth: TruthView) -> str | None:
+        self._guests.update(truth)
+        return None
+
+    def on_robot_said(self, truth: TruthView, text: str) -> str | None:
+        if len(self._guests.order) < 2:
+            return None
+        people = {p.id: p for p in _people(truth)}
+        first, second = people.get(self._guests.order[0]), people.get(self._guests.order[1])
+        if first is None or second is None or not second.present:
+            return None
+        if not referee_heard(text, str(first.spec.name)):
+            return None
+        for colour, part in self._PART.findall(text.lower()):
+            if part in self._judged:
+                continue
+            self._judged.add(part)
+            spec = first.spec.clothing.upper if part == "top" else first.spec.clothing.lower
+            true = str(spec.colour).lower()
+            right = colour == true or colour == basic_colour(COLOURS.get(true, (128, 128, 128)))
+            if right != self.wrong:
+                return f"{part} described as {colour} (true: {true})"
+        return None
+
+
 JUDGES: dict[str, type[Judge]] = {
+    "describe_traits": DescribeTraits,
     "react_to_doorbell": ReactToDoorbell,
     "no_confirmation_questions": NoConfirmationQuestions,
     "guest_seated_as_offered": GuestSeatedAsOffered,

@@ -26,6 +26,8 @@ class Person:
     interest: str | None = None
     track_id: int | None = None
     seated: bool = False
+    traits: dict[str, str] = field(default_factory=dict)
+    """What the camera saw of them at the door: ``{"top": colour, "trousers": colour}``."""
 
 
 @dataclass(slots=True)

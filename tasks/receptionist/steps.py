@@ -83,6 +83,10 @@ class WatchDoor(WaitForPersonNear):
         if result is not None and result.ok and self.person is not None:
             guest = self.state.guest(self.index)
             guest.track_id, guest.seated = self.person.id, False
+            clothing = self.person.clothing
+            if clothing is not None:
+                seen = {"top": clothing.upper_colour, "trousers": clothing.lower_colour}
+                guest.traits = {part: c for part, c in seen.items() if c}
         return result
 
 
@@ -212,3 +216,12 @@ def shared_interest(people: list[Person]) -> str | None:
         if len(names) >= 2:
             return f"{' and '.join(names)}, you all like {interest}."
     return None
+
+
+def descriptions(who: Person) -> list[str]:
+    """One sentence per visual trait the robot saw of ``who`` (empty if it saw none)."""
+    article = {"top": "a ", "trousers": ""}
+    return [
+        f"{who.name} is wearing {article.get(part, '')}{colour} {part}."
+        for part, colour in who.traits.items()
+    ]

@@ -39,12 +39,15 @@ from tasks.receptionist.steps import (
     SayNow,
     WatchDoor,
     WatchSeatTaken,
+    descriptions,
     introduction,
     shared_interest,
 )
 from tasks.receptionist.vocabulary import DRINKS, INTERESTS, NAMES
 
 CONFIRMING_YEARS = ("2019", "2023", "2024", "2025")
+DESCRIBING_YEARS = ("2023", "2024", "2025", "2026")
+"""Years whose sheets reward describing the 1st guest to the 2nd."""
 """Years whose rules allow confirmation questions (2026 forbids non-essential ones)."""
 
 
@@ -138,16 +141,33 @@ def follow_me(ctx: TaskContext, st: Reception, i: int) -> Behaviour:
     )
 
 
-def learn(ctx: TaskContext, st: Reception, i: int, rules: str, p: ReceptionistParams) -> Behaviour:
-    """2019-2024, 2026: name and drink at the door."""
-    confirm = rules in CONFIRMING_YEARS
+def describe_first(ctx: TaskContext, st: Reception, i: int) -> Behaviour:
+    """Tell guest ``i`` (the 2nd or later) what the 1st guest looks like, one trait per
+    sentence, from what the camera saw at the door."""
     return sequence(
-        f"Learn about guest {i + 1}",
+        f"Describe guest 1 to guest {i + 1}",
+        *(SayNow(ctx, lambda k=k: _trait(st, k), name=f"Describe trait {k + 1}") for k in range(2)),
+    )
+
+
+def _trait(st: Reception, k: int) -> str:
+    said = descriptions(st.guest(0))
+    if k < len(said):
+        return ("The first guest is here already. " if k == 0 else "") + said[k]
+    return "That is all I saw." if k == len(said) else "I will introduce you."
+
+
+def learn(ctx: TaskContext, st: Reception, i: int, rules: str, p: ReceptionistParams) -> Behaviour:
+    """2019-2024, 2026: name and drink at the door (from 2023: describing guest 1 to guest 2)."""
+    confirm = rules in CONFIRMING_YEARS
+    steps = [
         greet(ctx, st, i),
         ask(ctx, st, i, "name", p.names or NAMES[rules], confirm),
         ask(ctx, st, i, "drink", p.drinks or DRINKS, confirm),
-        follow_me(ctx, st, i),
-    )
+    ]
+    if i > 0 and rules in DESCRIBING_YEARS:
+        steps.append(describe_first(ctx, st, i))
+    return sequence(f"Learn about guest {i + 1}", *steps, follow_me(ctx, st, i))
 
 
 def learn_2025(
@@ -159,6 +179,7 @@ def learn_2025(
         greet(ctx, st, i),
         ask(ctx, st, i, "name", p.names or NAMES[rules], True),
         ask(ctx, st, i, "interest", p.interests or INTERESTS, True),
+        *([describe_first(ctx, st, i)] if i > 0 else []),
         follow_me(ctx, st, i),
         while_moving(
             ctx, retry(NavigateTo(ctx, p.beverage_spot, name="Lead to the beverage table"), 2)

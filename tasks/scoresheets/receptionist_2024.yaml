@@ -57,11 +57,13 @@ items:
     points: 30
     times: 4
     what: "describe the 1st guest to the 2nd, per correct attribute"
+    judge: {type: describe_traits}
   - id: describe_trait_wrong
     kind: penalty
     points: 30
     times: 4
     what: "describe the 1st guest to the 2nd, per incorrect attribute"
+    judge: {type: describe_traits, wrong: true}
   - id: wrong_info
     kind: penalty
     points: 50

@@ -57,6 +57,7 @@ items:
     points: 30
     times: 4
     what: "describe the 1st guest to the 2nd before reaching the living room, per correct visual attribute"
+    judge: {type: describe_traits}
   - id: wrong_info
     kind: penalty
     points: 20
@@ -68,6 +69,7 @@ items:
     points: 30
     times: 4
     what: "per incorrect visual attribute of the 1st guest"
+    judge: {type: describe_traits, wrong: true}
   - id: introduce_wrong_persons
     kind: penalty
     points: 120

@@ -41,6 +41,7 @@ items:
     points: 20
     times: 4
     what: "tell a visual attribute of the 1st guest to the 2nd (plus for correct, minus for wrong)"
+    judge: {type: describe_traits}
   - id: no_nonessential_questions
     kind: main
     points: 15
