@@ -9,8 +9,9 @@ numpy's removed ``asfarray``). Baseline on the same sequences: the same tracker 
 ``appearance=False``, a pose-only (SORT-like) association without re-identification.
 
 Rank-1: at the first observation of a returning person, the lost tracks (the gallery) are
-ranked by the tracker's appearance-only re-identification cost; a hit when the best is the
-track that person had before leaving (its most frequent track over the 5 s before).
+ranked by the tracker's appearance-only re-identification cost; a hit when the best is a
+track of that person (most of the track's observations so far came from them).
+``tracker_gave_old_track`` is the same test on the track the tracker actually chose.
 """
 
 from __future__ import annotations
@@ -45,7 +46,6 @@ def _run(seq: Sequence, config: TrackerConfig) -> tuple[MotScores, list[bool], l
     truth, hyp = [], []
     history: list[tuple[float, int, int]] = []  # (t, person, track)
     pending = {p: back for p, _, back in seq.returns}
-    left_at = {p: left for p, left, _ in seq.returns}
     rank1: list[bool] = []
     assigned: list[bool] = []
     for f in seq.frames:
@@ -53,19 +53,18 @@ def _run(seq: Sequence, config: TrackerConfig) -> tuple[MotScores, list[bool], l
         for i, p in enumerate(f.observed):
             if p in pending and f.t_s >= pending[p]:
                 del pending[p]
-                before = [k for t, q, k in history if q == p and left_at[p] - 5 <= t < left_at[p]]
-                old = Counter(before).most_common(1)[0][0] if before else -1
                 tracker.step([], f.t_s)  # forget and predict to this time first
                 gallery = [t.id for t in model.all() if f.t_s - t.last_seen_s > config.coast_s]
                 if gallery and config.appearance:
                     cost = tracker.reid_costs([f.observations[i]], gallery)[0]
-                    rank1.append(gallery[int(np.argmin(cost))] == old)
+                    best = gallery[int(np.argmin(cost))]
+                    rank1.append(_owner(history, best) == p)
                 else:
                     rank1.append(False)
-                checks.append((i, old))
+                checks.append((i, p))
         ids = tracker.step(f.observations, f.t_s)
-        for i, old in checks:
-            assigned.append(ids[i] == old)
+        for i, p in checks:
+            assigned.append(_owner(history, ids[i]) == p)
         truth.append(f.truth)
         frame_hyp = []
         for p, tid in zip(f.observed, ids, strict=True):
@@ -76,6 +75,12 @@ def _run(seq: Sequence, config: TrackerConfig) -> tuple[MotScores, list[bool], l
             history.append((f.t_s, p, tid))
         hyp.append(frame_hyp)
     return score(truth, hyp), rank1, assigned
+
+
+def _owner(history: list[tuple[float, int, int]], track: int | None) -> int:
+    """The person most of a track's observations so far came from (-2: none)."""
+    got = Counter(p for _, p, k in history if k == track)
+    return got.most_common(1)[0][0] if got else -2
 
 
 @lru_cache(maxsize=2)

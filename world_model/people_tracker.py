@@ -62,12 +62,16 @@ class TrackerConfig:
     face_match_distance: float = FACE_MATCH_DISTANCE
     max_cost: float = 0.6
     """Highest weighted cost accepted when appearance is scored (pose alone: the gate)."""
+    young_hits: int = 30
+    """Tracks seen fewer times than this are still compared with the lost tracks each step
+    (late re-identification, see :meth:`PeopleTracker._merge_young`)."""
     min_hits: int = 3
     """A track seen fewer times than this is dropped the first frame it is missed (unless
     named): a spurious detection or a duplicate does not linger as a rival track."""
     coast_s: float = 3.0
     """Unseen for longer than this, a track is lost: only re-identification can take it."""
-    reid_max_cost: float = 0.3
+    reid_max_cost: float = 0.45
+    """Highest appearance cost that re-identifies a lost track (colour alone: ΔE* 13.5)."""
     obs_sigma_m: float = 0.15
     """Position noise assumed for observations without a covariance [m]."""
     accel_sigma_mps2: float = 1.0
@@ -129,7 +133,53 @@ class PeopleTracker:
                 del self._state[t.id]
         for i in left:
             result[i] = self._birth(observations[i], t_s)
+        if c.appearance:
+            self._merge_young(result, t_s)
         return result
+
+    def _merge_young(self, result: list[int | None], t_s: float) -> None:
+        """Late re-identification: a track born less than ``young_hits`` updates ago whose
+        averaged appearance now matches a lost track (more frames average the colour noise,
+        a face comes into view) is folded into the lost one, which keeps its id and name."""
+        c = self.config
+        tracks = self.model.all()
+        lost = [t.id for t in tracks if t_s - t.last_seen_s > c.coast_s]
+        if not lost:
+            return
+        for tid in {r for r in result if r is not None}:
+            st = self._state.get(tid)
+            track = self.model.get(tid)
+            if st is None or track.name is not None or not c.min_hits <= st.hits < c.young_hits:
+                continue
+            face = track.face_embeddings[-1] if track.face_embeddings else None
+            probe = PersonObservation(
+                pose=track.pose, upper_lab=st.upper.mean, lower_lab=st.lower.mean,
+                face_embedding=face,
+            )  # fmt: skip
+            cost = self.reid_costs([probe], lost)[0]
+            k = int(np.argmin(cost))
+            if cost[k] > c.reid_max_cost:
+                continue
+            old = lost.pop(k)
+            old_st = self._state[old]
+            old_st.kalman = st.kalman
+            old_st.hits += st.hits
+            if st.upper.mean is not None:
+                old_st.upper.add(st.upper.mean)
+            if st.lower.mean is not None:
+                old_st.lower.add(st.lower.mean)
+            merged = copy.copy(probe)
+            object.__setattr__(merged, "pose_cov", track.pose_cov)
+            object.__setattr__(merged, "velocity_mps", track.velocity_mps)
+            object.__setattr__(merged, "posture", None)
+            self.model.remove(tid, t_s)
+            del self._state[tid]
+            self.model.update(old, merged, t_s, ttl_s=self._ttl(old_st.hits))
+            for i, r in enumerate(result):
+                if r == tid:
+                    result[i] = old
+            if not lost:
+                return
 
     def _assign(self, cost, idx, tracks, observations, t_s, max_cost, result) -> list[int]:  # type: ignore[no-untyped-def]
         rows, cols = linear_sum_assignment(cost)

@@ -131,3 +131,18 @@ def test_pose_only_baseline_does_not_reidentify() -> None:
 def test_observation_rejects_bad_lab() -> None:
     with pytest.raises(ValueError, match="upper_lab"):
         PersonObservation(pose=Pose2D(0, 0), upper_lab=(1.0, float("nan"), 0.0))
+
+
+def test_a_track_born_on_a_poor_first_view_is_folded_back_into_the_lost_one() -> None:
+    model = PeopleModel()
+    tracker = PeopleTracker(model)
+    for k in range(20):
+        (anna,) = tracker.step([obs(1.0, 0.0, RED, GREY)], 0.1 * k)
+    assert anna is not None
+    model.identify(anna, name="Anna", t_s=2.0)
+    first_view = obs(4.0, 3.0, (45.0, 60.0, 56.0), (55.0, 0.0, 16.0))  # both ΔE 16: too far
+    (young,) = tracker.step([first_view], 30.0)
+    assert young != anna
+    ids = [tracker.step([obs(4.0, 3.0, RED, GREY)], 30.0 + 0.1 * k)[0] for k in range(1, 6)]
+    assert ids[-1] == anna and young not in model
+    assert model.get(anna).name == "Anna" and model.get(anna).first_seen_s == 0.0
