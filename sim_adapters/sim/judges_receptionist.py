@@ -351,7 +351,8 @@ class WrongInfo(Judge):
             return None
         people = [p for p in _people(truth) if p.present]
         true_names = {str(p.spec.name).lower() for p in people}
-        for sentence in text.replace("!", ".").split("."):
+        plain = re.sub(r"'s\b", "", text)  # "Angel's drink" names Angel
+        for sentence in plain.replace("!", ".").split("."):
             for name in self.p.names:
                 if name.lower() in true_names or not referee_heard(sentence, name):
                     continue

@@ -1,0 +1,53 @@
+"""Receptionist judges on a hand-made ground truth."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from types import SimpleNamespace
+from typing import Any
+
+from sim_adapters.sim.judges_receptionist import WrongInfo, basic_colour, looked_at
+
+
+@dataclass
+class Truth:
+    people: list[Any] = field(default_factory=list)
+    xyth: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    head: Any = field(default_factory=lambda: SimpleNamespace(pan_rad=0.0))
+    t_s: float = 0.0
+
+    def robot_xyth(self) -> tuple[float, float, float]:
+        return self.xyth
+
+    def robot_speed(self) -> tuple[float, float]:
+        return (0.0, 0.0)
+
+
+def person(pid: str, name: str, drink: str, x: float, y: float, role: str = "guest") -> Any:
+    spec = SimpleNamespace(name=name, drink=drink, role=role, interest=None)
+    return SimpleNamespace(id=pid, spec=spec, x_m=x, y_m=y, present=True, seat=None)
+
+
+def test_the_referee_names_colours_coarsely() -> None:
+    assert basic_colour((0, 0, 128)) == "blue"  # navy
+    assert basic_colour((255, 0, 0)) == "red"
+    assert basic_colour((20, 20, 20)) == "black"
+    assert basic_colour((128, 0, 128)) == "purple"
+
+
+def test_the_robot_looks_at_the_person_in_its_gaze_cone() -> None:
+    ahead, aside = person("a", "Angel", "cola", 2.0, 0.1), person("b", "Robin", "tea", 0.0, 2.0)
+    truth = Truth(people=[ahead, aside])
+    assert looked_at(truth) is ahead
+    truth.head.pan_rad = 1.57
+    assert looked_at(truth) is aside
+
+
+def test_wrong_name_or_drink_is_penalised_once_questions_are_not() -> None:
+    judge = WrongInfo(WrongInfo.Params(names=["Angel", "Adel"], drinks=["cola", "milk"]), None)
+    truth = Truth(people=[person("g", "Angel", "cola", 1.0, 0.0)])
+    assert judge.on_robot_said(truth, "Could you say it again? I understood Adel?") is None
+    assert judge.on_robot_said(truth, "Charlie, this is Angel. Angel likes cola.") is None
+    assert judge.on_robot_said(truth, "This is Adel.") is not None
+    assert judge.on_robot_said(truth, "This is Adel.") is None  # once per wrong value
+    assert judge.on_robot_said(truth, "Angel's favourite drink is milk.") is not None
