@@ -127,7 +127,9 @@ def write_views(scenario: str | Path, *, seed: int, at_s: float, out_dir: Path) 
     out_dir.mkdir(parents=True, exist_ok=True)
     written = []
     if frame is not None:
+        rgb = cv2.resize(frame.rgb, None, fx=SCALE, fy=SCALE, interpolation=cv2.INTER_NEAREST)
         for name, img in (("rgb_keypoints.png", rgb_with_keypoints(frame)),
+                          ("rgb.png", cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR)),
                           ("depth.png", depth_colour(frame))):  # fmt: skip
             path = out_dir / name
             if not cv2.imwrite(str(path), img):

@@ -43,7 +43,7 @@ def test_same_seed_same_pictures(tmp_path: Path) -> None:
     for d in ("a", "b"):
         out = sim_view(str(SCENE), "--seed", "5", "--at", "1", "--out", str(tmp_path / d))
         assert out.returncode == 0, out.stderr
-    for name in ("rgb_keypoints.png", "depth.png"):
+    for name in ("rgb_keypoints.png", "rgb.png", "depth.png"):
         a = cv2.imread(str(tmp_path / "a" / name))
         b = cv2.imread(str(tmp_path / "b" / name))
         assert np.array_equal(a, b), name

@@ -163,7 +163,7 @@ class CameraSensor:
         self._edge_anchor = (2 * e, e)
         self._picture_subjects = self.renderer.display_subjects(self.detector.config.picture_factor)
         self.faces = FacePainter(k)
-        self._looks: dict[tuple[str, int, BodyParams], _Look] = {}
+        self._looks: dict[str, _Look] = {}
 
     # ------------------------------------------------------------------ capture
     def capture(self, world: SimWorld, t_s: float) -> CameraFrame:
@@ -229,12 +229,15 @@ class CameraSensor:
             caps, kp = capsules_and_keypoints(body)
             normals = body_normals(kp, st.theta_rad)
             rows += [(*c.a_m, *c.b_m, c.radius_m, *c.rgb) for c in caps]
-            key = (body.id, len(caps), pr)
-            look = self._looks.get(key)
-            if look is None:
-                look = self._looks[key] = _look(body, caps)
+            look = self._looks.get(body.id)
+            if (
+                look is None
+                or look.n_caps != len(caps)
+                or not (look.params is pr or look.params == pr)
+            ):
+                look = self._looks[body.id] = _look(body, caps)
             head = caps[look.head]
-            centre = np.array(head.a_m)
+            centre = np.asarray(head.a_m, dtype=np.float64)
             forward, up = head_frame(centre, kp[NECK], normals[NOSE])
             if look.style.hair_style == "long":
                 for a, b, r in long_hair_capsules(centre, head.radius_m, forward, up):
@@ -311,6 +314,8 @@ class _Look:
     head's row in the capsule list, and per capsule row (long hair last) the cloth's crease
     depth, the creases' phase and whether the material is black to the depth sensor."""
 
+    params: BodyParams
+    n_caps: int
     style: FaceStyle
     head: int
     folds: np.ndarray
@@ -330,4 +335,5 @@ def _look(body: Body, caps: Sequence[Capsule]) -> _Look:
         absorbs += [max(pr.hair_rgb) < DARK_ALBEDO] * LONG_HAIR_CAPSULES
     phases = [(zlib.crc32(f"{body.id}/{j}".encode()) % 6283) / 1000.0 for j in range(len(folds))]
     head = next(i for i, c in enumerate(caps) if c.part == "head")
-    return _Look(style, head, np.array(folds), np.array(phases), np.array(absorbs, dtype=bool))
+    return _Look(pr, len(caps), style, head, np.array(folds), np.array(phases),
+                 np.array(absorbs, dtype=bool))  # fmt: skip

@@ -24,6 +24,7 @@ and hair colours are the scenario's.
 
 from __future__ import annotations
 
+import math
 import zlib
 from dataclasses import dataclass
 
@@ -37,8 +38,9 @@ SUPERSAMPLE = 4
 """Faces are drawn at this many times the image resolution and averaged down."""
 _SHIFT = 4
 _FIX = float(1 << _SHIFT)
-MIN_RADIUS_PX = 5.0
-"""Heads smaller than this in the image [px] get no face (features under a pixel)."""
+MIN_RADIUS_PX = 6.0
+"""Heads smaller than this in the image [px] get no face (beyond about 4 m the eyes are
+under a pixel and no face detector finds a face that small)."""
 HAIR_STYLES = ("short", "fringe", "side", "long")
 IRIS_RGB = ((55, 35, 22), (95, 62, 35), (80, 110, 150), (90, 112, 78), (110, 115, 120))
 SCLERA_RGB = (232, 228, 222)
@@ -112,13 +114,19 @@ class Head:
 def head_frame(centre_m: np.ndarray, neck_m: np.ndarray, forward: np.ndarray) -> tuple:
     """Unit ``forward``, ``up`` of a head from its centre, the neck keypoint and the face's
     direction (``forward`` made perpendicular to ``up``)."""
-    up = centre_m - neck_m
-    up = up / max(float(np.linalg.norm(up)), 1e-9)
-    f = forward - float(np.dot(forward, up)) * up
-    n = float(np.linalg.norm(f))
-    if n < 1e-6:
-        return forward, up
-    return f / n, up
+    cx, cy, cz = (float(v) for v in centre_m)
+    nx, ny, nz = (float(v) for v in neck_m)
+    ux, uy, uz = cx - nx, cy - ny, cz - nz
+    n = math.sqrt(ux * ux + uy * uy + uz * uz) or 1e-9
+    ux, uy, uz = ux / n, uy / n, uz / n
+    fx, fy, fz = (float(v) for v in forward)
+    d = fx * ux + fy * uy + fz * uz
+    fx, fy, fz = fx - d * ux, fy - d * uy, fz - d * uz
+    m = math.sqrt(fx * fx + fy * fy + fz * fz)
+    up = np.array([ux, uy, uz])
+    if m < 1e-6:
+        return np.asarray(forward, dtype=np.float64), up
+    return np.array([fx / m, fy / m, fz / m]), up
 
 
 LONG_HAIR_CAPSULES = 3
