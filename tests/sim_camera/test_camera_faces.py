@@ -59,10 +59,17 @@ def test_haar_cascade_finds_frontal_faces_at_one_to_two_metres() -> None:
 def test_no_face_from_behind() -> None:
     cam = camera_of(room(8.0, 6.0))
     for i in range(8):
-        p = person(i, 2.5, facing_rad=0.0)  # facing away
-        frame = looking_at_face(cam, p, 1.5, t_s=0.1 * (i + 1))
-        assert len(faces_found(frame)) == 0
-        assert cam.faces.paint(frame.rgb.copy(), frame.depth_m, [], np.zeros(3), np.eye(3)) == 0
+        for facing, painted in ((0.0, 0), (math.pi, 1)):  # facing away, facing the camera
+            p = person(i, 2.5, facing_rad=facing)
+            frame = looking_at_face(cam, p, 1.5, t_s=0.1 * (i + 1))
+            _, _, heads = cam._people([p])
+            m = frame.camera_pose.matrix()
+            assert (
+                cam.faces.paint(frame.rgb.copy(), frame.depth_m, heads, m[:3, 3], m[:3, :3])
+                == painted
+            )
+            if not painted:
+                assert len(faces_found(frame)) == 0
 
 
 def head_patch(cam, p: Body, t_s: float) -> np.ndarray:  # type: ignore[no-untyped-def]
