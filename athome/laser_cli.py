@@ -1,0 +1,97 @@
+"""``athome laser-train``: trains the shipped single-scan leg detectors on the real recordings.
+
+Registered under the ``athome.commands`` entry point group. Reads the labelled recordings
+(``--data``, default ``shared/data/leg_tracker`` beside the repository), builds one sample
+per cluster (:mod:`sim_adapters.sim.realism.leg_samples`, issue 11's training files only),
+trains discrete AdaBoost of depth-:data:`MAX_DEPTH` trees on the GDIF and on the Arras
+features, sets each threshold at the max F1 on the training files (0.3 m association), and
+writes ``laser_leg_gdif.npz``, ``laser_leg_arras.npz`` and ``laser_leg_models.json`` (the
+command, data split, seed, sample counts and training F1) to ``--out`` (default: the
+package's ``skills/perception/data``). Exit 2 with one line if the recordings are missing
+or unreadable.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+N_ESTIMATORS = 50
+MAX_DEPTH = 6
+NEGATIVE_SHARE = 0.3
+"""Share of the training files' negative clusters used (seeded), for a training of seconds."""
+ASSOCIATION_M = 0.3
+
+
+def register(subparsers: Any) -> None:
+    p = subparsers.add_parser("laser-train", help="train the laser leg detectors (GDIF, Arras)")
+    p.add_argument("--data", type=Path, default=None, help="the leg_tracker recordings directory")
+    p.add_argument("--out", type=Path, default=None, help="model directory (default: shipped)")
+    p.add_argument("--seed", type=int, default=0)
+    p.set_defaults(handler=_handle)
+
+
+def train(data_dir: Path, out_dir: Path, seed: int, command: str) -> dict[str, Any]:
+    """Train and write both models; the metadata written beside them."""
+    from sim_adapters.sim.realism.leg_samples import (
+        TEST_FILES,
+        TRAIN_FILES,
+        cluster_samples,
+        detections_hit,
+        read_files,
+    )  # fmt: skip
+    from skills.perception.laser_boost import fit_boosted_trees, max_f1
+    from skills.perception.laser_legs import FEATURE_KINDS, model_path
+
+    t0 = time.perf_counter()
+    tr = cluster_samples(read_files(data_dir, TRAIN_FILES))
+    rng = np.random.default_rng(seed)
+    keep = tr.leg | (rng.random(tr.leg.shape[0]) < NEGATIVE_SHARE)
+    meta: dict[str, Any] = {
+        "command": command,
+        "train_files": [f"{b}:{t}" for b, t in TRAIN_FILES],
+        "test_files (never trained on)": [f"{b}:{t}" for b, t in TEST_FILES],
+        "seed": seed, "n_estimators": N_ESTIMATORS, "max_depth": MAX_DEPTH,
+        "negative_share": NEGATIVE_SHARE, "association_m": ASSOCIATION_M,
+        "clusters": int(tr.leg.shape[0]), "leg_clusters": int(tr.leg.sum()),
+        "used_clusters": int(keep.sum()), "labelled_legs": int(tr.legs_m.shape[0]),
+        "models": {},
+    }  # fmt: skip
+    out_dir.mkdir(parents=True, exist_ok=True)
+    for kind in FEATURE_KINDS:
+        x = getattr(tr, kind)
+        model = fit_boosted_trees(x[keep], tr.leg[keep], n_estimators=N_ESTIMATORS,
+                                  max_depth=MAX_DEPTH, seed=seed)  # fmt: skip
+        s = model.score(x)
+        f1, thr = max_f1(s, detections_hit(tr, s, ASSOCIATION_M), tr.legs_m.shape[0])
+        info = {"train_max_f1": round(f1, 4), "threshold_score": thr}
+        model.with_threshold(thr, {"kind": kind, **{k: meta[k] for k in ("command", "seed")}}
+                             ).save(model_path(kind, out_dir))  # fmt: skip
+        meta["models"][kind] = info
+    meta["seconds"] = round(time.perf_counter() - t0, 1)
+    (out_dir / "laser_leg_models.json").write_text(json.dumps(meta, indent=2) + "\n")
+    return meta
+
+
+def _handle(args: argparse.Namespace) -> int:
+    from executive.bags import BagError
+    from executive.cli import EXIT_USAGE, CliError
+    from sim_adapters.sim.realism.real_set import find_data_dir
+    from skills.perception.laser_legs import MODEL_DIR
+
+    data = args.data or find_data_dir(Path(__file__).resolve().parents[1])
+    if data is None or not Path(data).is_dir():
+        raise CliError(f"laser-train: no recordings directory {data or 'shared/data/leg_tracker'}",
+                       EXIT_USAGE)  # fmt: skip
+    command = f"athome laser-train --seed {args.seed}"
+    try:
+        meta = train(Path(data), args.out or MODEL_DIR, args.seed, command)
+    except BagError as e:
+        raise CliError(f"laser-train: {e}", EXIT_USAGE) from e
+    print(json.dumps({k: meta[k] for k in ("models", "clusters", "leg_clusters", "seconds")}))
+    return 0

@@ -1,0 +1,143 @@
+"""Per-cluster samples of the labelled recordings for the laser leg detectors (issue 11's split).
+
+Every scan is cut into clusters by :func:`.leg_stats.cluster_scan` and each labelled leg is
+matched to a cluster the way the realism estimator matches them (the cluster holding the
+nearest point, within :data:`.leg_stats.MATCH_M`); matched clusters are positives, all others
+(chair and table legs, walls, every cluster of the empty rooms) negatives. Each cluster gives
+one GDIF vector (from its first beam, the origin point) and one Arras vector, and its
+centroid is where it is detected.
+
+The split (issue 11): train on positive_1, 2, 3 and negative_2's ``/left_scan``; test on
+positive_4, 6, 7 and negative_2's ``/rear_scan`` and ``/right_scan``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from executive.bags import read_laser_scans
+from sim_adapters.sim.realism.leg_stats import MATCH_M, LabelledScan, cluster_scan
+from sim_adapters.sim.realism.real_set import NEGATIVE_BAG, labelled_bag
+from skills.perception.laser_arras import arras_features
+from skills.perception.laser_gdif import gdif_features
+from skills.perception.laser_segments import Segments, valid_beams
+
+TRAIN_FILES: tuple[tuple[str, str], ...] = (
+    ("positive_1_extracted.bag", "/training_scan"),
+    ("positive_2_extracted.bag", "/training_scan"),
+    ("positive_3_extracted.bag", "/training_scan"),
+    (NEGATIVE_BAG, "/left_scan"),
+)
+TEST_FILES: tuple[tuple[str, str], ...] = (
+    ("positive_4_extracted.bag", "/training_scan"),
+    ("positive_6_extracted.bag", "/training_scan"),
+    ("positive_7_extracted.bag", "/training_scan"),
+    (NEGATIVE_BAG, "/rear_scan"),
+    (NEGATIVE_BAG, "/right_scan"),
+)
+
+
+@dataclass(frozen=True, slots=True)
+class ClusterSamples:
+    """One row per cluster: ``gdif`` ``(N, 45)``, ``arras`` ``(N, 13)``, ``leg`` (matched to a
+    labelled leg), ``centre_m`` ``(N, 2)``, ``scan`` (index of its scan); ``legs_m``: every
+    labelled leg ``(L, 2)`` with ``leg_scan`` its scan index."""
+
+    gdif: np.ndarray
+    arras: np.ndarray
+    leg: np.ndarray
+    centre_m: np.ndarray
+    scan: np.ndarray
+    legs_m: np.ndarray
+    leg_scan: np.ndarray
+
+
+def read_files(data_dir: Path, files: tuple[tuple[str, str], ...]) -> list[LabelledScan]:
+    """The labelled scans of ``(bag, topic)`` files (negatives: scans with no people)."""
+    out: list[LabelledScan] = []
+    for name, topic in files:
+        if topic == "/training_scan":
+            out += labelled_bag(data_dir / name)
+        else:
+            out += [LabelledScan(s, (), f"{name}{topic}", still=False)
+                    for s in read_laser_scans(data_dir / name, topic)]  # fmt: skip
+    return out
+
+
+def matched_clusters(beam_owner_xy: np.ndarray, owner: np.ndarray, legs_m: np.ndarray) -> set[int]:
+    """Clusters matched by labelled legs ``(K, 2)``: the owner of each leg's nearest point
+    (points ``(n, 2)``, ``owner`` their cluster), if within :data:`MATCH_M`."""
+    out: set[int] = set()
+    if beam_owner_xy.shape[0] == 0:
+        return out
+    for lx, ly in legs_m:
+        d = np.hypot(beam_owner_xy[:, 0] - lx, beam_owner_xy[:, 1] - ly)
+        k = int(np.argmin(d))
+        if d[k] <= MATCH_M:
+            out.add(int(owner[k]))
+    return out
+
+
+def cluster_samples(scans: list[LabelledScan]) -> ClusterSamples:
+    """Samples of every cluster of ``scans`` (see the module docstring)."""
+    g, ar, lab, cen, sc, legs, leg_sc = [], [], [], [], [], [], []
+    for si, ls in enumerate(scans):
+        scan = ls.scan
+        cl = cluster_scan(scan)
+        labelled = (np.concatenate(ls.people) if ls.people else np.zeros((0, 2))).reshape(-1, 2)
+        legs.append(labelled)
+        leg_sc.append(np.full(labelled.shape[0], si))
+        if not cl.beams:
+            continue
+        sizes = np.array([b.shape[0] for b in cl.beams])
+        beams = np.concatenate(cl.beams)
+        xy = np.concatenate(cl.xy)
+        start = np.r_[0, np.cumsum(sizes)[:-1]].astype(np.int64)
+        ranges = scan.ranges_m.astype(np.float64)
+        seg = Segments(beams, start, xy, ranges[beams])
+        owner = seg.owner
+        pos = matched_clusters(xy, owner, labelled)
+        ok = scan.valid_mask() & valid_beams(ranges, scan.range_min_m, scan.range_max_m)
+        fg, _ = gdif_features(ranges, scan.angles_rad(), ok, seg.origin_beams)
+        fa, centres = arras_features(seg)
+        g.append(fg)
+        ar.append(fa)
+        lab.append(np.isin(np.arange(seg.count), sorted(pos)))
+        cen.append(centres)
+        sc.append(np.full(seg.count, si))
+    return ClusterSamples(
+        np.concatenate(g), np.concatenate(ar), np.concatenate(lab), np.concatenate(cen),
+        np.concatenate(sc), np.concatenate(legs), np.concatenate(leg_sc),
+    )  # fmt: skip
+
+
+def detections_hit(samples: ClusterSamples, scores: np.ndarray, radius_m: float
+                   ) -> np.ndarray:  # fmt: skip
+    """Whether each cluster, taken as a detection at its centroid, is a true positive: per
+    scan, detections in descending score take the nearest unclaimed labelled leg within
+    ``radius_m`` (each leg counts once)."""
+    hit = np.zeros(scores.shape[0], dtype=bool)
+    by_scan_legs: dict[int, np.ndarray] = {}
+    for s in np.unique(samples.leg_scan):
+        by_scan_legs[int(s)] = samples.legs_m[samples.leg_scan == s]
+    for s, legs in by_scan_legs.items():
+        if legs.shape[0] == 0:
+            continue
+        idx = np.flatnonzero(samples.scan == s)
+        if idx.shape[0] == 0:
+            continue
+        idx = idx[np.argsort(-scores[idx], kind="stable")]
+        free = np.ones(legs.shape[0], dtype=bool)
+        for i in idx:
+            d = np.hypot(*(legs - samples.centre_m[i]).T)
+            d[~free] = np.inf
+            k = int(np.argmin(d))
+            if d[k] <= radius_m:
+                free[k] = False
+                hit[i] = True
+            if not free.any():
+                break
+    return hit
