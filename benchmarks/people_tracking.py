@@ -30,14 +30,16 @@ from world_model.appearance import FACE_MATCH_DISTANCE
 from world_model.people_tracker import PeopleTracker, TrackerConfig
 
 SEEDS = (1, 2, 3, 4, 5, 6)
+HELD_OUT_SEEDS = (11, 12, 13, 14, 15, 16)
+"""The tracker's parameters were set by hand looking at SEEDS; these were not looked at."""
 IDF1_GOAL = 0.90
 RANK1_GOAL = 0.95
 UPDATE_GOAL_MS = 1.0
 
 
-@lru_cache(maxsize=1)
-def _sequences() -> tuple[Sequence, ...]:
-    return tuple(make_sequence(s) for s in SEEDS)
+@lru_cache(maxsize=2)
+def _sequences(seeds: tuple[int, ...] = SEEDS) -> tuple[Sequence, ...]:
+    return tuple(make_sequence(s) for s in seeds)
 
 
 def _run(seq: Sequence, config: TrackerConfig) -> tuple[MotScores, list[bool], list[bool]]:
@@ -83,11 +85,13 @@ def _owner(history: list[tuple[float, int, int]], track: int | None) -> int:
     return got.most_common(1)[0][0] if got else -2
 
 
-@lru_cache(maxsize=2)
-def _evaluate(appearance: bool) -> tuple[list[MotScores], list[bool], list[bool]]:
+@lru_cache(maxsize=4)
+def _evaluate(
+    appearance: bool, seeds: tuple[int, ...] = SEEDS
+) -> tuple[list[MotScores], list[bool], list[bool]]:
     cfg = TrackerConfig(appearance=appearance)
     scores, rank1, assigned = [], [], []
-    for seq in _sequences():
+    for seq in _sequences(seeds):
         s, r, a = _run(seq, cfg)
         scores.append(s)
         rank1 += r
@@ -138,6 +142,7 @@ def _face_rates() -> dict[str, float]:
 def run_idf1(repeats: int) -> Figure:
     ours, _, _ = _evaluate(True)
     base, _, _ = _evaluate(False)
+    held, held_rank1, _ = _evaluate(True, HELD_OUT_SEEDS)
     o, b = _pooled(ours), _pooled(base)
     return Figure(
         "people_tracking_idf1",
@@ -150,6 +155,9 @@ def run_idf1(repeats: int) -> Figure:
             "false_positives": o["false_positives"], "gt_detections": o["gt_detections"],
             "baseline_pose_only": b,
             "idf1_vs_baseline": round(o["idf1"] / b["idf1"], 3) if b["idf1"] else None,
+            "held_out_seeds": list(HELD_OUT_SEEDS),
+            "held_out": _pooled(held),
+            "held_out_reid_rank1": round(float(np.mean(held_rank1)), 3),
             "per_sequence_idf1": [round(s.idf1, 3) for s in ours],
             "per_sequence_idf1_baseline": [round(s.idf1, 3) for s in base],
             "sequences": f"synthetic observations, seeds {list(SEEDS)}, 90 s at 10 Hz, 5 people",

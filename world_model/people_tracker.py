@@ -7,7 +7,7 @@ scan) at time ``t_s`` and writes it into the shared :class:`~world_model.people.
    ``t_s``;
 2. **active** tracks (seen within ``coast_s``) are scored against every observation with seed
    000's weighted similarity ``Σ w_i · cost_i / Σ w_i`` over the terms both sides have: pose
-   (distance to the prediction over ``gate_m``; plain distance, since a Mahalanobis cost
+   (distance to the prediction over ``pose_scale_m``; plain distance, since a Mahalanobis cost
    would favour the track whose uncertainty grew while unseen), colour (CIELAB ΔE to the track's
    running average, over ``colour_scale_de``) and face (one minus the share of the track's
    face set the observation's face matches; left out when either has no face). Pairs outside
@@ -57,15 +57,22 @@ class TrackerConfig:
     """Pose gate: Mahalanobis distance to the prediction (standard deviations)."""
     gate_m: float = 2.0
     """Pose gate: plain distance to the prediction [m]."""
+    pose_scale_m: float = 1.0
+    """Distance to the prediction at which the pose cost reaches 1 [m]."""
     colour_scale_de: float = 30.0
     """ΔE*ab at which the colour cost reaches 1 (clothes under other lighting: ~5-15)."""
     face_match_distance: float = FACE_MATCH_DISTANCE
-    max_cost: float = 0.6
+    max_cost: float = 0.8
     """Highest weighted cost accepted when appearance is scored (pose alone: the gate)."""
     young_hits: int = 30
     """Tracks seen fewer times than this are still compared with the lost tracks each step
     (late re-identification, see :meth:`PeopleTracker._merge_young`)."""
     min_hits: int = 3
+    unseen_penalty: float = 0.15
+    """Added to the cost of a track unseen for ``coast_s`` (pro rata): between two candidate
+    tracks the one seen last frame wins (a matching cascade in one assignment)."""
+    velocity_decay_s: float = 1.0
+    """Time constant of the decay of an unseen track's velocity [s]."""
     """A track seen fewer times than this is dropped the first frame it is missed (unless
     named): a spurious detection or a duplicate does not linger as a rival track."""
     coast_s: float = 3.0
@@ -96,6 +103,8 @@ class PeopleTracker:
         self.model = model
         self.config = config or TrackerConfig()
         self._state: dict[int, _TrackState] = {}
+        self._last_t_s: float | None = None
+        self._dt_s = 0.0
         c = self.config
         self._obs_cov = np.diag([c.obs_sigma_m**2, c.obs_sigma_m**2])
 
@@ -114,6 +123,8 @@ class PeopleTracker:
             if st is None:  # a track added to the model directly
                 st = self._state[t.id] = self._new_state(t.pose, None, t.last_seen_s)
             st.kalman.predict_to(t_s)
+        self._dt_s = max(0.0, t_s - self._last_t_s) if self._last_t_s is not None else 0.0
+        self._last_t_s = t_s
         obs_idx = [i for i, o in enumerate(observations) if o.pose is not None]
         result: list[int | None] = [None] * len(observations)
         active = [t for t in tracks if t_s - t.last_seen_s <= c.coast_s]
@@ -121,6 +132,8 @@ class PeopleTracker:
         left = obs_idx
         if active and left:
             cost = self.costs([observations[i] for i in left], [t.id for t in active])
+            unseen = np.array([t_s - t.last_seen_s - self._dt_s for t in active])
+            cost += c.unseen_penalty * np.clip(unseen / c.coast_s, 0.0, 1.0)[None, :]
             limit = c.max_cost if c.appearance else _INFEASIBLE / 2
             left = self._assign(cost, left, active, observations, t_s, limit, result)
         if lost and left:
@@ -128,9 +141,13 @@ class PeopleTracker:
             left = self._assign(cost, left, lost, observations, t_s, c.reid_max_cost, result)
         updated = set(result)
         for t in active:
-            if t.id not in updated and t.name is None and self._state[t.id].hits < c.min_hits:
+            if t.id in updated:
+                continue
+            if t.name is None and self._state[t.id].hits < c.min_hits:
                 self.model.remove(t.id, t_s)
                 del self._state[t.id]
+            else:  # unseen people are more likely to have stopped than to walk on
+                self._state[t.id].kalman.damp_velocity(math.exp(-self._dt_s / c.velocity_decay_s))
         for i in left:
             result[i] = self._birth(observations[i], t_s)
         if c.appearance:
@@ -207,7 +224,7 @@ class PeopleTracker:
         s_inv = np.linalg.inv(cov[None, :, :, :] + r[:, None, :, :])
         maha = np.sqrt(np.einsum("oti,otij,otj->ot", diff, s_inv, diff))
         dist = np.hypot(diff[..., 0], diff[..., 1])
-        pose_cost = np.minimum(dist / c.gate_m, 1.0)
+        pose_cost = np.minimum(dist / c.pose_scale_m, 1.0)
         total = c.pose_weight * pose_cost
         weight = np.full_like(total, c.pose_weight)
         if c.appearance:

@@ -72,6 +72,11 @@ class PersonKalman:
             kf.x[1] *= MAX_SPEED_MPS / speed
             kf.x[3] *= MAX_SPEED_MPS / speed
 
+    def damp_velocity(self, factor: float) -> None:
+        """Scale the velocity estimate by ``factor`` in [0, 1] (an unseen person slows down)."""
+        self._kf.x[1] *= factor
+        self._kf.x[3] *= factor
+
     @property
     def xy_m(self) -> tuple[float, float]:
         return float(self._kf.x[0]), float(self._kf.x[2])
