@@ -41,22 +41,32 @@ class BoostedTrees:
     n_features: int
     threshold_score: float = 0.0
     meta: dict[str, Any] = field(default_factory=dict)
+    _flat: tuple[np.ndarray, ...] = field(init=False, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        # all trees' nodes in one array, children as indices into it (one gather per level)
+        t, m = self.feature.shape
+        base = (np.arange(t, dtype=np.int64) * m)[:, None]
+        flat = (self.feature.ravel().astype(np.int64), self.threshold.ravel().astype(np.float64),
+                (self.left + base).ravel(), (self.right + base).ravel(),
+                self.sign.ravel().astype(np.float64), base.ravel())  # fmt: skip
+        object.__setattr__(self, "_flat", flat)
 
     def score(self, x: np.ndarray) -> np.ndarray:
         """AdaBoost score in [-1, 1] of each row of ``x`` ``(N, F)`` -> ``(N,)``."""
         x = np.asarray(x, dtype=np.float64)
         if x.ndim != 2 or x.shape[1] != self.n_features:
             raise ValueError(f"expected (N, {self.n_features}) features, got {x.shape}")
-        n = x.shape[0]
-        t = self.feature.shape[0]
-        node = np.zeros((t, n), dtype=np.int64)
-        rows = np.arange(n)[None, :]
-        tree = np.arange(t)[:, None]
+        n, nf = x.shape
+        feature, threshold, left, right, sign, base = self._flat
+        t = base.shape[0]
+        node = np.repeat(base, n)
+        row = np.tile(np.arange(n, dtype=np.int64) * nf, t)
+        xf = np.ascontiguousarray(x).ravel()
         for _ in range(self.depth):
-            f = self.feature[tree, node]
-            go_left = x[rows, f] <= self.threshold[tree, node]
-            node = np.where(go_left, self.left[tree, node], self.right[tree, node])
-        votes = self.sign[tree, node]
+            go_left = xf[row + feature[node]] <= threshold[node]
+            node = np.where(go_left, left[node], right[node])
+        votes = sign[node].reshape(t, n)
         return (self.weight @ votes) / self.weight.sum()
 
     def with_threshold(self, threshold: float, meta: dict[str, Any]) -> BoostedTrees:

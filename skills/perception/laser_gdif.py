@@ -9,8 +9,12 @@ from its crossing to its reflection point (positive: behind the baseline), clipp
 the features (``3 n`` per origin: all averages, then minima, then maxima). A line segment
 that no beam crosses (distant objects: less than one beam per line segment) takes the
 distance interpolated, along the baseline, between the nearest crossings on either side
-(one beam beyond the baseline's end is used for that); with no valid beam at all the
-distance is ``d/2`` (nothing there). Invalid beams are never points.
+(one beam beyond the baseline's end is used for that). An invalid beam (no return, error
+code, NaN) is never a point: it says nothing reflected along it, so it reads ``d/2`` (the
+clipped far side), as a beam through free space would. (Interpolating over such beams
+instead would draw a ramp from a leg's edge to whatever lies past the gap; the labelled
+recordings clear the area around each person to no-returns, and that ramp was what a
+classifier learned from.)
 
 Parameters: ``w = 1.0 m`` and ``n = 15`` as in the seed. ``d``: the seed's value lost its
 digits ("d = 3. m": 0.3, 1.3 or 3.0 m) and says ``w`` and ``d/2`` should exceed the largest
@@ -69,13 +73,12 @@ def gdif_features(
     first = np.cumsum(span) - span
     j = np.repeat(np.arange(s_count), span)
     i = np.repeat(o, span) + (np.arange(total) - np.repeat(first, span))
-    keep = ok[i]
-    j, i = j[keep], i[keep]
     delta = a_all[i] - psi[j]
     cos_d = np.cos(delta)
     along = np.clip(rho[j] * np.tan(delta), -1.5 * w, 1.5 * w)  # crossing on the baseline [m]
     with np.errstate(divide="ignore"):
         dist = np.clip(r_all[i] - rho[j] / cos_d, -half_d, half_d)
+    dist[~ok[i]] = half_d  # no reflection along the beam: nothing within the depth
     k = np.floor((along + 0.5 * w) * (n / w)).astype(np.int64)
     k[np.abs(along - 0.5 * w) < 1e-9] = n - 1  # the baseline's end belongs to the last one
     inside = (k >= 0) & (k < n)
@@ -101,7 +104,8 @@ def gdif_features(
     key = j[inside] * n + k[inside]
     dv = dist[inside]
     if key.shape[0]:
-        cell, at = np.unique(key, return_index=True)
+        at = np.flatnonzero(np.r_[True, key[1:] != key[:-1]])  # keys ascend: j, then k
+        cell = key[at]
         cnt = np.diff(np.r_[at, key.shape[0]])
         flat = feats.transpose(1, 0, 2).reshape(3, s_count * n)
         flat[0, cell] = np.add.reduceat(dv, at) / cnt

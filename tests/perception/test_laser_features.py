@@ -151,3 +151,17 @@ def test_arras_single_point_segment_has_zero_shape() -> None:
     assert f.shape == (2, 13)
     assert np.all(np.isfinite(f))
     assert f[0, 0] == 1 and f[0, 8] == 0.0
+
+
+def test_gdif_invalid_beams_read_as_nothing_there_not_a_ramp() -> None:
+    # a leg-like cluster at 3 m, then no returns, then a near object: the cleared gap reads
+    # d/2 (nothing reflected), not an interpolation towards the near object
+    a = _angles(400, 0.005)
+    r = np.full(400, 1.0)
+    r[200:206] = 3.0
+    r[206:300] = 0.0
+    ok = valid_beams(r, 0.02, 10.0)
+    f, _ = gdif_features(r, a, ok, np.array([200]), depth_m=1.0)
+    avg = f[0, :15]
+    assert abs(avg[0]) < 0.02
+    assert np.all(avg[3:] == pytest.approx(0.5))
