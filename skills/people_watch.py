@@ -19,8 +19,9 @@ from executive.task import TaskContext
 from skills.perception.percept import PersonPercept, perceive_frame
 from world_model.people import PersonTrack
 
-ASSOCIATE_M = 0.9
-"""A percept updates the nearest live track within this distance [m]."""
+ASSOCIATE_M = 0.45
+"""A percept updates the nearest track within this distance [m] (less than the 0.65 m between
+neighbouring sofa seats, so a guest sitting down beside the host does not move the host)."""
 SEAT_TAKEN_M = 0.55
 """A person seen this close to a seat's centre occupies it [m]."""
 SEAT_LOOK_HEIGHT_M = 0.9

@@ -54,15 +54,15 @@ def _bearing_off(truth: TruthView, x_m: float, y_m: float) -> float:
 
 
 def looked_at(truth: TruthView) -> _Person | None:
-    """The present person the robot looks at (nearest in the gaze cone), if any."""
-    rx, ry, _ = truth.robot_xyth()
-    best, best_d = None, math.inf
+    """The present person the robot looks at: the one nearest the gaze axis, within the gaze
+    cone, if any."""
+    best, best_off = None, GAZE_HALF_ANGLE_RAD
     for p in _people(truth):
         if not p.present:
             continue
-        d = math.hypot(p.x_m - rx, p.y_m - ry)
-        if d < best_d and _bearing_off(truth, p.x_m, p.y_m) <= GAZE_HALF_ANGLE_RAD:
-            best, best_d = p, d
+        off = _bearing_off(truth, p.x_m, p.y_m)
+        if off <= best_off:
+            best, best_off = p, off
     return best
 
 

@@ -207,6 +207,7 @@ def seat(ctx: TaskContext, st: Reception, i: int, p: ReceptionistParams) -> Beha
         FindSeatFor(ctx, st, p.room),
         PointAtSpot(ctx, lambda: st.seat_point, name="Point at the free seat"),
         Say(ctx, "Please take a seat there.", name="Offer the seat"),
+        optional(LookAtSpot(ctx, lambda: st.seat_point, name="Look at the offered seat")),
         optional(WatchSeatTaken(ctx, st, i)),
     )
 
