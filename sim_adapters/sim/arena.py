@@ -21,7 +21,7 @@ from sim_adapters.sim.nav.geometry import (
     ray_cast_segments,
 )
 from sim_adapters.sim.nav.occupancy import OccupancyGrid
-from sim_adapters.sim.nav.planner import PlanResult, obstacle_cost_field, plan_path
+from sim_adapters.sim.nav.planner import obstacle_cost_field, plan_path
 from sim_adapters.sim.scenario.schema import ArenaSpec
 from sim_adapters.sim.scenario.shapes import cut_doors
 
@@ -136,8 +136,6 @@ class ArenaGeometry:
         self._occupied = occ
         raw = OccupancyGrid(self.resolution_m, self._origin, occ)
         self.distance_m = raw.distance_field_m()
-        self.robot_grid = raw.inflated(self.robot_inflation_m)
-        self.robot_cost = obstacle_cost_field(self.robot_grid)
         self.people_grid = raw.inflated(self.person_radius_m + PERSON_PLAN_MARGIN_M)
         self.people_cost = obstacle_cost_field(self.people_grid)
         self.ray_segments = np.vstack(
@@ -154,25 +152,6 @@ class ArenaGeometry:
         if 0 <= row < dist.shape[0] and 0 <= col < dist.shape[1]:
             return float(dist[row, col])
         return 0.0
-
-    def robot_grid_blocked(self, points_xy: np.ndarray) -> bool:
-        """Whether any point is in an occupied cell of the robot's inflated grid."""
-        return not bool(np.all(self.robot_grid.free_at(points_xy)))
-
-    def plan_robot(
-        self,
-        start_xy: tuple[float, float],
-        goal_xy: tuple[float, float],
-        tolerance_m: float,
-        people: np.ndarray | None = None,
-    ) -> PlanResult:
-        """Plan for the robot centre; ``people`` ``(P, 3)`` ``[x, y, r]`` are extra obstacles."""
-        if people is None or people.shape[0] == 0:
-            grid, cost = self.robot_grid, self.robot_cost
-        else:
-            grid = self._with_circles(people).inflated(self.robot_inflation_m)
-            cost = obstacle_cost_field(grid)
-        return plan_path(grid, start_xy, goal_xy, cost_field=cost, goal_tolerance_m=tolerance_m)
 
     def plan_person(
         self,
