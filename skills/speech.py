@@ -21,7 +21,7 @@ def speaking_time_s(text: str, words_per_s: float = 2.5) -> float:
     return 2.0 + len(text.split()) / words_per_s
 
 
-def _speak(ctx: TaskContext, text: str) -> ActionHandle[None]:
+def speak(ctx: TaskContext, text: str) -> ActionHandle[None]:
     """Record a SAID event and start saying ``text`` (the robot must have speech output)."""
     ctx.emit(events.SAID, {"text": text})
     return Parts(ctx.robot).speech_out.say(text)
@@ -41,7 +41,7 @@ class Say(HandleSkill):
         self.text = text
 
     def send(self) -> ActionHandle[None]:
-        return _speak(self.ctx, self.text)
+        return speak(self.ctx, self.text)
 
 
 class WaitForCommand(SkillBehaviour):
@@ -118,7 +118,7 @@ class WaitForCommand(SkillBehaviour):
             return ExecutionResult.success(f'heard "{utt.text}"')
         self._misses += 1
         if self.prompt is not None and self._misses % self.reprompt_after == 0:
-            self._speaking = self.track(_speak(self.ctx, self.prompt))
+            self._speaking = self.track(speak(self.ctx, self.prompt))
             self.feedback("asking again")
             return None
         self._listen()

@@ -15,10 +15,11 @@ from collections.abc import Sequence
 from typing import ClassVar, Literal
 
 from executive import events
-from executive.port import ActionHandle, Capability, GoalStatus, Parts, Utterance
+from executive.port import ActionHandle, Capability, GoalStatus, Utterance
 from executive.skill import ExecutionResult, SkillBehaviour
 from executive.task import TaskContext
 from skills.dialogue.vocabulary_match import VocabularyMatch, best_match
+from skills.speech import speak
 
 Topic = Literal["name", "drink", "interest"]
 
@@ -74,8 +75,7 @@ class AskFor(SkillBehaviour):
 
     def _ask(self, text: str) -> None:
         self._asked += 1
-        self.ctx.emit(events.SAID, {"text": text})
-        self._speaking = self.track(Parts(self.ctx.robot).speech_out.say(text))
+        self._speaking = self.track(speak(self.ctx, text))
         self._listening = None
         self.feedback(f"asked for {self.topic} ({self._asked}/{self.attempts})")
 
