@@ -38,6 +38,11 @@ def describe(who: PersonRef) -> str:
     return who if isinstance(who, str) else f"person {who}"
 
 
+def place_label(target: str | Pose2D) -> str:
+    """A place's name, or a pose as ``(x, y)`` in metres, for behaviour names."""
+    return target if isinstance(target, str) else f"({target.x_m:.1f}, {target.y_m:.1f})"
+
+
 class NavigateTo(SkillBehaviour):
     """Drive to ``target``: a name from the semantic map, or a pose [m, rad].
 
@@ -59,8 +64,7 @@ class NavigateTo(SkillBehaviour):
         tolerance_rad: float = 0.35,
         planner: Literal["social", "base"] = "social",
     ) -> None:
-        label = target if isinstance(target, str) else f"({target.x_m:.1f}, {target.y_m:.1f})"
-        super().__init__(name or f"Navigate to {label}", ctx, timeout_s)
+        super().__init__(name or f"Navigate to {place_label(target)}", ctx, timeout_s)
         self.target = target
         self.tolerance_m = tolerance_m
         self.tolerance_rad = tolerance_rad
@@ -166,8 +170,9 @@ class Guide(SkillBehaviour):
         check_period_s: float = 0.5,
         call_text: str = "Please follow me.",
     ) -> None:
-        where = place if isinstance(place, str) else f"({place.x_m:.1f}, {place.y_m:.1f})"
-        super().__init__(name or f"Guide {describe(person)} to {where}", ctx, timeout_s)
+        super().__init__(
+            name or f"Guide {describe(person)} to {place_label(place)}", ctx, timeout_s
+        )
         self.person = person
         self.place = place
         self.follow_max_m = follow_max_m
