@@ -71,12 +71,34 @@ def while_moving(ctx: TaskContext, drive: Behaviour, name: str | None = None) ->
 
 def receive_at_door(ctx: TaskContext, st: Reception, i: int, p: ReceptionistParams) -> Behaviour:
     """2019-2025: wait at the door spot, watching the entrance, and step up to the guest."""
+    return _receive(ctx, st, i, p, f"Receive guest {i + 1} at the door", "Go to the door", None)
+
+
+def receive_from_start(ctx: TaskContext, st: Reception, i: int, p: ReceptionistParams) -> Behaviour:
+    """2026: wait at the start spot (where the bell is heard) and go to the guest at once."""
+    return _receive(
+        ctx, st, i, p, f"Receive guest {i + 1} from the start spot", "Back to the start spot",
+        f"Go to guest {i + 1} at once",
+    )  # fmt: skip
+
+
+def _receive(
+    ctx: TaskContext,
+    st: Reception,
+    i: int,
+    p: ReceptionistParams,
+    title: str,
+    wait_name: str,
+    go_name: str | None,
+) -> Behaviour:
+    """Both receptions: drive to the waiting spot, look at the entrance, watch the door, then
+    go to the guest (the years differ in where they wait and in their wording)."""
     return sequence(
-        f"Receive guest {i + 1} at the door",
-        while_moving(ctx, retry(NavigateTo(ctx, p.wait_spot, name="Go to the door"), 2)),
+        title,
+        while_moving(ctx, retry(NavigateTo(ctx, p.wait_spot, name=wait_name), 2)),
         LookAtSpot(ctx, lambda: _door_point(ctx, p), name="Look at the entrance"),
         _watch_door(ctx, st, i, p),
-        while_moving(ctx, GoToGuest(ctx, st, i)),
+        while_moving(ctx, GoToGuest(ctx, st, i), name=go_name),
     )
 
 
@@ -90,17 +112,6 @@ def _watch_door(ctx: TaskContext, st: Reception, i: int, p: ReceptionistParams) 
             AskForHelp(ctx, "find the guest", "Please ask the guest to stand at the door."),
             WatchDoor(ctx, st, i, p.door_spot),
         ),
-    )
-
-
-def receive_from_start(ctx: TaskContext, st: Reception, i: int, p: ReceptionistParams) -> Behaviour:
-    """2026: wait at the start spot (where the bell is heard) and go to the guest at once."""
-    return sequence(
-        f"Receive guest {i + 1} from the start spot",
-        while_moving(ctx, retry(NavigateTo(ctx, p.wait_spot, name="Back to the start spot"), 2)),
-        LookAtSpot(ctx, lambda: _door_point(ctx, p), name="Look at the entrance"),
-        _watch_door(ctx, st, i, p),
-        while_moving(ctx, GoToGuest(ctx, st, i), name=f"Go to guest {i + 1} at once"),
     )
 
 
