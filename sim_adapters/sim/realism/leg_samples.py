@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from executive.bags import read_laser_scans
-from sim_adapters.sim.realism.leg_stats import MATCH_M, LabelledScan, cluster_scan
+from sim_adapters.sim.realism.leg_stats import LabelledScan, cluster_scan, matched_owners
 from sim_adapters.sim.realism.real_set import NEGATIVE_BAG, labelled_bag
 from skills.perception.laser_arras import arras_features
 from skills.perception.laser_gdif import gdif_features
@@ -69,16 +69,8 @@ def read_files(data_dir: Path, files: tuple[tuple[str, str], ...]) -> list[Label
 
 def matched_clusters(beam_owner_xy: np.ndarray, owner: np.ndarray, legs_m: np.ndarray) -> set[int]:
     """Clusters matched by labelled legs ``(K, 2)``: the owner of each leg's nearest point
-    (points ``(n, 2)``, ``owner`` their cluster), if within :data:`MATCH_M`."""
-    out: set[int] = set()
-    if beam_owner_xy.shape[0] == 0:
-        return out
-    for lx, ly in legs_m:
-        d = np.hypot(beam_owner_xy[:, 0] - lx, beam_owner_xy[:, 1] - ly)
-        k = int(np.argmin(d))
-        if d[k] <= MATCH_M:
-            out.add(int(owner[k]))
-    return out
+    (points ``(n, 2)``, ``owner`` their cluster), if within :data:`.leg_stats.MATCH_M`."""
+    return set(matched_owners(beam_owner_xy, owner, legs_m))
 
 
 def cluster_samples(scans: list[LabelledScan]) -> ClusterSamples:

@@ -155,6 +155,20 @@ def _edge(scan: LaserScan, valid: np.ndarray, beams: np.ndarray, side: int) -> t
     return gap, mixed
 
 
+def matched_owners(points_xy: np.ndarray, owner: np.ndarray, legs_m: np.ndarray) -> list[int]:
+    """For each labelled leg ``(K, 2)`` [m], in order, the cluster (``owner`` of each point
+    ``(n, 2)``) holding its nearest point, if that point is within :data:`MATCH_M`."""
+    out: list[int] = []
+    if points_xy.shape[0] == 0:
+        return out
+    for lx, ly in legs_m:
+        d = np.hypot(points_xy[:, 0] - lx, points_xy[:, 1] - ly)
+        k = int(np.argmin(d))
+        if d[k] <= MATCH_M:
+            out.append(int(owner[k]))
+    return out
+
+
 def _measure_scan(m: Measurements, ls: LabelledScan, chunk: int) -> None:
     scan = ls.scan
     r = scan.ranges_m
@@ -180,12 +194,7 @@ def _measure_scan(m: Measurements, ls: LabelledScan, chunk: int) -> None:
         return valid_i[bounds[k] : bounds[k + 1]], pts[bounds[k] : bounds[k + 1]]
 
     for legs in ls.people:
-        matched: list[int] = []
-        for lx, ly in np.asarray(legs, dtype=np.float64).reshape(-1, 2):
-            d = np.hypot(pts[:, 0] - lx, pts[:, 1] - ly)
-            k = int(np.argmin(d))
-            if d[k] <= MATCH_M:
-                matched.append(int(owner[k]))
+        matched = matched_owners(pts, owner, np.asarray(legs, dtype=np.float64).reshape(-1, 2))
         if not matched:
             continue
         distinct = sorted(set(matched))
