@@ -37,6 +37,44 @@ class AdapterOptions:
     scenario: Path | None  # None: the task's default scenario
     default_scenario: str
     seed: int = 0
+    faults: tuple[str, ...] = ()  # names from FAULT_NAMES; the simulator injects them
+
+
+FAULT_NAMES: tuple[str, ...] = (
+    "speech_errors",
+    "silent_guest",
+    "guest_walks_away",
+    "blocked_doorway",
+    "nav_failures",
+    "camera_dropout",
+    "laser_bursts",
+    "seat_taken",
+    "swapped_seats",
+)
+"""Faults an adapter may inject (``all`` in :func:`parse_faults` picks every one). Only the
+adapter sees these names; the robot side never learns that a fault is on."""
+
+
+class FaultsError(ValueError):
+    """A ``--faults`` list names a fault that does not exist (one-line message)."""
+
+
+def parse_faults(text: str) -> tuple[str, ...]:
+    """``"speech_errors,nav_failures"`` -> the names in :data:`FAULT_NAMES` order, once each.
+
+    ``all`` stands for every fault; an empty text means none. Unknown names raise
+    :class:`FaultsError` naming them and the valid ones.
+    """
+    names = [n.strip() for n in text.split(",") if n.strip()]
+    unknown = [n for n in names if n != "all" and n not in FAULT_NAMES]
+    if unknown:
+        raise FaultsError(
+            f"unknown fault(s) {', '.join(map(repr, unknown))} "
+            f"(known: {', '.join(FAULT_NAMES)}, all)"
+        )
+    if "all" in names:
+        return FAULT_NAMES
+    return tuple(n for n in FAULT_NAMES if n in names)
 
 
 class AdapterSession(Protocol):

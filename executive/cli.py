@@ -23,7 +23,14 @@ from importlib.metadata import entry_points
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from executive.adapter import AdapterError, AdapterOptions, ScenarioError, honour_trial
+from executive.adapter import (
+    AdapterError,
+    AdapterOptions,
+    FaultsError,
+    ScenarioError,
+    honour_trial,
+    parse_faults,
+)
 from executive.registry import RegistryError, load_adapter, load_task, task_names
 from executive.scoring import ScoreSheetError
 from executive.task import TaskContext, TaskDefinition
@@ -70,6 +77,8 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--tick-hz", type=float, default=10.0)
     run.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
                      help="a task parameter (repeatable; overrides the scenario's)")  # fmt: skip
+    run.add_argument("--faults", default="", metavar="LIST",
+                     help="comma-separated faults the simulator injects, or 'all'")  # fmt: skip
     run.add_argument("--json", action="store_true", help="end stdout with one JSON line")
     run.add_argument("--quiet", action="store_true", help="no live progress")
 
@@ -185,6 +194,10 @@ def cmd_run(args: argparse.Namespace) -> int:
         ) from exc
     if not 0 <= args.seed <= MAX_SEED:
         raise CliError(f"--seed must be between 0 and {MAX_SEED}, got {args.seed}", EXIT_USAGE)
+    try:
+        faults = parse_faults(args.faults)
+    except FaultsError as exc:
+        raise CliError(f"--faults: {exc}", EXIT_USAGE) from exc
     record: Path | None = None
     if args.record is not None:
         if not args.record.strip():  # Path("") would be the current directory
@@ -204,6 +217,7 @@ def cmd_run(args: argparse.Namespace) -> int:
             scenario=args.scenario,
             default_scenario=task.default_scenario,
             seed=args.seed,
+            faults=faults,
         )
         session = factory(options)
         session, rules, time_limit_s = honour_trial(  # the scenario's trial: {rules, time_limit_s}

@@ -130,6 +130,12 @@ def test_bad_arguments_exit_2(args: tuple[str, ...], needle: str) -> None:
         (("--tick-hz", "5000"), "--tick-hz must be between 1 and 1000 (Hz), got 5000"),
         (("--seed", "-1"), f"--seed must be between 0 and {2**63 - 1}, got -1"),
         (("--seed", str(2**64)), f"--seed must be between 0 and {2**63 - 1}, got {2**64}"),
+        (
+            ("--faults", "nav_failures,gremlins"),
+            "--faults: unknown fault(s) 'gremlins' (known: "
+            "speech_errors, silent_guest, guest_walks_away, blocked_doorway, nav_failures, "
+            "camera_dropout, laser_bursts, seat_taken, swapped_seats, all)",
+        ),  # fmt: skip
     ],
 )
 def test_out_of_range_numbers_are_one_line_and_exit_2(args: tuple[str, ...], line: str) -> None:
