@@ -1,7 +1,7 @@
 """``athome describe IMAGE [--json]``: the people in a real photograph.
 
 Registered under the ``athome.commands`` entry point group; the work is in
-:mod:`skills.perception.describe_image` (HOG bodies, Haar faces, clothing colours from the
+:mod:`skills.perception.photo.describe_image` (HOG bodies, Haar faces, clothing colours from the
 box and face geometry; no pose model, so no keypoints). Exit 0 with the description (also
 when nobody is found); 2 with one error line for a missing, unreadable, empty or non-image
 file.
@@ -65,7 +65,7 @@ def _summary(path: Path, shape: tuple[int, ...], people: list[dict[str, Any]]) -
 def _handle(args: argparse.Namespace) -> int:
     import json
 
-    from skills.perception.describe_image import describe_image
+    from skills.perception.photo.describe_image import describe_image
 
     rgb = load_rgb(args.image)
     people = [d.to_dict() for d in describe_image(rgb)]

@@ -45,8 +45,8 @@ def train(data_dir: Path, out_dir: Path, seed: int, command: str) -> dict[str, A
         detections_hit,
         read_files,
     )  # fmt: skip
-    from skills.perception.laser_boost import fit_boosted_trees, max_f1
-    from skills.perception.laser_legs import FEATURE_KINDS, model_path
+    from skills.perception.laser.laser_boost import fit_boosted_trees, max_f1
+    from skills.perception.laser.laser_legs import FEATURE_KINDS, model_path
 
     t0 = time.perf_counter()
     tr = cluster_samples(read_files(data_dir, TRAIN_FILES))
@@ -82,7 +82,7 @@ def _handle(args: argparse.Namespace) -> int:
     from executive.bags import BagError
     from executive.cli import EXIT_USAGE, CliError
     from sim_adapters.sim.realism.real_set import find_data_dir
-    from skills.perception.laser_legs import MODEL_DIR
+    from skills.perception.laser.laser_legs import MODEL_DIR
 
     data = args.data or find_data_dir(Path(__file__).resolve().parents[1])
     if data is None or not Path(data).is_dir():

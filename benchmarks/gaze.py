@@ -2,7 +2,7 @@
 
 The robot stands still; :class:`skills.gaze.LookAt` keeps its head on the speaker's track in
 the world model, which the robot's own perception feeds: every new camera frame goes
-through :func:`skills.perception.percept.perceive_frame`, the most certain person updates
+through :func:`skills.perception.camera.percept.perceive_frame`, the most certain person updates
 the one track (velocity from successive positions, smoothed). The figure is the share of
 0.1 s samples during the 30 s of pacing (after the first 0.5 s) in which the camera's
 optical axis is within 10 deg of the speaker's head (simulator ground truth, head at 0.94 of
@@ -25,7 +25,7 @@ from executive.scoring import ScoreSheet
 from executive.task import TaskContext
 from sim_adapters.sim.adapter import create_session
 from skills.gaze import LookAt
-from skills.perception.percept import PerceptionConfig, perceive_frame
+from skills.perception.camera.percept import PerceptionConfig, perceive_frame
 from world_model import PersonObservation, WorldModel
 
 SCENARIO = Path(__file__).with_name("data") / "gaze_pacing.yaml"

@@ -27,8 +27,8 @@ from sim_adapters.sim.realism.leg_samples import (
     read_files,
 )  # fmt: skip
 from sim_adapters.sim.realism.real_set import find_data_dir
-from skills.perception.laser_boost import max_f1
-from skills.perception.laser_legs import detect_legs, load_leg_model
+from skills.perception.laser.laser_boost import max_f1
+from skills.perception.laser.laser_legs import detect_legs, load_leg_model
 
 GOAL_F1 = 0.8
 GOAL_MS = 1.0

@@ -21,9 +21,9 @@ from benchmarks.common import Figure
 from benchmarks.perception_posture import nearest
 from sim_adapters.sim.body import Posture
 from sim_adapters.sim.scenario.colours import COLOURS
-from skills.perception.clothing_colour import region_colour
-from skills.perception.clothing_regions import clothing_regions
-from skills.perception.percept import perceive_frame
+from skills.perception.camera.percept import perceive_frame
+from skills.perception.colour.clothing_colour import region_colour
+from skills.perception.colour.clothing_regions import clothing_regions
 
 SEED = 8301
 GOAL = 0.95

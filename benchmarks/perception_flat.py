@@ -21,8 +21,8 @@ from benchmarks._perception_data import BASIC, Room, rooms
 from benchmarks.common import Figure
 from sim_adapters.sim.body import Posture
 from sim_adapters.sim.perception_scenes import shoot, still_body
-from skills.perception.flat_filter import depth_relief_m, depth_spread_m
-from skills.perception.percept import PerceptionConfig, perceive_frame
+from skills.perception.camera.flat_filter import depth_relief_m, depth_spread_m
+from skills.perception.camera.percept import PerceptionConfig, perceive_frame
 
 SEED = 8401
 GOAL = 0.99

@@ -2,7 +2,7 @@
 
 The five-people benchmark scene (benchmarks/data/five_people.yaml: the apartment's living
 room, five people in the camera's view facing it, away and sideways, one pacing); 40 frames
-captured from t = 1 s, then each run through :func:`skills.perception.percept.perceive_frame`
+captured from t = 1 s, then each run through :func:`skills.perception.camera.percept.perceive_frame`
 (certainty, 3D body parts, flat test, RGB-D and 2D-only position, both orientations, posture,
 hand posture, colour constancy and both clothing colours; no face encoding, no tracking).
 The value is the median over repeats of the mean *process CPU time* per frame: the machine
@@ -20,7 +20,7 @@ import time
 from benchmarks.common import Figure, median_of
 from benchmarks.sensor_trial import _scenario
 from sim_adapters.sim.world import SimWorld
-from skills.perception.percept import perceive_frame
+from skills.perception.camera.percept import perceive_frame
 
 GOAL_MS = 10.0
 FRAMES = 40

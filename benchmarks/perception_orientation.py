@@ -23,14 +23,14 @@ from benchmarks._perception_data import person_samples
 from benchmarks.common import Figure
 from benchmarks.perception_posture import nearest
 from sim_adapters.sim.body import Posture
-from skills.perception.orientation import (
+from skills.perception.camera.orientation import (
     continuous_relative_rad,
     four_way_of,
     heading_in_map,
     line_of_sight_rad,
     wrap_rad,
 )
-from skills.perception.percept import perceive_frame
+from skills.perception.camera.percept import perceive_frame
 
 SEED = 8101
 GOAL_ACC = 0.90

@@ -15,7 +15,7 @@ import math
 from benchmarks._perception_data import person_samples
 from benchmarks.common import Figure, middle
 from benchmarks.perception_posture import nearest
-from skills.perception.percept import perceive_frame
+from skills.perception.camera.percept import perceive_frame
 
 SEED = 8201
 BINS = ((1, 2), (2, 3), (3, 4), (4, 5))

@@ -20,9 +20,9 @@ import numpy as np
 from benchmarks._perception_data import look_and_shoot, person_samples, random_person, rooms
 from benchmarks.common import Figure
 from sim_adapters.sim.body import ArmPose, Posture
-from skills.perception.hand_posture import WaveDetector
-from skills.perception.percept import PersonPercept, perceive_frame
-from skills.perception.posture import horizon_row_px, posture_scores
+from skills.perception.camera.hand_posture import WaveDetector
+from skills.perception.camera.percept import PersonPercept, perceive_frame
+from skills.perception.camera.posture import horizon_row_px, posture_scores
 
 GOAL = 0.95
 SEED = 8001

@@ -1,10 +1,10 @@
 """Camera skills that keep the people model up to date: look for people, watch a spot, find a
 free seat.
 
-Each frame goes through :func:`skills.perception.percept.perceive_frame`; every percept with a
-position is associated with the nearest live track within :data:`ASSOCIATE_M` (else it starts a
-new track). Seat occupancy is observed, never remembered: a seat is taken when a person is seen
-within :data:`SEAT_TAKEN_M` of it in the frames taken while looking at it.
+Each frame goes through :func:`skills.perception.camera.percept.perceive_frame`; every
+percept with a position is associated with the nearest live track within :data:`ASSOCIATE_M`
+(else it starts a new track). Seat occupancy is observed, never remembered: a seat is taken when
+a person is seen within :data:`SEAT_TAKEN_M` of it in the frames taken while looking at it.
 """
 
 from __future__ import annotations
@@ -16,7 +16,7 @@ from executive import events
 from executive.port import ActionHandle, CameraFrame, Capability, GoalStatus, Point3D
 from executive.skill import ExecutionResult, SkillBehaviour
 from executive.task import TaskContext
-from skills.perception.percept import PersonPercept, perceive_frame
+from skills.perception.camera.percept import PersonPercept, perceive_frame
 from world_model.people import PersonTrack
 
 ASSOCIATE_M = 0.45

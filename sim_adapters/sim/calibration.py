@@ -17,8 +17,8 @@ import numpy as np
 
 from sim_adapters.sim.perception_scenes import camera_in, room_scenario, shoot, still_body
 from sim_adapters.sim.scenario.schema import CameraSpec
-from skills.perception.coco import LIMBS
-from skills.perception.position2d import LimbCalibration, limb_lengths_px
+from skills.perception.camera.coco import LIMBS
+from skills.perception.camera.position2d import LimbCalibration, limb_lengths_px
 
 ROBOT_X_M = 0.5
 

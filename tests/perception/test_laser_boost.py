@@ -9,8 +9,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from skills.perception.laser_boost import BoostedTrees, ModelError, fit_boosted_trees, max_f1
-from skills.perception.laser_legs import MODEL_DIR, detect_legs, load_leg_model
+from skills.perception.laser.laser_boost import BoostedTrees, ModelError, fit_boosted_trees, max_f1
+from skills.perception.laser.laser_legs import MODEL_DIR, detect_legs, load_leg_model
 
 REPO = Path(__file__).resolve().parents[2]
 
@@ -26,7 +26,7 @@ def test_scores_equal_sklearn_decision_function() -> None:
     from sklearn.ensemble import AdaBoostClassifier
     from sklearn.tree import DecisionTreeClassifier
 
-    from skills.perception.laser_boost import from_sklearn
+    from skills.perception.laser.laser_boost import from_sklearn
 
     x, y = _toy(600, 1)
     sk = AdaBoostClassifier(DecisionTreeClassifier(max_depth=3, random_state=0), n_estimators=20,

@@ -7,9 +7,9 @@ import math
 import numpy as np
 import pytest
 
-from skills.perception.laser_arras import ARRAS_FEATURES, NO_JUMP_M, arras_features
-from skills.perception.laser_gdif import gdif_features
-from skills.perception.laser_segments import segment, valid_beams
+from skills.perception.laser.laser_arras import ARRAS_FEATURES, NO_JUMP_M, arras_features
+from skills.perception.laser.laser_gdif import gdif_features
+from skills.perception.laser.laser_segments import segment, valid_beams
 
 
 def _angles(n: int, inc: float = 0.01) -> np.ndarray:

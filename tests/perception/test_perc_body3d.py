@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 from perception_helpers import IDENTITY, K, depth_of, keypoints_at, level_camera, project
 
-from skills.perception.body3d import body_parts_3d, keypoint_depths
-from skills.perception.flat_filter import FlatFilter, depth_relief_m, depth_spread_m
+from skills.perception.camera.body3d import body_parts_3d, keypoint_depths
+from skills.perception.camera.flat_filter import FlatFilter, depth_relief_m, depth_spread_m
 
 
 def grid_points(z_m: np.ndarray) -> np.ndarray:

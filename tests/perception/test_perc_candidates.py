@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from skills.perception.candidates import certainty, select_candidates
+from skills.perception.camera.candidates import certainty, select_candidates
 
 
 def detection(confidences: list[float]) -> np.ndarray:

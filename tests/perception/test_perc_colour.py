@@ -6,9 +6,7 @@ import cv2
 import numpy as np
 import pytest
 
-from skills.perception.clothing_colour import dominant_hsv, region_colour
-from skills.perception.clothing_regions import clothing_regions
-from skills.perception.coco import (
+from skills.perception.camera.coco import (
     L_ELBOW,
     L_HIP,
     L_KNEE,
@@ -21,8 +19,10 @@ from skills.perception.coco import (
     R_SHOULDER,
     R_WRIST,
 )
-from skills.perception.colour_constancy import corrected, correction_gain, illuminant
-from skills.perception.colour_names import BASIC_COLOURS, basic_name, fine_name, name_colour
+from skills.perception.colour.clothing_colour import dominant_hsv, region_colour
+from skills.perception.colour.clothing_regions import clothing_regions
+from skills.perception.colour.colour_constancy import corrected, correction_gain, illuminant
+from skills.perception.colour.colour_names import BASIC_COLOURS, basic_name, fine_name, name_colour
 
 
 @pytest.mark.parametrize(
@@ -122,7 +122,7 @@ def test_depth_keeps_the_body_and_drops_what_is_behind() -> None:
 
 
 def test_saturated_pixels_are_left_out_when_enough_others_remain() -> None:
-    from skills.perception.colour_constancy import unsaturated
+    from skills.perception.colour.colour_constancy import unsaturated
 
     px = np.array([[255, 200, 0]] * 5 + [[200, 120, 0]] * 5, dtype=np.uint8)
     assert unsaturated(px).tolist() == [[200, 120, 0]] * 5

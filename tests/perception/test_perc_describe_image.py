@@ -1,5 +1,6 @@
 """``athome describe`` on real photographs: HOG people, Haar faces, clothing colours from the
-box and face geometry (skills/perception/image_people.py, box_clothing.py, describe_image.py)."""
+box and face geometry (skills/perception/photo/image_people.py, describe_image.py and
+skills/perception/colour/box_clothing.py)."""
 
 from __future__ import annotations
 
@@ -13,9 +14,9 @@ import pytest
 from matplotlib import cbook
 
 from executive.cli import main
-from skills.perception.box_clothing import box_clothing_regions
-from skills.perception.describe_image import describe_image
-from skills.perception.image_people import face_body_box
+from skills.perception.colour.box_clothing import box_clothing_regions
+from skills.perception.photo.describe_image import describe_image
+from skills.perception.photo.image_people import face_body_box
 
 DARK_FAMILY = {"black", "blue", "purple", "grey"}
 
@@ -95,8 +96,8 @@ def test_a_coloured_shirt_under_a_synthetic_face_box_is_named() -> None:
     assert shirt is not None
     x, y, w, h = shirt
     img[y : y + h, x : x + w] = (200, 30, 30)
-    from skills.perception.clothing_colour import region_colour
-    from skills.perception.colour_constancy import corrected, correction_gain
+    from skills.perception.colour.clothing_colour import region_colour
+    from skills.perception.colour.colour_constancy import corrected, correction_gain
 
     px = img[y : y + h, x : x + w].reshape(-1, 3)
     assert region_colour(corrected(px, correction_gain(img))).basic == "red"
@@ -139,7 +140,7 @@ def test_cli_bad_files_exit_2_with_one_line(tmp_path: Path, kind: str, capsys) -
 def test_faces_are_given_to_bodies_and_parts_of_face_people_dropped(
     monkeypatch: pytest.MonkeyPatch,
 ) -> None:
-    from skills.perception import image_people
+    from skills.perception.photo import image_people
 
     bodies = [((100, 100, 100, 300), 1.2), ((400, 330, 60, 120), 0.9), ((550, 50, 80, 160), 0.7)]
     faces = [(420, 60, 60, 60), (130, 120, 40, 40)]  # largest first, as detect_faces gives

@@ -7,8 +7,8 @@ import math
 import numpy as np
 import pytest
 
-from skills.perception.coco import L_EAR, L_EYE, L_SHOULDER, NOSE, R_EAR, R_EYE, R_SHOULDER
-from skills.perception.orientation import (
+from skills.perception.camera.coco import L_EAR, L_EYE, L_SHOULDER, NOSE, R_EAR, R_EYE, R_SHOULDER
+from skills.perception.camera.orientation import (
     FourWay,
     continuous_relative_rad,
     four_way,
@@ -94,7 +94,7 @@ def test_relative_heading_into_the_map() -> None:
 
 
 def test_heading_from_the_3d_shoulder_line_takes_its_side_from_the_face() -> None:
-    from skills.perception.orientation import shoulder_heading_rad
+    from skills.perception.camera.orientation import shoulder_heading_rad
 
     parts = np.full((18, 3), np.nan)
     parts[R_SHOULDER], parts[L_SHOULDER] = (3.0, -0.2, 1.4), (3.0, 0.2, 1.4)  # across +x

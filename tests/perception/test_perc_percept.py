@@ -10,9 +10,9 @@ import pytest
 from executive.port import CameraFrame
 from sim_adapters.sim.body import ArmPose, Posture
 from sim_adapters.sim.perception_scenes import camera_in, room_scenario, shoot, still_body
-from skills.perception.orientation import FourWay, wrap_rad
-from skills.perception.percept import PerceptionConfig, perceive_frame
-from skills.perception.posture import BodyPosture
+from skills.perception.camera.orientation import FourWay, wrap_rad
+from skills.perception.camera.percept import PerceptionConfig, perceive_frame
+from skills.perception.camera.posture import BodyPosture
 
 PICTURE = {"name": "portrait", "kind": "picture", "at": [6.94, 5.0], "facing_rad": math.pi,
            "width_m": 0.6, "height_m": 0.8, "bottom_m": 0.9, "people_shown": 1}  # fmt: skip

@@ -12,8 +12,8 @@ import pytest
 from perception_helpers import K, level_camera
 
 from executive.cli import main
-from skills.perception.coco import L_HIP, L_KNEE, L_SHOULDER, NECK, R_HIP, R_KNEE, R_SHOULDER
-from skills.perception.position2d import (
+from skills.perception.camera.coco import L_HIP, L_KNEE, L_SHOULDER, NECK, R_HIP, R_KNEE, R_SHOULDER
+from skills.perception.camera.position2d import (
     LimbCalibration,
     limb_lengths_px,
     load_calibration,

@@ -9,7 +9,7 @@ import pytest
 from perception_helpers import K, level_camera
 
 from executive.port import Pose3D
-from skills.perception.coco import (
+from skills.perception.camera.coco import (
     L_ANKLE,
     L_ELBOW,
     L_HIP,
@@ -25,8 +25,13 @@ from skills.perception.coco import (
     R_SHOULDER,
     R_WRIST,
 )
-from skills.perception.hand_posture import HandPosture, WaveDetector, hand_posture
-from skills.perception.posture import BodyPosture, body_posture, horizon_row_px, posture_scores
+from skills.perception.camera.hand_posture import HandPosture, WaveDetector, hand_posture
+from skills.perception.camera.posture import (
+    BodyPosture,
+    body_posture,
+    horizon_row_px,
+    posture_scores,
+)
 
 H = K.cy_px  # horizon row of a level camera
 

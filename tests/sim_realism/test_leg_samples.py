@@ -10,8 +10,8 @@ import numpy as np
 from sim_adapters.sim.realism.leg_samples import cluster_samples, detections_hit
 from sim_adapters.sim.realism.leg_stats import cluster_scan
 from sim_adapters.sim.realism.real_set import labelled_bag
-from skills.perception.laser_legs import GAP_M
-from skills.perception.laser_segments import JUMP_M, segment, valid_beams
+from skills.perception.laser.laser_legs import GAP_M
+from skills.perception.laser.laser_segments import JUMP_M, segment, valid_beams
 
 
 def test_segments_equal_realism_clusters_and_legs_are_labelled(data_dir: Path) -> None:

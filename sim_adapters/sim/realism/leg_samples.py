@@ -21,9 +21,9 @@ import numpy as np
 from executive.bags import read_laser_scans
 from sim_adapters.sim.realism.leg_stats import LabelledScan, cluster_scan, matched_owners
 from sim_adapters.sim.realism.real_set import NEGATIVE_BAG, labelled_bag
-from skills.perception.laser_arras import arras_features
-from skills.perception.laser_gdif import gdif_features
-from skills.perception.laser_segments import Segments, valid_beams
+from skills.perception.laser.laser_arras import arras_features
+from skills.perception.laser.laser_gdif import gdif_features
+from skills.perception.laser.laser_segments import Segments, valid_beams
 
 TRAIN_FILES: tuple[tuple[str, str], ...] = (
     ("positive_1_extracted.bag", "/training_scan"),

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from executive.port import CameraIntrinsics, Pose3D
-from skills.perception.coco import N_KEYPOINTS
+from skills.perception.camera.coco import N_KEYPOINTS
 
 WINDOW_HALF_PX = 2
 """Half size of the depth window read around each keypoint [px] (5 x 5)."""

@@ -20,7 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from skills.perception.body3d import Body3D
+from skills.perception.camera.body3d import Body3D
 
 MAX_TILT_DEG = 60.0
 """Steepest display plane considered (angle from facing the camera) [deg]."""

@@ -30,7 +30,16 @@ from enum import StrEnum
 
 import numpy as np
 
-from skills.perception.coco import L_EAR, L_EYE, L_SHOULDER, NECK, NOSE, R_EAR, R_EYE, R_SHOULDER
+from skills.perception.camera.coco import (
+    L_EAR,
+    L_EYE,
+    L_SHOULDER,
+    NECK,
+    NOSE,
+    R_EAR,
+    R_EYE,
+    R_SHOULDER,
+)
 
 PRESENT_CONFIDENCE = 0.3
 """A head keypoint counts as present for the four-way rule above this confidence."""

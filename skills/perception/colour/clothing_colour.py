@@ -16,7 +16,7 @@ import math
 import cv2
 import numpy as np
 
-from skills.perception.colour_names import ColourName, NamingThresholds, name_colour
+from skills.perception.colour.colour_names import ColourName, NamingThresholds, name_colour
 
 K_CLUSTERS = 3
 _CRITERIA = (cv2.TERM_CRITERIA_EPS + cv2.TERM_CRITERIA_MAX_ITER, 10, 1e-3)
@@ -26,7 +26,7 @@ MAX_PIXELS = 200
 
 def dominant_hsv(pixels_rgb: np.ndarray, k: int = K_CLUSTERS) -> tuple[float, float, float]:
     """(h [deg], s, v) of the main hue cluster of ``pixels_rgb`` (N, 3): float RGB in [0, 1]
-    (as :func:`~skills.perception.colour_constancy.corrected` gives; values above 1 are
+    (as :func:`~skills.perception.colour.colour_constancy.corrected` gives; values above 1 are
     kept) or uint8; N >= 1."""
     if pixels_rgb.ndim != 2 or pixels_rgb.shape[1] != 3 or pixels_rgb.shape[0] == 0:
         raise ValueError(f"pixels must be a non-empty (N, 3) array, got {pixels_rgb.shape}")

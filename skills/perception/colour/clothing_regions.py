@@ -25,8 +25,8 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from skills.perception.body3d import keypoint_depths
-from skills.perception.coco import (
+from skills.perception.camera.body3d import keypoint_depths
+from skills.perception.camera.coco import (
     L_ANKLE,
     L_ELBOW,
     L_HIP,
@@ -176,7 +176,7 @@ def clothing_regions(
     """Flat pixel indices (into an image of ``shape_hw``) of the shirt and trouser regions of
     one detection ``(18, 3)``; an empty array where a region cannot be placed or keeps fewer
     than ``min_pixels`` pixels. ``part_depths_m`` (18,) are the keypoints' depths if already
-    known (:func:`~skills.perception.body3d.keypoint_depths`)."""
+    known (:func:`~skills.perception.camera.body3d.keypoint_depths`)."""
     p = params or RegionParams()
     h, w = shape_hw
     empty = np.zeros(0, dtype=np.int64)

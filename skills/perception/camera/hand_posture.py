@@ -24,7 +24,7 @@ from enum import StrEnum
 
 import numpy as np
 
-from skills.perception.coco import (
+from skills.perception.camera.coco import (
     L_ELBOW,
     L_HIP,
     L_SHOULDER,

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from skills.perception.laser_segments import Segments
+from skills.perception.laser.laser_segments import Segments
 
 ARRAS_FEATURES = (
     "points", "std_m", "median_dev_m", "jump_prev_m", "jump_next_m", "width_m",

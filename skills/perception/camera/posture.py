@@ -35,7 +35,7 @@ from enum import StrEnum
 import numpy as np
 
 from executive.port import CameraIntrinsics, Pose3D
-from skills.perception.coco import (
+from skills.perception.camera.coco import (
     L_ANKLE,
     L_EAR,
     L_EYE,

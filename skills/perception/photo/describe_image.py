@@ -14,11 +14,11 @@ from typing import Any
 
 import numpy as np
 
-from skills.perception.box_clothing import Box, box_clothing_regions
-from skills.perception.clothing_colour import region_colour
-from skills.perception.colour_constancy import corrected, correction_gain, unsaturated
-from skills.perception.colour_names import ColourName
-from skills.perception.image_people import DetectParams, detect_people
+from skills.perception.colour.box_clothing import Box, box_clothing_regions
+from skills.perception.colour.clothing_colour import region_colour
+from skills.perception.colour.colour_constancy import corrected, correction_gain, unsaturated
+from skills.perception.colour.colour_names import ColourName
+from skills.perception.photo.image_people import DetectParams, detect_people
 
 
 @dataclass(frozen=True, slots=True)

@@ -30,7 +30,7 @@ from pathlib import Path
 import numpy as np
 
 from executive.port import CameraIntrinsics, Pose3D
-from skills.perception.coco import L_SHOULDER, LIMBS, NECK, R_SHOULDER
+from skills.perception.camera.coco import L_SHOULDER, LIMBS, NECK, R_SHOULDER
 
 LIMB_MIN_CONFIDENCE = 0.2
 """Both keypoints of a limb must be above this confidence for the limb to count."""

@@ -7,7 +7,7 @@ line with depth, else seed 000's continuous estimate; and seed 001's four-way cl
 the map frame), body and
 hand posture, and the shirt and trouser colours under a per-frame colour-constancy
 correction. Nothing here is tracked over time: re-identification, waving
-(:class:`~skills.perception.hand_posture.WaveDetector`) and fusion belong to whoever keeps
+(:class:`~skills.perception.camera.hand_posture.WaveDetector`) and fusion belong to whoever keeps
 people across frames.
 """
 
@@ -20,15 +20,11 @@ import cv2
 import numpy as np
 
 from executive.port import CameraFrame
-from skills.perception.body3d import Body3D, body_parts_3d
-from skills.perception.candidates import MIN_CERTAINTY, certainty, select_candidates
-from skills.perception.clothing_colour import region_colour
-from skills.perception.clothing_regions import clothing_regions
-from skills.perception.colour_constancy import corrected, correction_gain, unsaturated
-from skills.perception.colour_names import ColourName
-from skills.perception.flat_filter import FlatFilter
-from skills.perception.hand_posture import HandPosture, hand_posture
-from skills.perception.orientation import (
+from skills.perception.camera.body3d import Body3D, body_parts_3d
+from skills.perception.camera.candidates import MIN_CERTAINTY, certainty, select_candidates
+from skills.perception.camera.flat_filter import FlatFilter
+from skills.perception.camera.hand_posture import HandPosture, hand_posture
+from skills.perception.camera.orientation import (
     FourWay,
     continuous_relative_rad,
     four_way,
@@ -36,13 +32,17 @@ from skills.perception.orientation import (
     line_of_sight_rad,
     shoulder_heading_rad,
 )
-from skills.perception.position2d import (
+from skills.perception.camera.position2d import (
     LimbCalibration,
     Position2D,
     position_2d,
     shipped_calibration,
 )
-from skills.perception.posture import BodyPosture, body_posture
+from skills.perception.camera.posture import BodyPosture, body_posture
+from skills.perception.colour.clothing_colour import region_colour
+from skills.perception.colour.clothing_regions import clothing_regions
+from skills.perception.colour.colour_constancy import corrected, correction_gain, unsaturated
+from skills.perception.colour.colour_names import ColourName
 from world_model.geometry import Pose2D
 from world_model.people import Clothing, PersonObservation, Posture
 

@@ -13,14 +13,14 @@ from pathlib import Path
 
 import numpy as np
 
-from skills.perception.laser_arras import arras_features
-from skills.perception.laser_boost import BoostedTrees
-from skills.perception.laser_gdif import gdif_features
-from skills.perception.laser_segments import JUMP_M, segment, valid_beams
+from skills.perception.laser.laser_arras import arras_features
+from skills.perception.laser.laser_boost import BoostedTrees
+from skills.perception.laser.laser_gdif import gdif_features
+from skills.perception.laser.laser_segments import JUMP_M, segment, valid_beams
 
 GAP_M = 0.13
 """Neighbouring valid points farther apart than this start a new segment [m]."""
-MODEL_DIR = Path(__file__).resolve().parent / "data"
+MODEL_DIR = Path(__file__).resolve().parent.parent / "data"
 FEATURE_KINDS = ("gdif", "arras")
 
 

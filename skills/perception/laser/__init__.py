@@ -1,0 +1,1 @@
+"""Leg detection on 2D laser scans: segmentation, features, boosted trees."""

@@ -1,0 +1,1 @@
+"""People, faces and clothing colours in real photographs (``athome describe``)."""
