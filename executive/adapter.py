@@ -30,6 +30,20 @@ class ScenarioError(AdapterError):
 
 
 @dataclass(frozen=True)
+class TrialVocabulary:
+    """What a task's randomised trials draw people from: the rulebook year's published lists
+    (names, drinks, interests), and which task parameters announce the host to the robot
+    (``(person field, parameter)`` pairs such as ``("name", "host_name")``: a team is told the
+    host before a test). An adapter uses it to randomise trials; the robot side already knows
+    the lists, so nothing about the trial reaches it this way."""
+
+    names: tuple[str, ...]
+    drinks: tuple[str, ...] = ()
+    interests: tuple[str, ...] = ()
+    host_params: tuple[tuple[str, str], ...] = ()
+
+
+@dataclass(frozen=True)
 class AdapterOptions:
     task: str
     rules: str
@@ -38,6 +52,11 @@ class AdapterOptions:
     default_scenario: str
     seed: int = 0
     faults: tuple[str, ...] = ()  # names from FAULT_NAMES; the simulator injects them
+    vocabulary: TrialVocabulary | None = None
+    """Set: the seed also draws the trial's people, seats, lighting and noise from the
+    scenario (see the adapter's docs); None: the task has no randomised trials."""
+    as_written: bool = False
+    """True: run the scenario exactly as written even if the task gives a vocabulary."""
 
 
 FAULT_NAMES: tuple[str, ...] = (
@@ -75,6 +94,29 @@ def parse_faults(text: str) -> tuple[str, ...]:
     if "all" in names:
         return FAULT_NAMES
     return tuple(n for n in FAULT_NAMES if n in names)
+
+
+def adapter_options(
+    task: TaskDefinition,
+    rules: str,
+    scenario: Path | None,
+    seed: int = 0,
+    *,
+    as_written: bool = False,
+    faults: tuple[str, ...] = (),
+) -> AdapterOptions:
+    """The options of one trial of ``task``: its sheet and vocabulary for ``rules``."""
+    return AdapterOptions(
+        task=task.name,
+        rules=rules,
+        score_sheet=task.score_sheet(rules),
+        scenario=scenario,
+        default_scenario=task.default_scenario,
+        seed=seed,
+        vocabulary=None if task.vocabulary is None else task.vocabulary(rules),
+        as_written=as_written,
+        faults=faults,
+    )
 
 
 class AdapterSession(Protocol):
@@ -135,5 +177,11 @@ def honour_trial(
     if trial.rules is None or rules_given or trial.rules == options.rules:
         return session, options.rules, trial.time_limit_s
     session.close()
-    chosen = replace(options, rules=trial.rules, score_sheet=task.score_sheet(trial.rules))
+    vocabulary = None if task.vocabulary is None else task.vocabulary(trial.rules)
+    chosen = replace(
+        options,
+        rules=trial.rules,
+        score_sheet=task.score_sheet(trial.rules),
+        vocabulary=vocabulary if options.vocabulary is not None else None,
+    )
     return factory(chosen), trial.rules, trial.time_limit_s

@@ -25,9 +25,9 @@ from typing import TYPE_CHECKING, Any
 
 from executive.adapter import (
     AdapterError,
-    AdapterOptions,
     FaultsError,
     ScenarioError,
+    adapter_options,
     honour_trial,
     parse_faults,
 )
@@ -63,7 +63,11 @@ def _parser() -> argparse.ArgumentParser:
     run = sub.add_parser("run", help="run one trial of a task")
     run.add_argument("task")
     run.add_argument("--scenario", type=Path, default=None, help="scenario file or shipped name")
-    run.add_argument("--seed", type=int, default=0)
+    run.add_argument("--seed", type=int, default=0,
+                     help="the trial's seed: noise and, for tasks with randomised trials, the "
+                     "people, seats, lighting (athome eval's trial S)")  # fmt: skip
+    run.add_argument("--as-written", action="store_true",
+                     help="run the scenario as written (the seed drives only noise)")  # fmt: skip
     run.add_argument("--rules", default=None, help="rulebook year (default: the newest)")
     run.add_argument("--adapter", default="sim", help="robot adapter (default: sim)")
     run.add_argument(
@@ -208,16 +212,9 @@ def cmd_run(args: argparse.Namespace) -> int:
             raise CliError(f"--record: {exc}", EXIT_USAGE) from exc
         config = dataclasses.replace(config, record_dir=record)
     try:
-        sheet = task.score_sheet(rules)
         factory = load_adapter(args.adapter)
-        options = AdapterOptions(
-            task=task.name,
-            rules=rules,
-            score_sheet=sheet,
-            scenario=args.scenario,
-            default_scenario=task.default_scenario,
-            seed=args.seed,
-            faults=faults,
+        options = adapter_options(
+            task, rules, args.scenario, args.seed, as_written=args.as_written, faults=faults
         )
         session = factory(options)
         session, rules, time_limit_s = honour_trial(  # the scenario's trial: {rules, time_limit_s}

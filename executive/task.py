@@ -22,6 +22,7 @@ from executive.scoring import ScoreSheet
 if TYPE_CHECKING:
     import py_trees
 
+    from executive.adapter import TrialVocabulary
     from executive.port import RobotPort
     from world_model import WorldModel
 
@@ -126,6 +127,8 @@ class TaskDefinition:
     score_sheet: Callable[[str], ScoreSheet]  # rules -> sheet
     params: type[TaskParams] | None = None
     """The task's run-time parameters (see :mod:`executive.params`); None: it takes none."""
+    vocabulary: Callable[[str], TrialVocabulary] | None = None
+    """rules -> the lists randomised trials draw people from (None: trials run as written)."""
 
     @property
     def default_rules(self) -> str:

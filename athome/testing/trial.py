@@ -22,7 +22,7 @@ import numpy as np
 from athome.testing.assertions import TrialAssertions
 from athome.testing.scenarios import Scenario, write_scenario
 from executive import events as ev
-from executive.adapter import AdapterOptions, honour_trial
+from executive.adapter import adapter_options, honour_trial
 from executive.registry import load_adapter, load_task, task_names
 from executive.runner import RunConfig, Runner, TrialResult
 from executive.task import TaskDefinition
@@ -280,6 +280,7 @@ def run_trial(
     tick_hz: float = 10.0,
     time_limit_s: float | None = None,
     adapter: str = "sim",
+    as_written: bool = False,
 ) -> Trial:
     """Run one trial of ``task`` and return it as a :class:`Trial`.
 
@@ -289,6 +290,8 @@ def run_trial(
     trial can be rerun), or None for the task's default. ``params`` override the scenario's
     task parameters. ``record``: the record dir (a new temporary one if None; it must not
     already hold a trace). The trial is always recorded: the trace is what a Trial reads.
+    ``as_written``: run the scenario exactly as written; otherwise a task with randomised
+    trials (a vocabulary) draws the trial from ``seed``, as ``athome run --seed`` does.
     """
     definition = load_task(task) if isinstance(task, str) else task
     rules_given = rules is not None
@@ -307,14 +310,7 @@ def run_trial(
     else:
         scenario_arg, label = Path(scenario), str(scenario)
     factory = load_adapter(adapter)
-    options = AdapterOptions(
-        task=definition.name,
-        rules=rules,
-        score_sheet=definition.score_sheet(rules),
-        scenario=scenario_arg,
-        default_scenario=definition.default_scenario,
-        seed=seed,
-    )
+    options = adapter_options(definition, rules, scenario_arg, seed, as_written=as_written)
     session, rules, scenario_limit_s = honour_trial(  # the scenario's trial: {rules, time_limit_s}
         definition, factory, options, factory(options), rules_given=rules_given
     )
@@ -332,6 +328,7 @@ def run_trial(
     command = rerun_command(
         definition.name, label, seed, rules, params, tick_hz=tick_hz, adapter=adapter,
         installed=definition.name in task_names(), time_limit_s=time_limit_s,
+        as_written=as_written and definition.vocabulary is not None,
     )  # fmt: skip
     trial = Trial(trace, record, command)
     trial.result = result
@@ -354,6 +351,7 @@ def rerun_command(
     installed: bool = True,
     time_limit_s: float | None = None,
     record: str | None = None,
+    as_written: bool = False,
 ) -> str:
     """The ``athome run`` command line that reruns one trial alone, recording its report."""
     out = f"runs/{task}-seed{seed}" if record is None else record
@@ -364,6 +362,8 @@ def rerun_command(
         parts += ["--tick-hz", f"{tick_hz:g}"]
     if adapter != "sim":
         parts += ["--adapter", adapter]
+    if as_written:
+        parts.append("--as-written")
     parts += ["--record", out]
     text = shlex.join(parts)
     notes = []

@@ -11,6 +11,7 @@ from typing import Any
 
 from executive.adapter import AdapterError, AdapterOptions, ScenarioError, TrialOverrides
 from executive.events import EventSink
+from sim_adapters.sim.randomise import randomise_scenario, randomises
 from sim_adapters.sim.referee import SimReferee
 from sim_adapters.sim.robot import SimRobot
 from sim_adapters.sim.scenario.loader import load_scenario, resolve_scenario
@@ -30,6 +31,10 @@ class SimSession:
         source: str = "",
         config: WorldConfig | None = None,
     ) -> None:
+        self.draw: dict[str, Any] | None = None
+        """What :mod:`sim_adapters.sim.randomise` drew for this trial (None: as written)."""
+        if options.vocabulary is not None and not options.as_written and randomises(scenario):
+            scenario, self.draw = randomise_scenario(scenario, options.seed, options.vocabulary)
         self.scenario = scenario
         self.source = source
         self.world = SimWorld(scenario, options.seed, config=config)
@@ -50,6 +55,8 @@ class SimSession:
         out["scenario_file"] = self.source
         if self.scenario.trial is not None:
             out["trial"] = self.scenario.trial.model_dump(exclude_none=True)
+        if self.draw is not None:
+            out["randomised"] = self.draw
         return out
 
     def trial_overrides(self) -> TrialOverrides:

@@ -7,16 +7,29 @@ One tree per rulebook year (:mod:`tasks.receptionist.trees`), scored by that yea
 
 from __future__ import annotations
 
+from executive.adapter import TrialVocabulary
 from executive.scoring import ScoreSheet
 from executive.task import TaskDefinition
 from tasks.receptionist.params import ReceptionistParams
 from tasks.receptionist.trees import build
+from tasks.receptionist.vocabulary import DRINKS, INTERESTS, NAMES
 from tasks.receptionist_sheets import RULES
 from tasks.receptionist_sheets import score_sheet as _sheet
 
 
 def score_sheet(rules: str) -> ScoreSheet:
     return _sheet(rules)
+
+
+def trial_vocabulary(rules: str) -> TrialVocabulary:
+    """The year's lists randomised trials draw guests from; the host is announced to the
+    robot through ``host_name``, ``host_drink`` and ``host_interest``."""
+    return TrialVocabulary(
+        names=NAMES[rules],
+        drinks=DRINKS,
+        interests=INTERESTS,
+        host_params=(("name", "host_name"), ("drink", "host_drink"), ("interest", "host_interest")),
+    )
 
 
 TASK = TaskDefinition(
@@ -27,4 +40,5 @@ TASK = TaskDefinition(
     build_tree=build,
     score_sheet=score_sheet,
     params=ReceptionistParams,
+    vocabulary=trial_vocabulary,
 )

@@ -1,15 +1,24 @@
-"""Scripted Receptionist trials on the shipped apartment, scored by each year's sheet."""
+"""Scripted Receptionist trials on the shipped apartment, scored by each year's sheet.
+
+They run the apartment as written (``as_written=True``: Charlie on the sofa, Angel and Robin at
+20 s and 120 s), since they assert its names and drinks; randomised trials are tested in
+``tests/sim/test_randomise.py``.
+"""
 
 from __future__ import annotations
+
+from functools import partial
 
 import pytest
 
 from athome.testing import load, never_answers, run_trial, said
 
+scripted = partial(run_trial, as_written=True)
+
 
 @pytest.fixture(scope="module")
 def trial_2024():  # noqa: ANN201
-    return run_trial("receptionist", "apartment", seed=1, rules="2024")
+    return scripted("receptionist", "apartment", seed=1, rules="2024")
 
 
 def test_2024_both_guests_seated_where_pointed_and_introduced(trial_2024) -> None:  # noqa: ANN001
@@ -33,7 +42,7 @@ def test_2024_dialogue_is_in_the_trace(trial_2024) -> None:  # noqa: ANN001
 
 
 def test_2019_one_guest_introduced_to_the_host_and_seated() -> None:
-    t = run_trial("receptionist", "apartment", seed=3, rules="2019", params={"guests": 1})
+    t = scripted("receptionist", "apartment", seed=3, rules="2019", params={"guests": 1})
     t.assert_succeeded()
     t.assert_scored("seat_guest1", times=1)
     t.assert_scored("introduce_guest1_to_host", times=1)
@@ -41,7 +50,7 @@ def test_2019_one_guest_introduced_to_the_host_and_seated() -> None:
 
 
 def test_2026_reacts_at_once_and_asks_no_confirmation_question() -> None:
-    t = run_trial("receptionist", "apartment", seed=2, rules="2026")
+    t = scripted("receptionist", "apartment", seed=2, rules="2026")
     t.assert_succeeded()
     t.assert_scored("detect_doorbell", times=2)
     t.assert_scored("say_name_and_drink", times=4)
@@ -51,14 +60,14 @@ def test_2026_reacts_at_once_and_asks_no_confirmation_question() -> None:
 
 
 def test_2023_introduces_and_seats_both_guests() -> None:
-    t = run_trial("receptionist", "apartment", seed=2, rules="2023")
+    t = scripted("receptionist", "apartment", seed=2, rules="2023")
     t.assert_succeeded()
     t.assert_scored("introduce_and_seat", times=2)
     t.assert_reached("exit")  # leaves the arena when done
 
 
 def test_2025_drinks_at_the_beverage_table_interests_and_both_introduced() -> None:
-    t = run_trial(
+    t = scripted(
         "receptionist", "apartment", seed=2, rules="2025", params={"host_interest": "football"}
     )
     t.assert_succeeded()
@@ -72,7 +81,7 @@ def test_2025_drinks_at_the_beverage_table_interests_and_both_introduced() -> No
 
 def test_a_guest_who_never_answers_gets_a_loud_help_request_counted_as_deus_ex_machina() -> None:
     scenario = never_answers(load("apartment"), "guest_1")
-    t = run_trial("receptionist", scenario, seed=1, rules="2024", params={"guests": 1})
+    t = scripted("receptionist", scenario, seed=1, rules="2024", params={"guests": 1})
     t.assert_said("I need help to understand your name")
     t.assert_scored("alternative_hri", times=1)
     t.assert_never_said("Nice to meet you")  # never goes on with a name it did not understand
@@ -80,7 +89,7 @@ def test_a_guest_who_never_answers_gets_a_loud_help_request_counted_as_deus_ex_m
 
 
 def test_extra_time_is_asked_once_saying_how_long_then_the_robot_leaves() -> None:
-    t = run_trial(
+    t = scripted(
         "receptionist", "apartment", seed=1, rules="2024", params={"guests": 1},
         time_limit_s=90.0,
     )  # fmt: skip

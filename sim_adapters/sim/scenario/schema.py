@@ -492,6 +492,9 @@ class TrialSpec(Spec):
     params: dict[Slug, Any] = {}
     """Task parameters for trials on this scenario (what the team tells the robot; the
     task's model validates them, ``--param`` overrides them)."""
+    randomise: Bool | None = None
+    """False: trials of a task with a vocabulary run this scenario as written (the seed
+    drives only the noise); None / true: the seed draws people, seats, lighting, noise."""
 
 
 class Scenario(Spec):
