@@ -157,7 +157,7 @@ class DescribeGuest(PerceivingSkill):
             return ExecutionResult.failure(self._missing)
         head = self._head
         if head is not None and head.status is GoalStatus.ACTIVE:
-            self.new_frame()  # frames taken while the head turns do not count
+            self.look()  # frames taken while the head turns are tracked, not counted
             return None
         seen = self.look()
         if seen is None:
