@@ -194,6 +194,24 @@ class SocialDriver:
         self.handle = None
 
 
+def point_ahead(path_m: np.ndarray, here: np.ndarray, ahead_m: float) -> np.ndarray | None:
+    """The point ``ahead_m`` along the polyline ``path_m`` (N, 2) past the point of it nearest
+    to ``here`` (the path's end when less is left), or None for an empty path."""
+    if len(path_m) == 0:
+        return None
+    if len(path_m) == 1:
+        return np.asarray(path_m[0], dtype=np.float64)
+    a, b = path_m[:-1], path_m[1:]
+    ab = b - a
+    seg = np.hypot(*ab.T)
+    u = np.clip(((here - a) * ab).sum(axis=1) / np.maximum(seg**2, 1e-12), 0.0, 1.0)
+    foot = a + u[:, None] * ab
+    k = int(np.argmin(np.hypot(*(foot - here).T)))
+    s = np.concatenate([[0.0], np.cumsum(seg)])
+    at = min(s[k] + u[k] * seg[k] + ahead_m, float(s[-1]))
+    return np.array([np.interp(at, s, path_m[:, 0]), np.interp(at, s, path_m[:, 1])])
+
+
 def _path_ahead(path_m: np.ndarray, here: np.ndarray, ahead_m: float) -> np.ndarray:
     """The path from its point nearest to ``here`` on for ``ahead_m``, sampled every 5 cm."""
     i = int(np.argmin(np.hypot(*(path_m - here).T)))

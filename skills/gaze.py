@@ -9,12 +9,16 @@ sitting), led by ``lead_s`` of their tracked velocity to make up for the head's 
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from typing import ClassVar
+
+import numpy as np
 
 from executive import events
 from executive.port import ActionHandle, Capability, GoalStatus, Point3D
 from executive.skill import ExecutionResult, HandleSkill, SkillBehaviour
 from executive.task import TaskContext
+from skills.driving import point_ahead
 from skills.navigate import PersonRef, describe, find_person
 from world_model.people import PersonTrack, Posture
 
@@ -129,21 +133,37 @@ class LookAt(_Gaze):
 
 
 class LookWhereGoing(_Gaze):
-    """While the base moves, look at the floor ``ahead_m`` ahead along its motion (the
-    heading turned by the turn rate over ``ahead_m / speed``); runs until pre-empted (put it
-    in parallel with a navigation skill)."""
+    """While the base moves, look where it is going; runs until pre-empted (put it in
+    parallel with a navigation skill).
+
+    With ``path`` (the planned path the robot drives, as an (N, 2) array in the map frame [m],
+    or None when it has none): look at the point ``path_ahead_m`` along the path past the
+    robot, which is where it will be about a second later (and at the goal near the end; the
+    plan also turns the head before the base turns in place), at ``path_height_m`` (the floor
+    that close is below the head's tilt range). Without a path: look at the
+    floor ``ahead_m`` ahead along the motion, the heading turned by the turn rate over
+    ``lead_s``.
+    """
 
     def __init__(
         self,
         ctx: TaskContext,
         *,
         name: str | None = None,
+        path: Callable[[], np.ndarray | None] | None = None,
+        path_ahead_m: float = 1.0,
+        path_height_m: float = 0.8,
         ahead_m: float = 1.5,
+        lead_s: float = 0.75,
         height_m: float = 0.3,
         timeout_s: float = math.inf,
     ) -> None:
         super().__init__(name or "Look where going", ctx, timeout_s)
+        self.path = path
+        self.path_ahead_m = path_ahead_m
+        self.path_height_m = path_height_m
         self.ahead_m = ahead_m
+        self.lead_s = lead_s
         self.height_m = height_m
 
     requires: ClassVar[tuple[Capability, ...]] = (Capability.HEAD, Capability.BASE)
@@ -151,8 +171,13 @@ class LookWhereGoing(_Gaze):
     def step(self) -> ExecutionResult | None:
         base = self.parts.base
         pose, vel = base.pose(), base.velocity()
-        speed = max(abs(vel.linear_mps), 0.2)
-        heading = pose.theta_rad + vel.angular_radps * min(self.ahead_m / speed, 2.0)
+        path = self.path() if self.path is not None else None
+        here = np.array([pose.x_m, pose.y_m])
+        ahead = point_ahead(path, here, self.path_ahead_m) if path is not None else None
+        if ahead is not None and float(np.hypot(*(ahead - here))) > 0.2:
+            self.aim(Point3D(float(ahead[0]), float(ahead[1]), self.path_height_m))
+            return None
+        heading = pose.theta_rad + vel.angular_radps * self.lead_s
         if vel.linear_mps < -0.05:
             heading += math.pi
         self.aim(

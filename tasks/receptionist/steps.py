@@ -6,10 +6,13 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Sequence
 
+import numpy as np
+
 from executive.port import ActionHandle, Point3D, Pose2D
 from executive.skill import ExecutionResult, SkillBehaviour
 from executive.task import TaskContext
 from skills.dialogue.ask import AskFor, Topic
+from skills.driving import point_ahead
 from skills.gaze import LookAt, PointAt
 from skills.navigate import NavigateTo
 from skills.people_watch import FindFreeSeat, WaitForPersonNear
@@ -110,6 +113,54 @@ class GoToGuest(NavigateTo):
         else:
             self.target = pose
         super().start()
+
+
+FOLLOWER_BACK_M = 1.0
+"""A guest who follows walks about this far behind the robot along its path [m]."""
+
+
+class FaceFollower(NavigateTo):
+    """Turn on the spot to face where a guest following the robot walks: the point
+    :data:`FOLLOWER_BACK_M` back along the path the robot just drove (``drive``)."""
+
+    def __init__(self, ctx: TaskContext, drive: NavigateTo, index: int) -> None:
+        super().__init__(ctx, Pose2D(0.0, 0.0, 0.0), name=f"Turn to guest {index + 1}",
+                         tolerance_m=0.3, tolerance_rad=0.3)  # fmt: skip
+        self.drive = drive
+
+    def start(self) -> None:
+        pose = self.parts.base.pose()
+        heading = pose.theta_rad + math.pi
+        driver = self.drive.driver
+        if driver is not None and len(driver.path_m) >= 2:
+            here = np.array([pose.x_m, pose.y_m])
+            back = point_ahead(driver.path_m[::-1], here, FOLLOWER_BACK_M)
+            if back is not None and float(np.hypot(*(back - here))) > 0.2:
+                heading = math.atan2(back[1] - pose.y_m, back[0] - pose.x_m)
+        self.target = Pose2D(pose.x_m, pose.y_m, heading)
+        super().start()
+
+
+class FindFollower(WaitForPersonNear):
+    """Look for guest ``index`` within ``within_m`` of the robot (they followed it); their
+    track becomes the guest's."""
+
+    def __init__(self, ctx: TaskContext, state: Reception, index: int, within_m: float = 2.2):
+        super().__init__(ctx, (0.0, 0.0), within_m=within_m, timeout_s=8.0,
+                         name=f"Find guest {index + 1} behind")  # fmt: skip
+        self.state, self.index = state, index
+
+    def start(self) -> None:
+        pose = self.parts.base.pose()
+        self.point = (pose.x_m, pose.y_m)
+        super().start()
+
+    def step(self) -> ExecutionResult | None:
+        result = super().step()
+        if result is not None and result.ok and self.person is not None:
+            guest = self.state.guest(self.index)
+            guest.track_id, guest.seated = self.person.id, False
+        return result
 
 
 class AskGuest(AskFor):

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 
+import numpy as np
 import py_trees
 from py_trees.behaviour import Behaviour
 
@@ -31,6 +32,8 @@ from tasks.receptionist.params import ReceptionistParams
 from tasks.receptionist.state import Person, Reception, head_of
 from tasks.receptionist.steps import (
     AskGuest,
+    FaceFollower,
+    FindFollower,
     FindHost,
     FindSeatFor,
     GoToGuest,
@@ -57,13 +60,26 @@ def optional(child: Behaviour) -> Behaviour:
 
 
 def while_moving(ctx: TaskContext, drive: Behaviour, name: str | None = None) -> Behaviour:
-    """``drive`` with the head looking where the robot goes."""
+    """``drive`` with the head looking where the robot goes: along the path it planned."""
     par = py_trees.composites.Parallel(
         name=name or f"{drive.name}, looking ahead",
         policy=py_trees.common.ParallelPolicy.SuccessOnSelected(children=[drive]),
     )
-    par.add_children([drive, LookWhereGoing(ctx)])
+    par.add_children([drive, LookWhereGoing(ctx, path=_planned_path(drive))])
     return par
+
+
+def _planned_path(drive: Behaviour) -> Callable[[], np.ndarray | None]:
+    """The path the running navigation skill inside ``drive`` drives along, if any."""
+    navs = [b for b in drive.iterate() if isinstance(b, NavigateTo)]
+
+    def path() -> np.ndarray | None:
+        for nav in navs:
+            if nav.status is py_trees.common.Status.RUNNING and nav.driver is not None:
+                return nav.driver.path_m
+        return None
+
+    return path
 
 
 # --------------------------------------------------------------------------- subtrees
@@ -184,7 +200,9 @@ def learn(ctx: TaskContext, st: Reception, i: int, rules: str, p: ReceptionistPa
 def learn_2025(
     ctx: TaskContext, st: Reception, i: int, rules: str, p: ReceptionistParams
 ) -> Behaviour:
-    """2025: name and interest at the door, then the drink at the beverage table."""
+    """2025: name and interest at the door, then the drink at the beverage table (asked
+    facing the guest, who followed behind)."""
+    to_table = NavigateTo(ctx, p.beverage_spot, name="Lead to the beverage table")
     return sequence(
         f"Learn about guest {i + 1} (2025)",
         greet(ctx, st, i),
@@ -192,16 +210,28 @@ def learn_2025(
         ask(ctx, st, i, "interest", p.interests or INTERESTS, True),
         *([describe_first(ctx, st, i)] if i > 0 else []),
         follow_me(ctx, st, i),
-        while_moving(
-            ctx, retry(NavigateTo(ctx, p.beverage_spot, name="Lead to the beverage table"), 2)
-        ),
+        while_moving(ctx, retry(to_table, 2)),
         Say(ctx, "Here are the drinks.", name="Show the drinks"),
+        turn_to_follower(ctx, st, i, to_table),
         ask(ctx, st, i, "drink", p.drinks or DRINKS, True),
         SayNow(
             ctx,
             lambda: f"Thank you. Let me take you to the living room, {st.guest(i).name}.",
             name=f"Tell guest {i + 1} about the living room",
         ),
+    )
+
+
+def turn_to_follower(ctx: TaskContext, st: Reception, i: int, drive: NavigateTo) -> Behaviour:
+    """Turn to the guest who followed (they stand behind the robot), see them and look at
+    them, so that the next question is asked to them and not to whoever is in front."""
+    return optional(
+        sequence(
+            f"Turn to guest {i + 1}",
+            FaceFollower(ctx, drive, i),
+            FindFollower(ctx, st, i),
+            LookAtSpot(ctx, lambda: head_of(ctx, st.guest(i)), name="Look at the guest"),
+        )
     )
 
 

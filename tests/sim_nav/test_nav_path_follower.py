@@ -99,3 +99,13 @@ def test_path_ahead_samples_from_the_progress_to_the_lookout_distance():
 
 def test_path_ahead_is_none_at_the_end_of_the_path():
     assert PathFollower(np.array([[1.0, 1.0]]), None).path_ahead(1.0, 5) is None
+
+
+def test_point_ahead_walks_along_the_path_from_its_nearest_point_and_stops_at_the_end() -> None:
+    from skills.driving import point_ahead
+
+    path = np.array([[0.0, 0.0], [2.0, 0.0], [2.0, 2.0]])
+    assert np.allclose(point_ahead(path, np.array([1.0, 0.1]), 0.5), [1.5, 0.0], atol=0.02)
+    assert np.allclose(point_ahead(path, np.array([1.8, 0.0]), 1.0), [2.0, 0.8], atol=0.02)
+    assert np.allclose(point_ahead(path, np.array([2.0, 1.9]), 1.0), [2.0, 2.0])  # the goal
+    assert point_ahead(np.zeros((0, 2)), np.array([0.0, 0.0]), 1.0) is None

@@ -27,6 +27,8 @@ def test_2024_both_guests_seated_where_pointed_and_introduced(trial_2024) -> Non
     t.assert_scored("offer_seat", times=2)
     t.assert_scored("introduce", times=2)
     t.assert_scored("guide_to_group", times=2)
+    t.assert_scored("look_nav_direction", times=2)  # the head follows the planned path
+    assert t.items["gaze_not_nav"] == 0
     t.assert_said("Charlie, this is Angel")
     t.assert_said("Charlie, this is Robin")
     t.assert_said("Angel, this is Robin")
@@ -55,6 +57,7 @@ def test_2026_reacts_at_once_and_asks_no_confirmation_question() -> None:
     t.assert_scored("detect_doorbell", times=2)
     t.assert_scored("say_name_and_drink", times=4)
     t.assert_scored("no_nonessential_questions", times=4)
+    t.assert_scored("look_nav_direction", times=2)
     t.assert_never_said("I understood")
     assert t.items["bag_handover"] == 0  # no arm: not attainable in the simulator
 
@@ -63,6 +66,8 @@ def test_2023_introduces_and_seats_both_guests() -> None:
     t = scripted("receptionist", "apartment", seed=2, rules="2023")
     t.assert_succeeded()
     t.assert_scored("introduce_and_seat", times=2)
+    t.assert_scored("look_nav_direction", times=1)
+    assert t.items["gaze_not_nav"] == 0
     t.assert_reached("exit")  # leaves the arena when done
 
 
@@ -74,6 +79,9 @@ def test_2025_drinks_at_the_beverage_table_interests_and_both_introduced() -> No
     t.assert_scored("offer_seat", times=2)
     t.assert_scored("show_around", times=2)
     t.assert_scored("introduce_both", times=1)
+    t.assert_scored("look_nav_direction", times=2)
+    # the drink is asked at the table facing the guest (behind the robot), not the host
+    assert t.items["wrong_info"] == 0 and t.items["alternative_hri"] == 0
     t.assert_said("Angel likes robotics")
     t.assert_in_order(said("Here are the drinks"), said("What is your favourite drink"))
     t.assert_never_said("you all like")  # nobody in the apartment shares an interest

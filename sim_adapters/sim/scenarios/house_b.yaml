@@ -179,6 +179,10 @@ arena:
 robot:
   start: [1.3, 7.0, 3.141593]   # in the hallway, facing the entrance door
 
+trial:
+  # What the team is told before the test: the host (randomised trials announce the drawn one).
+  params: {host_name: Jordan, host_drink: water, host_interest: football}
+
 speech:
   earshot_m: 4.0
   error_rate: 0.1
