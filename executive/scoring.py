@@ -10,7 +10,7 @@ scored; the executive never reads it.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Collection, Sequence
 from dataclasses import dataclass
 from functools import cache
 from pathlib import Path
@@ -35,6 +35,9 @@ class ScoreItem(BaseModel):
     times: int = Field(default=1, description="how often it can be scored; -1 = unlimited")
     what: str
     judge: dict[str, Any] | None = None
+    needs: tuple[str, ...] = ()
+    """Robot parts the item takes (e.g. ``arm``): a robot that does not declare them all in
+    its capabilities cannot earn it (see :func:`attainable_points`)."""
 
     @property
     def sign(self) -> int:
@@ -146,6 +149,27 @@ def summarise(sheet: ScoreSheet, counts: dict[str, int]) -> ScoreSummary:
             n = min(n, it.times)
         items.append(ItemScore(it.id, it.kind, n, it.sign * it.points * n, it.what))
     return ScoreSummary(sum(i.points for i in items), sheet.max_score, tuple(items))
+
+
+def attainable_points(
+    sheet: ScoreSheet, capabilities: Collection[str], *, judged_only: bool = True
+) -> tuple[int, dict[str, str]]:
+    """What a robot with ``capabilities`` can earn on ``sheet``: the positive items' points
+    whose ``needs`` it declares (and, with ``judged_only``, that carry a judge: an automatic
+    referee awards no other), and why each other positive item is out of reach."""
+    have = {str(c) for c in capabilities}
+    total, missing = 0, {}
+    for it in sheet.items:
+        if it.max_points <= 0:
+            continue
+        lacking = [n for n in it.needs if n not in have]
+        if lacking:
+            missing[it.id] = f"needs {', '.join(lacking)}"
+        elif judged_only and it.judge is None:
+            missing[it.id] = "not judged automatically"
+        else:
+            total += it.max_points
+    return total, missing
 
 
 class Referee(Protocol):

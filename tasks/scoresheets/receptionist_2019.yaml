@@ -42,6 +42,7 @@ items:
     points: 200
     times: 2
     what: "open the entrance door for a guest"
+    needs: [arm]
   - id: oldest_on_sofa
     kind: bonus
     points: 100

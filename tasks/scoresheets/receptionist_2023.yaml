@@ -52,6 +52,7 @@ items:
     points: 100
     times: 2
     what: "open the entrance door for a guest"
+    needs: [arm]
   - id: describe_guest1
     kind: bonus
     points: 150

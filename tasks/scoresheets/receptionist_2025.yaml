@@ -47,6 +47,7 @@ items:
     points: 200
     times: 2
     what: "open the entrance door for a guest"
+    needs: [arm]
   - id: shared_interest
     kind: bonus
     points: 50

@@ -18,6 +18,7 @@ items:
     points: 200
     times: 2
     what: "open the entrance door for a guest"
+    needs: [arm]
   - id: look_at_talker
     kind: main
     points: 50
@@ -65,6 +66,7 @@ items:
     points: 50
     times: 1
     what: "receive the bag from the guest by handover"
+    needs: [arm]
   - id: follow_host
     kind: main
     points: 200
@@ -75,6 +77,7 @@ items:
     points: 50
     times: 1
     what: "drop the bag in the correct area"
+    needs: [arm]
   - id: wrong_info
     kind: penalty
     points: 40
