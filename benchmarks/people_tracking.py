@@ -28,6 +28,7 @@ from benchmarks.common import Figure, median_of
 from world_model import PeopleModel, PersonObservation, Pose2D
 from world_model.appearance import FACE_MATCH_DISTANCE
 from world_model.people_tracker import PeopleTracker, TrackerConfig
+from world_model.person_kalman import PersonKalmanBank
 
 SEEDS = (1, 2, 3, 4, 5, 6)
 HELD_OUT_SEEDS = (11, 12, 13, 14, 15, 16)
@@ -208,8 +209,9 @@ def run_update_ms(repeats: int) -> Figure:
 
     frames = [frame(k) for k in range(60)]
 
-    def one(i: int) -> float:
-        tracker = PeopleTracker(PeopleModel())
+    def timed(reference: bool) -> float:
+        kalman = PersonKalmanBank() if reference else None
+        tracker = PeopleTracker(PeopleModel(), kalman=kalman)
         for k in range(10):  # 10 frames in: 20 tracks with face sets
             tracker.step(frames[k], 0.1 * k)
         t = time.process_time()
@@ -218,14 +220,22 @@ def run_update_ms(repeats: int) -> Figure:
         assert len(tracker.model) == n
         return 1e3 * (time.process_time() - t) / 50
 
-    ms, samples = median_of(repeats, one)
+    ms, samples = median_of(repeats, lambda i: timed(False))
+    ref_ms, ref_samples = median_of(repeats, lambda i: timed(True))
     return Figure(
         "people_tracker_update_ms",
         ms,
         f"<= {UPDATE_GOAL_MS:g}",
         ms <= UPDATE_GOAL_MS,
         "CPU ms per step, 20 tracks x 20 observations",
-        {"samples": [round(s, 3) for s in samples]},
+        {
+            "samples": [round(s, 3) for s in samples],
+            "baseline_filterpy_per_track_ms": round(ref_ms, 3),
+            "baseline_samples": [round(s, 3) for s in ref_samples],
+            "ratio_to_baseline": round(ms / ref_ms, 3) if ref_ms else None,
+            "baseline": "the same tracker with one filterpy KalmanFilter per track "
+            "(PersonKalmanBank), measured in the same run",
+        },
     )
 
 

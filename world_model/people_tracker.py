@@ -3,8 +3,8 @@
 Each step takes one perception update (the observations of one camera frame, or of a laser
 scan) at time ``t_s`` and writes it into the shared :class:`~world_model.people.PeopleModel`:
 
-1. every track's constant-velocity Kalman filter (:mod:`.person_kalman`) is predicted to
-   ``t_s``;
+1. every track's constant-velocity Kalman filter is predicted to ``t_s`` (all tracks at once:
+   :mod:`.kalman_bank`, the equations of :mod:`.person_kalman`'s filterpy filter on arrays);
 2. **active** tracks (seen within ``coast_s``) are scored against every observation with seed
    000's weighted similarity ``Σ w_i · cost_i / Σ w_i`` over the terms both sides have: pose
    (distance to the prediction over ``pose_scale_m``; plain distance, since a Mahalanobis cost
@@ -30,7 +30,6 @@ the baseline of ``benchmarks/people_tracking.py``.
 
 from __future__ import annotations
 
-import copy
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -40,8 +39,9 @@ from scipy.optimize import linear_sum_assignment
 
 from world_model.appearance import FACE_MATCH_DISTANCE, Lab, RunningLab
 from world_model.geometry import Pose2D
+from world_model.kalman_bank import KalmanBank
 from world_model.people import PeopleModel, PersonObservation
-from world_model.person_kalman import PersonKalman
+from world_model.person_kalman import PersonKalmanBank
 
 _INFEASIBLE = 1e6
 
@@ -90,19 +90,48 @@ class TrackerConfig:
 
 @dataclass(slots=True)
 class _TrackState:
-    kalman: PersonKalman
     upper: RunningLab
     lower: RunningLab
     hits: int = 1
+    faces: np.ndarray | None = None
+    face_key: tuple[int, int, int] | None = None
+
+
+_NAN_LAB = (math.nan, math.nan, math.nan)
+
+
+def _lab_or_nan(lab: Lab | None) -> Lab:
+    return _NAN_LAB if lab is None else lab
+
+
+_OBS_SLOTS = PersonObservation.__slots__
+
+
+def _clone(obs: PersonObservation, **changes: object) -> PersonObservation:
+    """A copy of a (validated) observation with some fields replaced, without validating
+    or copying its arrays again (``copy.copy`` of a slotted dataclass and
+    ``dataclasses.replace`` were most of an update's cost)."""
+    new = object.__new__(PersonObservation)
+    for name in _OBS_SLOTS:
+        object.__setattr__(new, name, changes[name] if name in changes else getattr(obs, name))
+    return new
 
 
 class PeopleTracker:
     """Feeds observations into a :class:`PeopleModel`, deciding which track each belongs to."""
 
-    def __init__(self, model: PeopleModel, config: TrackerConfig | None = None) -> None:
+    def __init__(
+        self,
+        model: PeopleModel,
+        config: TrackerConfig | None = None,
+        kalman: KalmanBank | PersonKalmanBank | None = None,
+    ) -> None:
+        """``kalman``: the filters (default the batched :class:`KalmanBank`; the per-track
+        filterpy :class:`PersonKalmanBank` is the reference, same equations)."""
         self.model = model
         self.config = config or TrackerConfig()
         self._state: dict[int, _TrackState] = {}
+        self._kf = kalman if kalman is not None else KalmanBank(self.config.accel_sigma_mps2)
         self._last_t_s: float | None = None
         self._dt_s = 0.0
         c = self.config
@@ -117,12 +146,11 @@ class PeopleTracker:
         tracks = self.model.all()
         live = {t.id for t in tracks}
         for tid in [tid for tid in self._state if tid not in live]:
-            del self._state[tid]
+            self._drop(tid)
         for t in tracks:
-            st = self._state.get(t.id)
-            if st is None:  # a track added to the model directly
-                st = self._state[t.id] = self._new_state(t.pose, None, t.last_seen_s)
-            st.kalman.predict_to(t_s)
+            if t.id not in self._state:  # a track added to the model directly
+                self._state[t.id] = self._new_state(t.id, t.pose, None, t.last_seen_s)
+        self._kf.predict_to(t_s)
         self._dt_s = max(0.0, t_s - self._last_t_s) if self._last_t_s is not None else 0.0
         self._last_t_s = t_s
         obs_idx = [i for i, o in enumerate(observations) if o.pose is not None]
@@ -140,14 +168,17 @@ class PeopleTracker:
             cost = self.reid_costs([observations[i] for i in left], [t.id for t in lost])
             left = self._assign(cost, left, lost, observations, t_s, c.reid_max_cost, result)
         updated = set(result)
+        unseen_ids = []
         for t in active:
             if t.id in updated:
                 continue
             if t.name is None and self._state[t.id].hits < c.min_hits:
                 self.model.remove(t.id, t_s)
-                del self._state[t.id]
+                self._drop(t.id)
             else:  # unseen people are more likely to have stopped than to walk on
-                self._state[t.id].kalman.damp_velocity(math.exp(-self._dt_s / c.velocity_decay_s))
+                unseen_ids.append(t.id)
+        if unseen_ids:
+            self._kf.damp_velocity(unseen_ids, math.exp(-self._dt_s / c.velocity_decay_s))
         for i in left:
             result[i] = self._birth(observations[i], t_s)
         if c.appearance:
@@ -179,18 +210,17 @@ class PeopleTracker:
                 continue
             old = lost.pop(k)
             old_st = self._state[old]
-            old_st.kalman = st.kalman
+            self._kf.copy(tid, old)
             old_st.hits += st.hits
             if st.upper.mean is not None:
                 old_st.upper.add(st.upper.mean)
             if st.lower.mean is not None:
                 old_st.lower.add(st.lower.mean)
-            merged = copy.copy(probe)
-            object.__setattr__(merged, "pose_cov", track.pose_cov)
-            object.__setattr__(merged, "velocity_mps", track.velocity_mps)
-            object.__setattr__(merged, "posture", None)
+            merged = _clone(
+                probe, pose_cov=track.pose_cov, velocity_mps=track.velocity_mps, posture=None
+            )
             self.model.remove(tid, t_s)
-            del self._state[tid]
+            self._drop(tid)
             self.model.update(old, merged, t_s, ttl_s=self._ttl(old_st.hits))
             for i, r in enumerate(result):
                 if r == tid:
@@ -201,11 +231,14 @@ class PeopleTracker:
     def _assign(self, cost, idx, tracks, observations, t_s, max_cost, result) -> list[int]:  # type: ignore[no-untyped-def]
         rows, cols = linear_sum_assignment(cost)
         taken = set()
+        pairs = []
         for r, k in zip(rows, cols, strict=True):
             if cost[r, k] <= max_cost:
                 i = idx[r]
-                result[i] = self._update(tracks[k].id, observations[i], t_s)
+                pairs.append((tracks[k].id, observations[i]))
+                result[i] = tracks[k].id
                 taken.add(r)
+        self._update(pairs, t_s)
         return [i for r, i in enumerate(idx) if r not in taken]
 
     # scores ---------------------------------------------------------------------------------
@@ -216,13 +249,17 @@ class PeopleTracker:
         ``1e6`` outside the pose gate (observations must have poses; filters as predicted)."""
         c = self.config
         states = [self._state[t] for t in track_ids]
-        pred = np.array([s.kalman.xy_m for s in states])  # (T, 2)
-        cov = np.array([s.kalman.position_cov_m2 for s in states])  # (T, 2, 2)
+        ids = list(track_ids)
+        pred = self._kf.xy_m(ids)  # (T, 2)
+        cov = self._kf.position_cov_m2(ids)  # (T, 2, 2)
         xy = np.array([(o.pose.x_m, o.pose.y_m) for o in observations])  # type: ignore[union-attr]
         r = np.array([self._cov2(o) for o in observations])  # (O, 2, 2)
         diff = xy[:, None, :] - pred[None, :, :]  # (O, T, 2)
-        s_inv = np.linalg.inv(cov[None, :, :, :] + r[:, None, :, :])
-        maha = np.sqrt(np.einsum("oti,otij,otj->ot", diff, s_inv, diff))
+        s = cov[None, :, :, :] + r[:, None, :, :]  # (O, T, 2, 2): closed-form 2x2 inverse
+        a, b, cc, d = s[..., 0, 0], s[..., 0, 1], s[..., 1, 0], s[..., 1, 1]
+        dx, dy = diff[..., 0], diff[..., 1]
+        quad = (d * dx * dx - (b + cc) * dx * dy + a * dy * dy) / (a * d - b * cc)
+        maha = np.sqrt(np.maximum(quad, 0.0))
         dist = np.hypot(diff[..., 0], diff[..., 1])
         pose_cost = np.minimum(dist / c.pose_scale_m, 1.0)
         total = c.pose_weight * pose_cost
@@ -248,67 +285,72 @@ class PeopleTracker:
 
     def _add_appearance(self, observations, track_ids, states, total, weight) -> None:  # type: ignore[no-untyped-def]
         c = self.config
-        de_sum = np.zeros_like(total)
-        de_n = np.zeros_like(total)
-        for garment in ("upper", "lower"):
-            obs_lab = [getattr(o, f"{garment}_lab") for o in observations]
-            trk_lab = [getattr(s, garment).mean for s in states]
-            oi = [i for i, v in enumerate(obs_lab) if v is not None]
-            ti = [k for k, v in enumerate(trk_lab) if v is not None]
-            if not oi or not ti:
-                continue
-            a = np.array([obs_lab[i] for i in oi])
-            b = np.array([trk_lab[k] for k in ti])
-            de = np.linalg.norm(a[:, None, :] - b[None, :, :], axis=2)
-            de_sum[np.ix_(oi, ti)] += de
-            de_n[np.ix_(oi, ti)] += 1
+        obs_lab = np.array(
+            [[_lab_or_nan(o.upper_lab), _lab_or_nan(o.lower_lab)] for o in observations]
+        )  # (O, 2, 3)
+        trk_lab = np.array(
+            [[_lab_or_nan(st.upper.mean), _lab_or_nan(st.lower.mean)] for st in states]
+        )  # (T, 2, 3)
+        de = np.sqrt(((obs_lab[:, None] - trk_lab[None]) ** 2).sum(axis=3))  # (O, T, 2)
+        seen = ~np.isnan(de)
+        de_n = seen.sum(axis=2)
         has = de_n > 0
-        colour_cost = np.minimum(
-            np.divide(de_sum, de_n, out=np.zeros_like(de_sum), where=has) / c.colour_scale_de, 1.0
-        )
+        de_mean = np.where(seen, de, 0.0).sum(axis=2) / np.maximum(de_n, 1)
+        colour_cost = np.minimum(de_mean / c.colour_scale_de, 1.0)
         total += np.where(has, c.colour_weight * colour_cost, 0.0)
         weight += np.where(has, c.colour_weight, 0.0)
-        faces, owner = [], []
-        for k, tid in enumerate(track_ids):
-            for f in self.model.get(tid).face_embeddings:
-                faces.append(f)
-                owner.append(k)
-        if not faces:
-            return
-        gallery = np.asarray(faces)  # (F, D)
-        onehot = np.zeros((len(faces), len(track_ids)))
-        onehot[np.arange(len(faces)), owner] = 1.0
-        counts = onehot.sum(axis=0)
-        rows = [
-            i
-            for i, o in enumerate(observations)
-            if o.face_embedding is not None and o.face_embedding.shape[0] == gallery.shape[1]
-        ]
+        rows = [i for i, o in enumerate(observations) if o.face_embedding is not None]
         if not rows:
             return
+        sets = [self._face_set(tid) for tid in track_ids]
+        counts = np.array([0 if f is None else f.shape[0] for f in sets])
+        if not counts.any():
+            return
+        dim = next(f for f in sets if f is not None).shape[1]
+        rows = [i for i in rows if observations[i].face_embedding.shape[0] == dim]
+        if not rows:
+            return
+        gallery = np.concatenate([f for f in sets if f is not None])  # (F, D)
+        onehot = np.zeros((gallery.shape[0], len(track_ids)))
+        onehot[np.arange(gallery.shape[0]), np.repeat(np.arange(len(track_ids)), counts)] = 1.0
         q = np.asarray([observations[i].face_embedding for i in rows])  # (Q, D)
         d2 = (q * q).sum(1)[:, None] + (gallery * gallery).sum(1)[None, :] - 2.0 * q @ gallery.T
-        match = (d2 < c.face_match_distance**2).astype(np.float64)  # (Q, F)
+        hits = (d2 < c.face_match_distance**2).astype(np.float64) @ onehot  # (Q, T)
         with_faces = counts > 0
-        share = np.divide(match @ onehot, counts, out=np.zeros((len(rows), len(track_ids))),
-                          where=with_faces)  # fmt: skip
+        share = hits / np.maximum(counts, 1)[None, :]
         total[rows] += np.where(with_faces, c.face_weight * (1.0 - share), 0.0)
         weight[rows] += np.where(with_faces, c.face_weight, 0.0)
+
+    def _face_set(self, track_id: int) -> np.ndarray | None:
+        """The track's face encodings stacked (F, D) float64, cached while they stay the same
+        (the model's list may also be changed by others: a skill enrolling a face)."""
+        faces = self.model.get(track_id).face_embeddings
+        if not faces:
+            return None
+        st = self._state[track_id]
+        key = (len(faces), id(faces[0]), id(faces[-1]))
+        if st.face_key != key:
+            st.face_key = key
+            st.faces = np.asarray(faces, dtype=np.float64)
+        return st.faces
 
     # track changes --------------------------------------------------------------------------
     def _cov2(self, obs: PersonObservation) -> np.ndarray:
         return self._obs_cov if obs.pose_cov is None else obs.pose_cov[:2, :2]
 
-    def _new_state(self, pose: Pose2D, obs: PersonObservation | None, t_s: float) -> _TrackState:
+    def _new_state(
+        self, track_id: int, pose: Pose2D, obs: PersonObservation | None, t_s: float
+    ) -> _TrackState:
         cov = self._obs_cov if obs is None else self._cov2(obs)
-        st = _TrackState(
-            PersonKalman((pose.x_m, pose.y_m), cov, t_s, self.config.accel_sigma_mps2),
-            RunningLab(),
-            RunningLab(),
-        )
+        self._kf.add(track_id, (pose.x_m, pose.y_m), cov, t_s)
+        st = _TrackState(RunningLab(), RunningLab())
         if obs is not None:
             self._add_colours(st, obs)
         return st
+
+    def _drop(self, track_id: int) -> None:
+        del self._state[track_id]
+        self._kf.remove(track_id)
 
     @staticmethod
     def _add_colours(st: _TrackState, obs: PersonObservation) -> None:
@@ -324,33 +366,47 @@ class PeopleTracker:
     def _birth(self, obs: PersonObservation, t_s: float) -> int:
         assert obs.pose is not None
         track = self.model.add(obs, t_s, ttl_s=self._ttl(1))
-        self._state[track.id] = self._new_state(obs.pose, obs, t_s)
+        self._state[track.id] = self._new_state(track.id, obs.pose, obs, t_s)
         return track.id
 
-    def _update(self, track_id: int, obs: PersonObservation, t_s: float) -> int:
-        assert obs.pose is not None
-        st = self._state[track_id]
-        if t_s - self.model.get(track_id).last_seen_s > self.config.coast_s:
-            st.kalman = PersonKalman(
-                (obs.pose.x_m, obs.pose.y_m), self._cov2(obs), t_s, self.config.accel_sigma_mps2
-            )  # re-identified: the old motion says nothing about where the person is now
-        else:
-            st.kalman.update((obs.pose.x_m, obs.pose.y_m), self._cov2(obs))
-        st.hits += 1
-        self._add_colours(st, obs)
-        x, y = st.kalman.xy_m
-        pose_cov = np.zeros((3, 3))
-        pose_cov[:2, :2] = st.kalman.position_cov_m2
-        pose_cov[2, 2] = math.pi**2 if obs.pose_cov is None else obs.pose_cov[2, 2]
-        pose_cov.setflags(write=False)
-        # a copy of the (validated) observation with the filtered state; built field by field
-        # rather than by dataclasses.replace, which would validate and copy the arrays again
-        filtered = copy.copy(obs)
-        object.__setattr__(filtered, "pose", Pose2D(x, y, obs.pose.theta_rad))
-        object.__setattr__(filtered, "pose_cov", pose_cov)
-        object.__setattr__(filtered, "velocity_mps", st.kalman.velocity_mps)
-        self.model.update(track_id, filtered, t_s, ttl_s=self._ttl(st.hits))
-        return track_id
+    def _update(self, pairs: list[tuple[int, PersonObservation]], t_s: float) -> None:
+        """Update the tracks of ``pairs`` (track id, observation with a pose) at ``t_s``: one
+        batched Kalman correction, then the model."""
+        if not pairs:
+            return
+        c = self.config
+        kept, z, r = [], [], []
+        for tid, obs in pairs:
+            assert obs.pose is not None
+            xy = (obs.pose.x_m, obs.pose.y_m)
+            if t_s - self.model.get(tid).last_seen_s > c.coast_s:
+                # re-identified: the old motion says nothing about where the person is now
+                self._kf.add(tid, xy, self._cov2(obs), t_s)
+            else:
+                kept.append(tid)
+                z.append(xy)
+                r.append(self._cov2(obs))
+        if kept:
+            self._kf.update(kept, np.array(z), np.array(r))
+        x, p = self._kf.state([tid for tid, _ in pairs])  # (M, 4), (M, 4, 4)
+        covs = np.zeros((len(pairs), 3, 3))
+        covs[:, :2, :2] = p[:, ::2, ::2]
+        xs, vs = x[:, ::2].tolist(), x[:, 1::2].tolist()
+        for j, (tid, obs) in enumerate(pairs):
+            assert obs.pose is not None
+            st = self._state[tid]
+            st.hits += 1
+            self._add_colours(st, obs)
+            pose_cov = covs[j]
+            pose_cov[2, 2] = math.pi**2 if obs.pose_cov is None else obs.pose_cov[2, 2]
+            pose_cov.setflags(write=False)
+            filtered = _clone(
+                obs,
+                pose=Pose2D(xs[j][0], xs[j][1], obs.pose.theta_rad),
+                pose_cov=pose_cov,
+                velocity_mps=(vs[j][0], vs[j][1]),
+            )
+            self.model.update(tid, filtered, t_s, ttl_s=self._ttl(st.hits))
 
     def colour_of(self, track_id: int) -> tuple[Lab | None, Lab | None]:
         """The running average shirt and trouser colours of a track (CIELAB)."""

@@ -89,3 +89,55 @@ class PersonKalman:
     def position_cov_m2(self) -> np.ndarray:
         """The 2x2 covariance of the position estimate [m^2]."""
         return self._kf.P[::2, ::2].copy()  # rows and columns 0 and 2
+
+
+class PersonKalmanBank:
+    """:class:`~world_model.kalman_bank.KalmanBank`'s interface over one filterpy
+    :class:`PersonKalman` per track: the reference the batched bank is tested and timed
+    against (``PeopleTracker(model, kalman=PersonKalmanBank())``)."""
+
+    def __init__(self, accel_sigma_mps2: float = 1.0, speed_sigma_mps: float = 0.7) -> None:
+        self.accel_sigma_mps2 = accel_sigma_mps2
+        self.speed_sigma_mps = speed_sigma_mps
+        self._f: dict[int, PersonKalman] = {}
+
+    def __contains__(self, track_id: int) -> bool:
+        return track_id in self._f
+
+    def add(self, track_id: int, xy_m: tuple[float, float], cov_m2: np.ndarray, t_s: float) -> None:
+        self._f[track_id] = PersonKalman(
+            xy_m, cov_m2, t_s, self.accel_sigma_mps2, self.speed_sigma_mps
+        )
+
+    def remove(self, track_id: int) -> None:
+        self._f.pop(track_id, None)
+
+    def copy(self, src_id: int, dst_id: int) -> None:
+        import copy
+
+        self._f[dst_id] = copy.deepcopy(self._f[src_id])
+
+    def predict_to(self, t_s: float) -> None:
+        for f in self._f.values():
+            f.predict_to(t_s)
+
+    def update(self, track_ids: list[int], z_m: np.ndarray, r_m2: np.ndarray) -> None:
+        for j, tid in enumerate(track_ids):
+            self._f[tid].update((float(z_m[j, 0]), float(z_m[j, 1])), r_m2[j])
+
+    def damp_velocity(self, track_ids: list[int], factor: float) -> None:
+        for tid in track_ids:
+            self._f[tid].damp_velocity(factor)
+
+    def state(self, track_ids: list[int]) -> tuple[np.ndarray, np.ndarray]:
+        fs = [self._f[t]._kf for t in track_ids]
+        return np.array([f.x for f in fs]), np.array([f.P for f in fs])
+
+    def xy_m(self, track_ids: list[int]) -> np.ndarray:
+        return np.array([self._f[t].xy_m for t in track_ids]).reshape(-1, 2)
+
+    def velocity_mps(self, track_ids: list[int]) -> np.ndarray:
+        return np.array([self._f[t].velocity_mps for t in track_ids]).reshape(-1, 2)
+
+    def position_cov_m2(self, track_ids: list[int]) -> np.ndarray:
+        return np.array([self._f[t].position_cov_m2 for t in track_ids]).reshape(-1, 2, 2)
