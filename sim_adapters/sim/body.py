@@ -443,12 +443,18 @@ def _upper(sk: _Local) -> None:
     _arms(sk)
 
 
+_LEG_JOINTS = (R_HIP, R_KNEE, R_ANK, L_HIP, L_KNEE, L_ANK, R_HEEL, R_TOE, L_HEEL, L_TOE, PELVIS)
+"""The joints :func:`_legs` places."""
+
+
 def _build(body: Body, legs_only: bool = False) -> tuple[_Local, np.ndarray]:
     """The skeleton in the map frame ``(_N_JOINTS, 3)``; with ``legs_only`` the rows above
     the hips are left at the origin (cheaper, for cuts below the upper body)."""
     sk = _Local(body)
     st = body.state
     pivot_z = _legs(sk)
+    if legs_only and sk.posture is not Posture.LYING:
+        return sk, _legs_to_map(sk, pivot_z)
     if not legs_only:
         _upper(sk)
     j = np.array(sk.j)
@@ -460,12 +466,37 @@ def _build(body: Body, legs_only: bool = False) -> tuple[_Local, np.ndarray]:
         sf, sl = sx * c + sy * s, -sx * s + sy * c
         sh_z = SHOULDER_Z * sk.h + sk.hip_z - HIP_Z * sk.h
         span = max(1e-6, sh_z - pivot_z)
-        k = np.clip((j[:, 2] - pivot_z) / span, 0.0, None)
+        k = np.maximum((j[:, 2] - pivot_z) / span, 0.0)
         j[:, 0] += sf * k
         j[:, 1] += sl * k
     if posture is Posture.LYING:
         j = _lie(j, st)
     return sk, _to_map(st, j)
+
+
+def _legs_to_map(sk: _Local, pivot_z: float) -> np.ndarray:
+    """:func:`_build`'s sway and map transform of a legs-only skeleton, in plain floats over
+    the leg joints (the same arithmetic as the array path; rows left at the body origin are
+    the body's floor point)."""
+    st = sk.body.state
+    j = sk.j
+    c, s = math.cos(st.theta_rad), math.sin(st.theta_rad)
+    x0, y0 = st.x_m, st.y_m
+    out = [[x0, y0, 0.0]] * _N_JOINTS
+    sx, sy = st.sway_m
+    sway = sx != 0.0 or sy != 0.0
+    if sway:
+        sf, sl = sx * c + sy * s, -sx * s + sy * c
+        sh_z = SHOULDER_Z * sk.h + sk.hip_z - HIP_Z * sk.h
+        span = max(1e-6, sh_z - pivot_z)
+    for i in _LEG_JOINTS:
+        x, y, z = j[i]
+        if sway:
+            k = (z - pivot_z) / span
+            if k > 0.0:
+                x, y = x + sf * k, y + sl * k
+        out[i] = [x0 + c * x - s * y, y0 + s * x + c * y, z]
+    return np.array(out)
 
 
 def _upper_body_low_m(sk: _Local) -> float:
@@ -657,9 +688,28 @@ def keypoints_3d(body: Body) -> np.ndarray:
 
 def capsules_and_keypoints(body: Body) -> tuple[list[Capsule], np.ndarray]:
     """:func:`body_capsules` and :func:`keypoints_3d` of one body from a single skeleton
-    build (what the camera needs per body and frame)."""
+    build."""
     sk, j = _build(body)
-    return _capsules(sk, j), j[:18].copy()
+    return _capsule_list(_capsule_arrays(sk, j)), j[:18].copy()
+
+
+@dataclass(frozen=True, slots=True)
+class CapsuleArrays:
+    """:func:`body_capsules` as arrays (what the camera needs per body and frame, without a
+    :class:`Capsule` per segment): ends ``a_m``/``b_m`` (N, 3) [m], ``radius_m`` (N,),
+    albedo ``rgb`` (N, 3) 0..255 (float) and each capsule's ``parts`` name."""
+
+    a_m: np.ndarray
+    b_m: np.ndarray
+    radius_m: np.ndarray
+    rgb: np.ndarray
+    parts: tuple[str, ...]
+
+
+def capsule_arrays_and_keypoints(body: Body) -> tuple[CapsuleArrays, np.ndarray]:
+    """:func:`capsules_and_keypoints` as :class:`CapsuleArrays` (same values)."""
+    sk, j = _build(body)
+    return _capsule_arrays(sk, j), j[:18].copy()
 
 
 # Capsule table: (part, joint a, joint b, radius key, colour key)
@@ -700,15 +750,17 @@ _RADIUS_KEYS = ("head", "hair", "neck", "torso", "upper_arm", "forearm", "hand",
 _SEG_RADIUS = np.array([_RADIUS_KEYS.index(s[3]) for s in _SEGMENTS])
 
 
-def _radii(sk: _Local) -> np.ndarray:
-    """Radius [m] of each :data:`_RADIUS_KEYS` entry for this body."""
-    h, leg = sk.h, sk.body.params.leg_radius_m
-    return np.array(
+@lru_cache(maxsize=1024)
+def _segment_radii(pr: BodyParams) -> np.ndarray:
+    """Radius [m] of each :data:`_SEGMENTS` row for a body with these params."""
+    h, leg = pr.height_m, pr.leg_radius_m
+    head_r = HEAD_RADIUS * h
+    radii = np.array(
         [
-            sk.head_r,
-            sk.head_r * 1.04,
+            head_r,
+            head_r * 1.04,
             NECK_RADIUS * h,
-            TORSO_RADIUS * sk.sw,
+            TORSO_RADIUS * pr.shoulder_width_m,
             UPPER_ARM_RADIUS * h,
             FOREARM_RADIUS * h,
             HAND_RADIUS * h,
@@ -716,7 +768,10 @@ def _radii(sk: _Local) -> np.ndarray:
             leg,
             SHOE_RADIUS * h,
         ]
-    )
+    )  # in _RADIUS_KEYS order
+    out = radii[_SEG_RADIUS]
+    out.flags.writeable = False
+    return out
 
 
 def _segment_arrays(
@@ -724,7 +779,7 @@ def _segment_arrays(
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Map-frame capsule ends ``a``, ``b`` ``(N, 3)`` and radii ``(N,)`` of :data:`_SEGMENTS`
     for a built skeleton ``j`` (only the leg rows with ``legs_only``)."""
-    r = _radii(sk)[_SEG_RADIUS]
+    r = _segment_radii(sk.body.params)
     if legs_only:
         rows = _LEG_ROWS
         return j[_SEG_A[rows]], j[_SEG_B[rows]], r[rows]
@@ -733,46 +788,54 @@ def _segment_arrays(
 
 def body_capsules(body: Body) -> list[Capsule]:
     """The body (and its walking aid) as coloured capsules in the map frame."""
-    return _capsules(*_build(body))
+    return _capsule_list(_capsule_arrays(*_build(body)))
 
 
-def _capsules(sk: _Local, j: np.ndarray) -> list[Capsule]:
-    """:func:`body_capsules` of a built skeleton ``j``."""
+def _capsule_list(arr: CapsuleArrays) -> list[Capsule]:
+    rgb = [tuple(int(v) for v in c) for c in arr.rgb.tolist()]
+    return [
+        Capsule(tuple(ai), tuple(bi), ri, ci, part)  # type: ignore[arg-type]
+        for ai, bi, ri, ci, part in zip(arr.a_m.tolist(), arr.b_m.tolist(),
+                                        arr.radius_m.tolist(), rgb, arr.parts, strict=True)
+    ]  # fmt: skip
+
+
+_SEG_PARTS = tuple(s[0] for s in _SEGMENTS)
+_COLOUR_KEYS = ("skin", "hair", "upper", "lower", "shoes")
+_SEG_COLOUR = np.array([_COLOUR_KEYS.index(s[4]) for s in _SEGMENTS])
+
+
+@lru_cache(maxsize=1024)
+def _segment_rgb(pr: BodyParams) -> np.ndarray:
+    """Albedo (len(_SEGMENTS), 3) of each segment of a body with these params."""
+    table = np.array([pr.skin_rgb, pr.hair_rgb, pr.upper_rgb, pr.lower_rgb, pr.shoes_rgb],
+                     dtype=np.float64)  # fmt: skip
+    out = table[_SEG_COLOUR]
+    out.flags.writeable = False
+    return out
+
+
+def _capsule_arrays(sk: _Local, j: np.ndarray) -> CapsuleArrays:
+    """:func:`body_capsules` of a built skeleton ``j``, as arrays."""
     body = sk.body
     a, b, r = _segment_arrays(sk, j)
-    pr = body.params
-    colours = {
-        "skin": pr.skin_rgb,
-        "hair": pr.hair_rgb,
-        "upper": pr.upper_rgb,
-        "lower": pr.lower_rgb,
-        "shoes": pr.shoes_rgb,
-    }
-    out = [
-        Capsule(tuple(ai), tuple(bi), ri, colours[seg[4]], seg[0])  # type: ignore[arg-type]
-        for ai, bi, ri, seg in zip(a.tolist(), b.tolist(), r.tolist(), _SEGMENTS, strict=True)
-    ]
+    rgb = _segment_rgb(body.params)
     parts = _aid_parts(sk)
-    if parts is not None:
-        st = body.state
-        tubes = parts.tubes
-        ta = _to_map(st, tubes[:, 0:3]).tolist()
-        tb = _to_map(st, tubes[:, 3:6]).tolist()
-        rgb = parts.tube_rgb
-        out += [
-            Capsule(tuple(ai), tuple(bi), ri, rgb, "aid")  # type: ignore[arg-type]
-            for ai, bi, ri in zip(ta, tb, tubes[:, 6].tolist(), strict=True)
-        ]
-        for w in parts.wheels:
-            ring = _wheel_ring(w)
-            ra = _to_map(st, ring[:, 0:3]).tolist()
-            rb = _to_map(st, ring[:, 3:6]).tolist()
-            tyre = float(w[4])
-            out += [
-                Capsule(tuple(ai), tuple(bi), tyre, AID_RGB["tyre"], "aid")  # type: ignore[arg-type]
-                for ai, bi in zip(ra, rb, strict=True)
-            ]
-    return out
+    if parts is None:
+        return CapsuleArrays(a, b, r, rgb, _SEG_PARTS)
+    st = body.state
+    tubes = parts.tubes
+    aa, bb, rr = [a, _to_map(st, tubes[:, 0:3])], [b, _to_map(st, tubes[:, 3:6])], [r, tubes[:, 6]]
+    cols = [rgb, np.tile(np.array(parts.tube_rgb, dtype=np.float64), (tubes.shape[0], 1))]
+    for w in parts.wheels:
+        ring = _wheel_ring(w)
+        aa.append(_to_map(st, ring[:, 0:3]))
+        bb.append(_to_map(st, ring[:, 3:6]))
+        rr.append(np.full(ring.shape[0], float(w[4])))
+        cols.append(np.tile(np.array(AID_RGB["tyre"], dtype=np.float64), (ring.shape[0], 1)))
+    n_aid = sum(x.shape[0] for x in rr[1:])
+    return CapsuleArrays(np.concatenate(aa), np.concatenate(bb), np.concatenate(rr),
+                         np.concatenate(cols), _SEG_PARTS + ("aid",) * n_aid)  # fmt: skip
 
 
 _RING_N = 10

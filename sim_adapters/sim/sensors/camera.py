@@ -31,7 +31,7 @@ import cv2
 import numpy as np
 
 from executive.port import CameraFrame, CameraIntrinsics, Pose3D
-from sim_adapters.sim.body import Body, BodyParams, Capsule, capsules_and_keypoints
+from sim_adapters.sim.body import Body, BodyParams, CapsuleArrays, capsule_arrays_and_keypoints
 from sim_adapters.sim.doors import DoorState
 from sim_adapters.sim.head import HEAD_HEIGHT_M
 from sim_adapters.sim.scenario.schema import ArenaSpec, CameraSpec
@@ -216,8 +216,10 @@ class CameraSensor:
         their heads for the face painter."""
         if not bodies:
             return Capsules.empty(), [], []
-        rows: list[tuple[float, ...]] = []
-        gains: list[np.ndarray] = []
+        a_rows: list[np.ndarray] = []
+        b_rows: list[np.ndarray] = []
+        r_rows: list[np.ndarray] = []
+        rgb_rows: list[np.ndarray] = []
         subjects: list[Subject] = []
         heads: list[Head] = []
         folds: list[np.ndarray] = []
@@ -226,33 +228,37 @@ class CameraSensor:
         for body in bodies:
             st, pr = body.state, body.params
             gain, light = self.renderer.light_at(st.x_m, st.y_m)
-            caps, kp = capsules_and_keypoints(body)
+            caps, kp = capsule_arrays_and_keypoints(body)
             normals = body_normals(kp, st.theta_rad)
-            rows += [(*c.a_m, *c.b_m, c.radius_m, *c.rgb) for c in caps]
             look = self._looks.get(body.id)
-            if (
-                look is None
-                or look.n_caps != len(caps)
-                or not (look.params is pr or look.params == pr)
-            ):
+            n_caps = caps.radius_m.shape[0]
+            stale = look is None or look.n_caps != n_caps
+            if stale or not (look.params is pr or look.params == pr):  # type: ignore[union-attr]
                 look = self._looks[body.id] = _look(body, caps)
-            head = caps[look.head]
-            centre = np.asarray(head.a_m, dtype=np.float64)
+            centre = caps.a_m[look.head]
+            radius = float(caps.radius_m[look.head])
             forward, up = head_frame(centre, kp[NECK], normals[NOSE])
+            a_rows.append(caps.a_m)
+            b_rows.append(caps.b_m)
+            r_rows.append(caps.radius_m)
+            rgb_rows.append(caps.rgb * gain)
             if look.style.hair_style == "long":
-                for a, b, r in long_hair_capsules(centre, head.radius_m, forward, up):
-                    rows.append((*a, *b, r, *pr.hair_rgb))
+                hair = long_hair_capsules(centre, radius, forward, up)
+                a_rows.append(np.array([h[0] for h in hair]))
+                b_rows.append(np.array([h[1] for h in hair]))
+                r_rows.append(np.array([h[2] for h in hair]))
+                rgb_rows.append(np.tile(np.asarray(pr.hair_rgb, dtype=np.float64) * gain,
+                                        (len(hair), 1)))  # fmt: skip
             folds.append(look.folds)
             phases.append(look.phases)
             absorbs.append(look.absorbs)
-            gains.append(np.broadcast_to(gain, (look.folds.shape[0], 3)))
             heads.append(
-                Head(centre, head.radius_m, forward, up, pr.skin_rgb, pr.hair_rgb, look.style, gain)
+                Head(centre, radius, forward, up, pr.skin_rgb, pr.hair_rgb, look.style, gain)
             )
             subjects.append(Subject(kp, normals, pr.height_m, light, key=body.id))
-        arr = np.array(rows, dtype=np.float64)
-        rgb = (arr[:, 7:10] * np.concatenate(gains, axis=0)).astype(np.float32)
-        caps_out = Capsules(arr[:, 0:3], arr[:, 3:6], arr[:, 6], rgb, np.concatenate(folds),
+        rgb = np.concatenate(rgb_rows).astype(np.float32)
+        caps_out = Capsules(np.concatenate(a_rows), np.concatenate(b_rows),
+                            np.concatenate(r_rows), rgb, np.concatenate(folds),
                             np.concatenate(phases), np.concatenate(absorbs))  # fmt: skip
         return caps_out, subjects, heads
 
@@ -323,17 +329,20 @@ class _Look:
     absorbs: np.ndarray
 
 
-def _look(body: Body, caps: Sequence[Capsule]) -> _Look:
+def _look(body: Body, caps: CapsuleArrays) -> _Look:
     pr = body.params
     style = face_style(body.id, pr.glasses)
     if pr.hair_rgb == pr.skin_rgb and style.hair_style != "short":  # bald
         style = replace(style, hair_style="short")
-    folds = [FOLD_DEPTH.get(c.part.split("_")[0], 0.0) for c in caps]
-    absorbs = [c.part not in SKIN_PARTS and max(c.rgb) < DARK_ALBEDO for c in caps]
+    folds = [FOLD_DEPTH.get(part.split("_")[0], 0.0) for part in caps.parts]
+    brightest = caps.rgb.max(axis=1).tolist()
+    absorbs = [
+        p not in SKIN_PARTS and m < DARK_ALBEDO for p, m in zip(caps.parts, brightest, strict=True)
+    ]
     if style.hair_style == "long":
         folds += [0.0] * LONG_HAIR_CAPSULES
         absorbs += [max(pr.hair_rgb) < DARK_ALBEDO] * LONG_HAIR_CAPSULES
     phases = [(zlib.crc32(f"{body.id}/{j}".encode()) % 6283) / 1000.0 for j in range(len(folds))]
-    head = next(i for i, c in enumerate(caps) if c.part == "head")
-    return _Look(pr, len(caps), style, head, np.array(folds), np.array(phases),
+    head = caps.parts.index("head")
+    return _Look(pr, len(caps.parts), style, head, np.array(folds), np.array(phases),
                  np.array(absorbs, dtype=bool))  # fmt: skip

@@ -129,6 +129,13 @@ def head_frame(centre_m: np.ndarray, neck_m: np.ndarray, forward: np.ndarray) ->
     return np.array([fx / m, fy / m, fz / m]), up
 
 
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``a x b`` of two 3-vectors (np.cross costs more than the arithmetic for one pair)."""
+    ax, ay, az = a.tolist()
+    bx, by, bz = b.tolist()
+    return np.array([ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx])
+
+
 LONG_HAIR_CAPSULES = 3
 """Long hair: one capsule down each side of the head and one down the back."""
 
@@ -138,7 +145,7 @@ def long_hair_capsules(
 ) -> list[tuple[np.ndarray, np.ndarray, float]]:
     """Capsules ``(a, b, radius)`` of long hair: down both sides and the back of the head."""
     r = radius_m
-    left = np.cross(up, forward)
+    left = _cross(up, forward)
     out = []
     for side in (-1.0, 1.0):
         a = centre_m + r * (-0.25 * forward + side * 0.72 * left + 0.15 * up)
@@ -274,7 +281,8 @@ class FacePainter:
         self, rgb: np.ndarray, depth: np.ndarray, head: Head, cam: np.ndarray, rot: np.ndarray
     ) -> int:
         to_cam = cam - head.centre_m
-        dist = float(np.linalg.norm(to_cam))
+        tx, ty, tz = to_cam.tolist()
+        dist = math.sqrt(tx * tx + ty * ty + tz * tz)
         if float(np.dot(head.forward, to_cam)) < -0.2 * dist:
             return 0  # seen from behind: no face
         k = self.k
@@ -308,7 +316,7 @@ class FacePainter:
             return 0
         # Surface point relative to the centre, in face coordinates (texture pixels).
         px_, py_, pz_ = rx * t - c[0], ry * t - c[1], rz * t - c[2]
-        left = np.cross(head.up, head.forward)
+        left = _cross(head.up, head.forward)
         tex_levels = self._pyramid(head)
         level = 0
         while level + 1 < len(tex_levels) and tex_levels[level].shape[0] > 4.0 * r_px:

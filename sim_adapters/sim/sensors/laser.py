@@ -238,6 +238,8 @@ class FanHits:
     target: np.ndarray
     lo_rad: np.ndarray
     hi_rad: np.ndarray
+    directions: tuple[np.ndarray, np.ndarray] | None = None
+    """The beams' map-frame unit vectors (cos, sin) if they were computed."""
 
 
 def _sector_beams(lo: np.ndarray, hi: np.ndarray, fan: BeamFan) -> tuple[np.ndarray, np.ndarray]:
@@ -314,7 +316,7 @@ def cast_fan(
     pt, pb = _sector_beams(lo, hi_cast, fan)
     if pt.shape[0] == 0:
         return FanHits(out, owner, lo, hi)
-    cos_b, sin_b = fan.directions(heading_rad)
+    cos_b, sin_b = dirs = fan.directions(heading_rad)
     is_seg = pt < n_seg
     ps, bs = pt[is_seg], pb[is_seg]
     pc, bc = pt[~is_seg] - n_seg, pb[~is_seg]
@@ -330,7 +332,7 @@ def cast_fan(
     far = out > max_range_m
     out[far] = np.inf
     owner[far] = -1
-    return FanHits(out, owner, lo, hi)
+    return FanHits(out, owner, lo, hi, dirs)
 
 
 # --------------------------------------------------------------------------- depth edges
@@ -406,12 +408,20 @@ def people_targets(scene: LaserScene, grazing_cos: float = 0.0) -> LaserTargets:
     outlines from outside). Legs lose beams meeting them at an incidence cosine below
     ``grazing_cos`` at :data:`GRAZING_REF_M` (the threshold grows with sqrt(range), as the
     echo weakens), raised on dark clothing (divided by ``1 - DARK_GRAZING (1 - reflectivity)``)."""
-    aids = LaserTargets.of(scene.segments, scene.circles, one_sided=False)
+    aids = (
+        LaserTargets.of(scene.segments, scene.circles, one_sided=False)
+        if scene.segments.shape[0] or scene.circles.shape[0]
+        else _NO_TARGETS
+    )
     if scene.outlines.shape[0] == 0:
         return aids
     thr = grazing_cos / (1.0 - DARK_GRAZING * (1.0 - scene.outline_reflectivity))
-    legs = LaserTargets.of(scene.outlines, np.zeros((0, 3)), one_sided=True, grazing_cos=thr)
+    legs = LaserTargets.of(scene.outlines, _NO_CIRCLES, one_sided=True, grazing_cos=thr)
     return legs.plus(aids)
+
+
+_NO_CIRCLES = np.zeros((0, 3))
+_NO_TARGETS = LaserTargets.of(np.zeros((0, 4)), _NO_CIRCLES, one_sided=False)
 
 
 def incidence_cos(
@@ -420,7 +430,7 @@ def incidence_cos(
 ) -> np.ndarray:  # fmt: skip
     """``|cos|`` of the angle between each of these beams (all hitting a target) and the
     surface normal where it hits [0-1]."""
-    cos_b, sin_b = fan.directions(heading_rad)
+    cos_b, sin_b = hits.directions or fan.directions(heading_rad)
     dx, dy = cos_b[beams], sin_b[beams]
     t = hits.target[beams]
     n_seg = targets.segments.shape[0]

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
@@ -139,6 +140,15 @@ class FaultDraws:
         return FaultDraws(normal, *u)
 
 
+@lru_cache(maxsize=16)
+def _run_cdf(run_beams: tuple[float, ...]) -> np.ndarray:
+    """Cumulative share of bad-reading runs up to each length."""
+    cum = np.cumsum(run_beams)
+    cdf = cum / cum[-1]
+    cdf.flags.writeable = False
+    return cdf
+
+
 def _bad_runs(
     art: ScannerArtefacts, seeds: np.ndarray, way: np.ndarray, draws: FaultDraws, n: int
 ) -> tuple[np.ndarray, np.ndarray]:
@@ -148,8 +158,7 @@ def _bad_runs(
     alone."""
     if seeds.shape[0] == 0:
         return np.zeros(0, dtype=np.int64), np.zeros(0, dtype=bool)
-    cum = np.cumsum(art.run_beams)
-    length = np.searchsorted(cum / cum[-1], draws.run[seeds], side="right") + 1
+    length = np.searchsorted(_run_cdf(art.run_beams), draws.run[seeds], side="right") + 1
     length = np.where(way == 2, 1, length)
     start = np.where(way == 0, seeds - (length - 1) // 2, seeds)
     start = np.where(way == -1, seeds - length + 1, start)

@@ -130,20 +130,19 @@ def _in_wedge(origin: np.ndarray, d_first: np.ndarray, d_last: np.ndarray, segs:
     return ~(right_of_first | left_of_last)
 
 
-def _clip_near(pts: np.ndarray, near: float) -> np.ndarray:
+def _clip_near(pts: list[list[float]], near: float) -> list[list[float]]:
     """Sutherland-Hodgman clip of a polygon (K, 3) in the optical frame to z >= near."""
     out: list[list[float]] = []
-    p_list = pts.tolist()
-    n = len(p_list)
+    n = len(pts)
     for i in range(n):
-        p, q = p_list[i], p_list[(i + 1) % n]
+        p, q = pts[i], pts[(i + 1) % n]
         p_in, q_in = p[2] >= near, q[2] >= near
         if p_in:
             out.append(p)
         if p_in != q_in:
             t = (near - p[2]) / (q[2] - p[2])
             out.append([p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1]), near])
-    return np.array(out, dtype=np.float64).reshape(-1, 3)
+    return out
 
 
 class PixelRays:
@@ -335,7 +334,8 @@ class Renderer:
         if px is not None:
             b.rgba32.reshape(-1)[px.flat] = px.colour
             if people.absorbs is not None:
-                b.absorbs.reshape(-1)[px.flat] = np.where(people.absorbs, 255, 0)[px.capsule]
+                lut = np.where(people.absorbs, 255, 0).astype(np.uint8)
+                b.absorbs.reshape(-1)[px.flat] = np.take(lut, px.capsule)
         np.multiply(b.depth, DISTANCE_SHADING_PER_M, out=b.f1)
         b.f1 += 1.0
         np.divide(255.0, b.f1, out=b.f1)
@@ -416,19 +416,17 @@ class Renderer:
         front = idx[~behind[idx]]
         x0, y0 = (int(v) for v in lo[front, :2].min(axis=0)) if front.size else (w, h)
         x1, y1 = (int(v) + 2 for v in hi[front, :2].max(axis=0)) if front.size else (0, 0)
+        fx, fy, cx, cy, lim = k.fx_px, k.fy_px, k.cx_px, k.cy_px, _LIM / _FIXED
         for s, n, fid, convex, clip in rows:
             if clip:
-                cl = _clip_near(vc[s : s + n], NEAR_M)
-                if cl.shape[0] < 3:
+                cl = _clip_near(vc[s : s + n].tolist(), NEAR_M)
+                if len(cl) < 3:
                     continue
-                zc = cl[:, 2]
-                puv = np.column_stack(
-                    [k.fx_px * cl[:, 0] / zc + k.cx_px, k.fy_px * cl[:, 1] / zc + k.cy_px]
-                )
-                np.clip(puv, -_LIM / _FIXED, _LIM / _FIXED, out=puv)
-                x0, y0 = min(x0, int(puv[:, 0].min())), min(y0, int(puv[:, 1].min()))
-                x1, y1 = max(x1, int(puv[:, 0].max()) + 2), max(y1, int(puv[:, 1].max()) + 2)
-                pts = np.rint(puv * _FIXED).astype(np.int32)
+                us = [min(max(fx * x / z + cx, -lim), lim) for x, _, z in cl]
+                vs = [min(max(fy * y / z + cy, -lim), lim) for _, y, z in cl]
+                x0, y0 = min(x0, int(min(us))), min(y0, int(min(vs)))
+                x1, y1 = max(x1, int(max(us)) + 2), max(y1, int(max(vs)) + 2)
+                pts = np.rint(np.array([us, vs]).T * _FIXED).astype(np.int32)
             else:
                 pts = fixed[s : s + n]
             if convex:

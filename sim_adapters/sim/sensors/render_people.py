@@ -190,12 +190,13 @@ class PeopleDrawer:
         zp = z_ax - r_m * bulge
         d_flat = depth.reshape(-1)
         vis = zp < np.take(d_flat, flat)
+        np.copyto(person, self._mask)
         if not bool(vis.all()):
+            person.reshape(-1)[flat[~vis]] = False
             keep_px = np.flatnonzero(vis)
             flat, ci, zp, bulge = flat[keep_px], ci[keep_px], zp[keep_px], bulge[keep_px]
             ex, ey, tt = ex[keep_px], ey[keep_px], tt[keep_px]
         d_flat[flat] = zp
-        person.reshape(-1)[flat] = True
         # Shade: round across, lit from the image's left, creased cloth (and, per capsule in
         # the colour table, darker lower down).
         cloth = np.stack(
