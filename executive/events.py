@@ -31,6 +31,7 @@ DOOR = "door"  # data: door, open (bool)
 PERCEPTION = "perception"  # data: what, ...
 ROBOT_POSE = "robot_pose"  # data: x_m, y_m, theta_rad (as the robot believes)
 TRUTH = "truth"  # data: robot: [x, y, th], people: {id: [x, y, th]} (simulator only)
+FAULT = "fault"  # data: fault, ... (simulator only: what an injected fault just did)
 
 
 @dataclass(frozen=True, slots=True)

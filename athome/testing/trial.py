@@ -281,6 +281,7 @@ def run_trial(
     time_limit_s: float | None = None,
     adapter: str = "sim",
     as_written: bool = False,
+    faults: tuple[str, ...] = (),
 ) -> Trial:
     """Run one trial of ``task`` and return it as a :class:`Trial`.
 
@@ -292,6 +293,7 @@ def run_trial(
     already hold a trace). The trial is always recorded: the trace is what a Trial reads.
     ``as_written``: run the scenario exactly as written; otherwise a task with randomised
     trials (a vocabulary) draws the trial from ``seed``, as ``athome run --seed`` does.
+    ``faults``: names from :data:`executive.adapter.FAULT_NAMES` the adapter injects.
     """
     definition = load_task(task) if isinstance(task, str) else task
     rules_given = rules is not None
@@ -310,7 +312,9 @@ def run_trial(
     else:
         scenario_arg, label = Path(scenario), str(scenario)
     factory = load_adapter(adapter)
-    options = adapter_options(definition, rules, scenario_arg, seed, as_written=as_written)
+    options = adapter_options(
+        definition, rules, scenario_arg, seed, as_written=as_written, faults=tuple(faults)
+    )
     session, rules, scenario_limit_s = honour_trial(  # the scenario's trial: {rules, time_limit_s}
         definition, factory, options, factory(options), rules_given=rules_given
     )
@@ -327,7 +331,7 @@ def run_trial(
     trace = load_trace(record)
     command = rerun_command(
         definition.name, label, seed, rules, params, tick_hz=tick_hz, adapter=adapter,
-        installed=definition.name in task_names(), time_limit_s=time_limit_s,
+        installed=definition.name in task_names(), time_limit_s=time_limit_s, faults=tuple(faults),
         as_written=as_written and definition.vocabulary is not None,
     )  # fmt: skip
     trial = Trial(trace, record, command)
@@ -352,6 +356,7 @@ def rerun_command(
     time_limit_s: float | None = None,
     record: str | None = None,
     as_written: bool = False,
+    faults: tuple[str, ...] = (),
 ) -> str:
     """The ``athome run`` command line that reruns one trial alone, recording its report."""
     out = f"runs/{task}-seed{seed}" if record is None else record
@@ -364,6 +369,8 @@ def rerun_command(
         parts += ["--adapter", adapter]
     if as_written:
         parts.append("--as-written")
+    if faults:
+        parts += ["--faults", ",".join(faults)]
     parts += ["--record", out]
     text = shlex.join(parts)
     notes = []

@@ -11,6 +11,7 @@ from typing import Any
 
 from executive.adapter import AdapterError, AdapterOptions, ScenarioError, TrialOverrides
 from executive.events import EventSink
+from sim_adapters.sim.faults import FaultInjector, draw_plan, edit_scenario, guests
 from sim_adapters.sim.randomise import randomise_scenario, randomises
 from sim_adapters.sim.referee import SimReferee
 from sim_adapters.sim.robot import SimRobot
@@ -37,10 +38,23 @@ class SimSession:
             scenario, self.draw = randomise_scenario(scenario, options.seed, options.vocabulary)
         self.scenario = scenario
         self.source = source
-        self.world = SimWorld(scenario, options.seed, config=config)
+        self.fault_plan = (
+            draw_plan(options.faults, options.seed, len(guests(scenario)))
+            if options.faults
+            else None
+        )
+        # Faults build the world from an edited scenario; the prior map stays the original's.
+        world_scenario = (
+            scenario if self.fault_plan is None else edit_scenario(scenario, self.fault_plan)
+        )
+        self.world = SimWorld(world_scenario, options.seed, config=config)
         self.referee = SimReferee(options.score_sheet, scenario.semantic_map())
         self.world.referee = self.referee
         self.robot = SimRobot(self.world)
+        self.faults: FaultInjector | None = None
+        if self.fault_plan is not None:
+            self.faults = FaultInjector(self.world, self.fault_plan)
+            self.faults.wrap(self.robot)
 
     def semantic_map(self) -> SemanticMap:
         """A fresh copy of the arena as prior knowledge (the robot may add learned places)."""
@@ -53,6 +67,8 @@ class SimSession:
     def describe(self) -> dict[str, Any]:
         out = self.world.describe()
         out["scenario_file"] = self.source
+        if self.fault_plan is not None:
+            out["faults"] = self.fault_plan.describe()
         if self.scenario.trial is not None:
             out["trial"] = self.scenario.trial.model_dump(exclude_none=True)
         if self.draw is not None:

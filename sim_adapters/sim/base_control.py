@@ -152,6 +152,11 @@ class BaseController:
         self.mode = "idle"
         self._cmd = (0.0, 0.0)
 
+    def abort(self, reason: str) -> None:
+        """Fail the current goal now and stop, as a controller that gives up does."""
+        self._finish_failed(reason)
+        self._cmd = (0.0, 0.0)
+
     # ------------------------------------------------------------------ per step
     def command(self, host: NavHost) -> tuple[float, float]:
         """The velocity command [m/s, rad/s] for this step."""

@@ -8,6 +8,7 @@ earshot said, through the recogniser's noise model (:mod:`.speech`).
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
@@ -67,6 +68,9 @@ class SpeechRoom:
         self._listens: list[_Listen] = []
         self.robot_sentences: list[tuple[float, str]] = []
         """Every sentence the robot finished, ``(t_s, text)``."""
+        self.answer_gate: Callable[[Person], bool] | None = None
+        """If set: asked before an addressed person answers a question; False keeps them
+        silent this time (fault injection)."""
 
     @property
     def earshot_m(self) -> float:
@@ -165,6 +169,8 @@ class SpeechRoom:
             return
         person = self.addressed_person()
         if person is None or not person.spec.answers_questions:
+            return
+        if self.answer_gate is not None and not self.answer_gate(person):
             return
         answer = person.spec.answers.get(topic) or answer_sentence(
             topic, getattr(person.spec, topic)

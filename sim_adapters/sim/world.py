@@ -12,6 +12,7 @@ split per subsystem; nothing reads the wall clock.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
@@ -155,6 +156,8 @@ class SimWorld:
         if Capability.CAMERA in self.capabilities:
             self.camera = self.sensors.add(CameraSensor(spec.camera, arena, doors, camera_seed))
         self.nav = WorldNavHost(self)
+        self.step_hooks: list[Callable[[], None]] = []
+        """Called after each step's speech and gestures, before the referee (fault injection)."""
 
     # ================================================================== time
     @property
@@ -200,6 +203,8 @@ class SimWorld:
         self.head.step(dt)
         self.gestures.step()
         self.speech.step()
+        for hook in self.step_hooks:
+            hook()
         if self.referee is not None:
             self.referee.on_step(self)
         if self.sensors.entries:
