@@ -2,7 +2,8 @@
 
 Every trial must end on its own (no crash, never stopped by the 30 s no-progress rule) and
 still score what the fault leaves possible; each test also checks that the fault really
-happened (the simulator's ``fault`` events, which the robot never sees).
+happened (the simulator's ``fault`` events, which the robot never sees). The scenario runs
+as written, so the fault is the only thing that differs from the fault-free trial tests.
 """
 
 from __future__ import annotations
@@ -12,7 +13,9 @@ from athome.testing.trial import Trial
 
 
 def faulty(fault: str, rules: str, seed: int = 1, scenario: str = "apartment") -> Trial:
-    t = run_trial("receptionist", scenario, seed=seed, rules=rules, faults=(fault,))
+    t = run_trial(
+        "receptionist", scenario, seed=seed, rules=rules, faults=(fault,), as_written=True
+    )
     assert t.outcome == "SUCCESS", (t.outcome, t.reason)  # ends itself: no crash, no stall
     assert "no progress" not in t.reason
     return t
