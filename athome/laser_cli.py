@@ -4,8 +4,10 @@ Registered under the ``athome.commands`` entry point group. Reads the labelled r
 (``--data``, default ``shared/data/leg_tracker`` beside the repository), builds one sample
 per cluster (:mod:`sim_adapters.sim.realism.leg_samples`, issue 11's training files only),
 trains discrete AdaBoost of depth-:data:`MAX_DEPTH` trees on the GDIF and on the Arras
-features, sets each threshold at the max F1 on the training files (0.3 m association), and
-writes ``laser_leg_gdif.npz``, ``laser_leg_arras.npz`` and ``laser_leg_models.json`` (the
+features, each alone and with the context features of
+:mod:`skills.perception.laser.laser_context`, sets each threshold at the max F1 on the
+training files (0.3 m association), and
+writes ``laser_leg_{gdif,arras,gdif_ctx,arras_ctx}.npz`` and ``laser_leg_models.json`` (the
 command, data split, seed, sample counts and training F1) to ``--out`` (default: the
 package's ``skills/perception/data``). Exit 2 with one line if the recordings are missing
 or unreadable.
@@ -21,15 +23,17 @@ from typing import Any
 
 import numpy as np
 
-N_ESTIMATORS = 50
-MAX_DEPTH = 6
+N_ESTIMATORS = 100
+MAX_DEPTH = 3
 NEGATIVE_SHARE = 0.3
 """Share of the training files' negative clusters used (seeded), for a training of seconds."""
 ASSOCIATION_M = 0.3
 
 
 def register(subparsers: Any) -> None:
-    p = subparsers.add_parser("laser-train", help="train the laser leg detectors (GDIF, Arras)")
+    p = subparsers.add_parser(
+        "laser-train", help="train the laser leg detectors (GDIF, Arras, with and without context)"
+    )
     p.add_argument("--data", type=Path, default=None, help="the leg_tracker recordings directory")
     p.add_argument("--out", type=Path, default=None, help="model directory (default: shipped)")
     p.add_argument("--seed", type=int, default=0)
@@ -64,7 +68,7 @@ def train(data_dir: Path, out_dir: Path, seed: int, command: str) -> dict[str, A
     }  # fmt: skip
     out_dir.mkdir(parents=True, exist_ok=True)
     for kind in FEATURE_KINDS:
-        x = getattr(tr, kind)
+        x = tr.features(kind)
         model = fit_boosted_trees(x[keep], tr.leg[keep], n_estimators=N_ESTIMATORS,
                                   max_depth=MAX_DEPTH, seed=seed)  # fmt: skip
         s = model.score(x)

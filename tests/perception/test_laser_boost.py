@@ -10,7 +10,13 @@ import numpy as np
 import pytest
 
 from skills.perception.laser.laser_boost import BoostedTrees, ModelError, fit_boosted_trees, max_f1
-from skills.perception.laser.laser_legs import MODEL_DIR, detect_legs, load_leg_model
+from skills.perception.laser.laser_context import CONTEXT_FEATURES
+from skills.perception.laser.laser_legs import (
+    FEATURE_KINDS,
+    MODEL_DIR,
+    detect_legs,
+    load_leg_model,
+)
 
 REPO = Path(__file__).resolve().parents[2]
 
@@ -68,22 +74,24 @@ def test_shipped_models_record_their_command_and_split() -> None:
     assert meta["command"].startswith("athome laser-train")
     assert "negative_2.bag:/left_scan" in meta["train_files"]
     assert not set(meta["train_files"]) & set(meta["test_files (never trained on)"])
-    for kind in ("gdif", "arras"):
+    for kind in FEATURE_KINDS:
         m = load_leg_model(kind)
-        assert m.meta["seed"] == meta["seed"]
-        assert m.n_features == (45 if kind == "gdif" else 13)
+        assert m.meta["seed"] == meta["seed"] and m.meta["kind"] == kind
+        own = 45 if kind.startswith("gdif") else 13
+        assert m.n_features == own + (len(CONTEXT_FEATURES) if kind.endswith("_ctx") else 0)
 
 
 def test_detect_legs_on_a_synthetic_scan_and_on_invalid_only() -> None:
     a = np.linspace(-2.356, 2.35, 768)
     r = np.full(768, 4.0)
     r[380:390] = 1.5
-    model = load_leg_model("gdif")
-    where, s = detect_legs(r, a, 0.02, 11.0, model, "gdif")
-    assert where.shape == (s.shape[0], 2) and s.shape[0] >= 2
-    assert np.all(np.abs(s) <= 1.0)
-    where, s = detect_legs(np.full(768, np.nan), a, 0.02, 11.0, model, "gdif")
-    assert s.shape == (0,)
+    for kind in FEATURE_KINDS:
+        model = load_leg_model(kind)
+        where, s = detect_legs(r, a, 0.02, 11.0, model, kind)
+        assert where.shape == (s.shape[0], 2) and s.shape[0] >= 2
+        assert np.all(np.abs(s) <= 1.0)
+        where, s = detect_legs(np.full(768, np.nan), a, 0.02, 11.0, model, kind)
+        assert s.shape == (0,)
 
 
 def test_laser_train_without_recordings_is_one_line_exit_2(

@@ -22,6 +22,7 @@ from executive.bags import read_laser_scans
 from sim_adapters.sim.realism.leg_stats import LabelledScan, cluster_scan, matched_owners
 from sim_adapters.sim.realism.real_set import NEGATIVE_BAG, labelled_bag
 from skills.perception.laser.laser_arras import arras_features
+from skills.perception.laser.laser_context import context_features
 from skills.perception.laser.laser_gdif import gdif_features
 from skills.perception.laser.laser_segments import Segments, valid_beams
 
@@ -42,17 +43,24 @@ TEST_FILES: tuple[tuple[str, str], ...] = (
 
 @dataclass(frozen=True, slots=True)
 class ClusterSamples:
-    """One row per cluster: ``gdif`` ``(N, 45)``, ``arras`` ``(N, 13)``, ``leg`` (matched to a
+    """One row per cluster: ``gdif`` ``(N, 45)``, ``arras`` ``(N, 13)``, ``context``
+    ``(N, 10)`` (:mod:`skills.perception.laser.laser_context`), ``leg`` (matched to a
     labelled leg), ``centre_m`` ``(N, 2)``, ``scan`` (index of its scan); ``legs_m``: every
     labelled leg ``(L, 2)`` with ``leg_scan`` its scan index."""
 
     gdif: np.ndarray
     arras: np.ndarray
+    context: np.ndarray
     leg: np.ndarray
     centre_m: np.ndarray
     scan: np.ndarray
     legs_m: np.ndarray
     leg_scan: np.ndarray
+
+    def features(self, kind: str) -> np.ndarray:
+        """The feature rows of ``kind`` (``gdif``, ``arras``, ``gdif_ctx`` or ``arras_ctx``)."""
+        base = getattr(self, kind.removesuffix("_ctx"))
+        return np.hstack([base, self.context]) if kind.endswith("_ctx") else base
 
 
 def read_files(data_dir: Path, files: tuple[tuple[str, str], ...]) -> list[LabelledScan]:
@@ -75,7 +83,7 @@ def matched_clusters(beam_owner_xy: np.ndarray, owner: np.ndarray, legs_m: np.nd
 
 def cluster_samples(scans: list[LabelledScan]) -> ClusterSamples:
     """Samples of every cluster of ``scans`` (see the module docstring)."""
-    g, ar, lab, cen, sc, legs, leg_sc = [], [], [], [], [], [], []
+    g, ar, cx, lab, cen, sc, legs, leg_sc = [], [], [], [], [], [], [], []
     for si, ls in enumerate(scans):
         scan = ls.scan
         cl = cluster_scan(scan)
@@ -97,34 +105,40 @@ def cluster_samples(scans: list[LabelledScan]) -> ClusterSamples:
         fa, centres = arras_features(seg)
         g.append(fg)
         ar.append(fa)
+        cx.append(context_features(seg, ranges))
         lab.append(np.isin(np.arange(seg.count), sorted(pos)))
         cen.append(centres)
         sc.append(np.full(seg.count, si))
     return ClusterSamples(
-        np.concatenate(g), np.concatenate(ar), np.concatenate(lab), np.concatenate(cen),
+        np.concatenate(g), np.concatenate(ar), np.concatenate(cx), np.concatenate(lab),
+        np.concatenate(cen),
         np.concatenate(sc), np.concatenate(legs), np.concatenate(leg_sc),
     )  # fmt: skip
 
 
 def detections_hit(samples: ClusterSamples, scores: np.ndarray, radius_m: float
                    ) -> np.ndarray:  # fmt: skip
-    """Whether each cluster, taken as a detection at its centroid, is a true positive: per
-    scan, detections in descending score take the nearest unclaimed labelled leg within
-    ``radius_m`` (each leg counts once)."""
+    """Whether each cluster, taken as a detection at its centroid, is a true positive
+    (:func:`greedy_hits` against the labelled legs)."""
+    return greedy_hits(samples.scan, samples.centre_m, scores, samples.leg_scan,
+                       samples.legs_m, radius_m)  # fmt: skip
+
+
+def greedy_hits(det_scan: np.ndarray, det_xy: np.ndarray, scores: np.ndarray,
+                gt_scan: np.ndarray, gt_xy: np.ndarray, radius_m: float) -> np.ndarray:  # fmt: skip
+    """Whether each detection (scan index, position ``(N, 2)``, score) is a true positive:
+    per scan, detections in descending score take the nearest unclaimed ground-truth object
+    (scan index, position ``(G, 2)``) within ``radius_m`` (each object counts once)."""
     hit = np.zeros(scores.shape[0], dtype=bool)
-    by_scan_legs: dict[int, np.ndarray] = {}
-    for s in np.unique(samples.leg_scan):
-        by_scan_legs[int(s)] = samples.legs_m[samples.leg_scan == s]
-    for s, legs in by_scan_legs.items():
-        if legs.shape[0] == 0:
-            continue
-        idx = np.flatnonzero(samples.scan == s)
+    for s in np.unique(gt_scan):
+        gt = gt_xy[gt_scan == s]
+        idx = np.flatnonzero(det_scan == s)
         if idx.shape[0] == 0:
             continue
         idx = idx[np.argsort(-scores[idx], kind="stable")]
-        free = np.ones(legs.shape[0], dtype=bool)
+        free = np.ones(gt.shape[0], dtype=bool)
         for i in idx:
-            d = np.hypot(*(legs - samples.centre_m[i]).T)
+            d = np.hypot(*(gt - det_xy[i]).T)
             d[~free] = np.inf
             k = int(np.argmin(d))
             if d[k] <= radius_m:

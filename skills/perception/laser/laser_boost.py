@@ -166,3 +166,17 @@ def max_f1(scores: np.ndarray, positive: np.ndarray, n_positive: int | None = No
     f1 = np.where(last, 2.0 * tp / (k + total), 0.0)
     best = int(np.argmax(f1))
     return float(f1[best]), float(s[best])
+
+
+def average_precision(scores: np.ndarray, positive: np.ndarray, n_positive: int) -> float:
+    """Average precision (area under the precision-recall curve, precision taken at each true
+    positive, non-interpolated) of detections ``scores`` with ``positive`` flags against
+    ``n_positive`` ground-truth objects."""
+    s = np.asarray(scores, dtype=np.float64)
+    tp_flag = np.asarray(positive, dtype=bool)
+    if s.shape[0] == 0 or n_positive <= 0:
+        return 0.0
+    tp_flag = tp_flag[np.argsort(-s, kind="stable")]
+    tp = np.cumsum(tp_flag)
+    precision = tp / np.arange(1, s.shape[0] + 1)
+    return float(precision[tp_flag].sum() / n_positive)
