@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
 import time
@@ -268,3 +269,28 @@ def test_a_very_deep_line_is_refused_fast() -> None:
     message = _error(_replaced("name: minimal", "name: " + "[" * 100_000 + "]" * 100_000))
     assert time.perf_counter() - started < 1.0
     assert "nested deeper than 64 levels" in message, message
+
+
+# --------------------------------------------------------------------------- not a file
+
+
+def test_a_named_pipe_is_refused_without_waiting_for_a_writer(tmp_path: Path) -> None:
+    """Reading a FIFO blocked until someone wrote to it: ``--scenario`` on one hung forever.
+    A child process, so that a hang fails the test instead of stopping the suite."""
+    fifo = tmp_path / "s.yaml"
+    os.mkfifo(fifo)
+    code = "import sys; from sim_adapters.sim.scenario import load_scenario as f; f(sys.argv[1])"
+    try:
+        out = subprocess.run([sys.executable, "-c", code, str(fifo)], cwd=ROOT,
+                             capture_output=True, text=True, timeout=60)  # fmt: skip
+    except subprocess.TimeoutExpired:
+        pytest.fail("load_scenario blocked on a named pipe")
+    assert out.returncode == 1
+    assert out.stderr.strip().splitlines()[-1] == (
+        f"executive.adapter.ScenarioError: {fifo}: is a named pipe (FIFO), not a scenario file"
+    )
+
+
+def test_a_device_is_refused() -> None:
+    with pytest.raises(ScenarioError, match=r"^/dev/zero: is a character device, not a scen"):
+        load_scenario(Path("/dev/zero"))
