@@ -37,6 +37,11 @@ CLEARANCE_M = 0.23
 costmap's inscribed radius) less a grid cell's slack, so a path planned on a fresh costmap is
 never "blocked" by what it was planned around."""
 
+BLOCKED_WAIT_S = 45.0
+"""How long the driver waits for a blocked way to clear before it fails [s]."""
+RETRY_PERIOD_S = 1.0
+"""While waiting, it tries to plan again this often [s]."""
+
 DriveState = Literal["running", "arrived"]
 
 NAV_PLAN = events.NAV_PLAN
@@ -66,11 +71,17 @@ class SocialDriver:
         *,
         check_period_s: float = 0.5,
         max_replans: int = 5,
+        blocked_wait_s: float = BLOCKED_WAIT_S,
     ) -> None:
         self.ctx = ctx
         self._track = track
         self.check_period_s = check_period_s
         self.max_replans = max_replans
+        self.blocked_wait_s = blocked_wait_s
+        self.waiting_since: float | None = None
+        """When the driver began waiting for a blocked way to clear (None: not waiting)."""
+        self._next_try_s = 0.0
+        self._prior: LayeredCostmap | None = None
         self._costmap: LayeredCostmap | None = None
         self.handle: ActionHandle[None] | None = None
         self.goal: Pose2D | None = None
@@ -115,8 +126,12 @@ class SocialDriver:
         self.goal, self._exclude = goal, exclude_ids
         plan = plan if plan is not None else self.plan(goal, exclude_ids)
         if not plan.ok:
+            if self._map_has_path(goal):
+                self._wait(plan.reason)
+                return None
             self.ctx.emit(NAV_FEEDBACK, {"state": "no_path", "message": plan.reason})
             return plan.reason
+        self.waiting_since = None
         self.path_m = thin_waypoints(plan.path_m)
         self.ctx.emit(
             NAV_PLAN,
@@ -138,12 +153,58 @@ class SocialDriver:
         self.replans += 1
         plan = self.plan(self.goal, self._exclude)
         if not plan.ok:
+            if self._map_has_path(self.goal):
+                self._wait(f"{why}; {plan.reason}")
+                return None
             return f"{why}; no new path: {plan.reason}"
         self.ctx.emit(NAV_FEEDBACK, {"state": "replanned", "message": why})
         return self.drive(self.goal, f"replan: {why}", plan, self._exclude)
 
+    def _map_has_path(self, goal: Pose2D) -> bool:
+        """Whether the prior map alone (no laser, no people) has a way to ``goal``."""
+        base = self.ctx.robot.base
+        if base is None:
+            return False
+        if self._prior is None:
+            self._prior = LayeredCostmap.from_map(self.ctx.world.places)
+        prior = self._prior
+        pose = base.pose()
+        found = plan_path(
+            prior.traversal(()), prior.spec, (pose.x_m, pose.y_m), (goal.x_m, goal.y_m)
+        )
+        return found.ok
+
+    def _wait(self, why: str) -> None:
+        """Stop and wait for the way to clear (see the module docstring)."""
+        self.cancel()
+        now = self.ctx.now_s()
+        if self.waiting_since is None:
+            self.waiting_since = now
+            self.ctx.emit(
+                NAV_FEEDBACK, {"state": "waiting", "message": f"the way is blocked: {why}"}
+            )
+        self._next_try_s = now + RETRY_PERIOD_S
+
+    def _poll_waiting(self) -> DriveState | str:
+        assert self.waiting_since is not None and self.goal is not None
+        now = self.ctx.now_s()
+        if now - self.waiting_since > self.blocked_wait_s:
+            return f"the way stayed blocked for {self.blocked_wait_s:.0f} s"
+        if now < self._next_try_s:
+            return "running"
+        plan = self.plan(self.goal, self._exclude)
+        if not plan.ok:
+            self._next_try_s = now + RETRY_PERIOD_S
+            return "running"
+        self.ctx.emit(NAV_FEEDBACK, {"state": "replanned", "message": "the way is clear"})
+        self.replans = 0
+        failed = self.drive(self.goal, "the way is clear", plan, self._exclude)
+        return "running" if failed is None else failed
+
     def poll(self) -> DriveState | str:
         """``running``, ``arrived``, or the failure reason."""
+        if self.waiting_since is not None:
+            return self._poll_waiting()
         h = self.handle
         if h is None:
             return "not driving"

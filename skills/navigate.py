@@ -17,7 +17,13 @@ from executive.port import ActionHandle, Capability, GoalStatus, Pose2D
 from executive.skill import ExecutionResult, SkillBehaviour
 from executive.task import TaskContext
 from skills.driving import SocialDriver
+from skills.speech import speak
 from world_model.people import PersonTrack, UnknownTrack
+
+ASK_WAY_TEXT = "Excuse me, my way is blocked. Please clear the way for me."
+ASK_WAY_PERIOD_S = 12.0
+"""While its way is blocked the robot asks this often that it be cleared [s] (saying
+something is also progress under the no-progress rule)."""
 
 PersonRef = int | str
 """A person: a people-model track id, or a name (case-insensitive)."""
@@ -73,6 +79,7 @@ class NavigateTo(SkillBehaviour):
         self.driver: SocialDriver | None = None
         self._handle: ActionHandle[None] | None = None
         self._failed: str | None = None
+        self._asked_way_s = -math.inf
 
     def on_setup(self) -> None:
         if isinstance(self.target, str):
@@ -119,10 +126,27 @@ class NavigateTo(SkillBehaviour):
             h = self.driver.handle
             if h is not None and h.message:
                 self.feedback(h.message)
+            self._ask_for_way()
             return None
         if state == "arrived":
             return self._finish("SUCCEEDED", "goal reached")
         return self._finish("FAILED", state)
+
+    def _ask_for_way(self) -> None:
+        """While the driver waits for a blocked way, ask (every ``ASK_WAY_PERIOD_S``) that it
+        be cleared, if the robot can speak."""
+        assert self.driver is not None
+        since = self.driver.waiting_since
+        if since is None:
+            self._asked_way_s = -math.inf
+            return
+        now = self.ctx.now_s()
+        if Capability.SPEECH_OUT not in self.ctx.robot.capabilities:
+            return
+        if now - self._asked_way_s >= ASK_WAY_PERIOD_S:
+            self._asked_way_s = now
+            self.feedback("waiting for the way to clear")
+            self.track(speak(self.ctx, ASK_WAY_TEXT))
 
     def _finish(self, status: str, message: str) -> ExecutionResult:
         self.ctx.emit(events.NAV_RESULT, {"status": status, "message": message})

@@ -82,3 +82,15 @@ def test_a_seat_taken_after_the_robot_chose_it_the_guest_is_still_seated_and_int
     assert happened(t, "seat_taken") == 1
     assert t.items["offer_seat"] >= 1
     t.assert_scored("introduce_both", times=1)
+
+
+def test_a_blocked_doorway_the_robot_waits_asks_for_the_way_and_goes_on_when_it_clears() -> None:
+    t = faulty("blocked_doorway", "2025")
+    closed = t.events("fault", fault="blocked_doorway", closed=True)
+    assert len(closed) == 1
+    t.assert_said("my way is blocked")
+    waiting = t.events("nav_feedback", state="waiting")
+    assert waiting and waiting[0].t >= closed[0].t
+    t.assert_scored("offer_seat", times=2)
+    t.assert_scored("show_around", times=2)
+    t.assert_scored("introduce_both", times=1)
