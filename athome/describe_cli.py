@@ -2,9 +2,11 @@
 
 Registered under the ``athome.commands`` entry point group; the work is in
 :mod:`skills.perception.photo.describe_image` (HOG bodies, Haar faces, clothing colours from the
-box and face geometry; no pose model, so no keypoints). Exit 0 with the description (also
-when nobody is found); 2 with one error line for a missing, unreadable, empty or non-image
-file.
+box and face geometry; no pose model, so no keypoints). With ``--known DIR`` (the ``faces``
+extra) each face is named from DIR's person sub-folders by
+:mod:`skills.perception.photo.known_faces`. Exit 0 with the description (also when nobody is
+found); 2 with one error line for a missing, unreadable, empty or non-image file, a known
+folder without faces, or dlib or a face model file missing.
 """
 
 from __future__ import annotations
@@ -20,6 +22,13 @@ def register(subparsers: Any) -> None:
     )
     p.add_argument("image", type=Path, metavar="IMAGE", help="a photograph (JPEG, PNG, ...)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.add_argument(
+        "--known",
+        type=Path,
+        metavar="DIR",
+        help="name faces: DIR has one sub-folder of photos per person (the folder name is the "
+        "name); needs the faces extra",
+    )
     p.set_defaults(handler=_handle)
 
 
@@ -55,6 +64,8 @@ def _summary(path: Path, shape: tuple[int, ...], people: list[dict[str, Any]]) -
         face = "face found" if p["face_found"] else "no face"
         shirt = p["shirt"]["name"] if p["shirt"] else "not visible"
         trousers = p["trousers"]["name"] if p["trousers"] else "not visible"
+        if p.get("face_name") is not None:
+            face += f" ({p['face_name']}, distance {p['face_distance']:.2f})"
         lines.append(
             f"  person {i}: box ({x}, {y}, {w}, {h}) from {p['source']}, {face}, "
             f"shirt {shirt}, trousers {trousers}"
@@ -68,7 +79,12 @@ def _handle(args: argparse.Namespace) -> int:
     from skills.perception.photo.describe_image import describe_image
 
     rgb = load_rgb(args.image)
-    people = [d.to_dict() for d in describe_image(rgb)]
+    described = describe_image(rgb)
+    people = [d.to_dict() for d in described]
+    for p in people:
+        p["face_name"] = p["face_distance"] = None
+    if args.known is not None:
+        _name_faces(args.known, rgb, described, people)
     if args.json:
         out = {
             "image": str(args.image),
@@ -76,9 +92,32 @@ def _handle(args: argparse.Namespace) -> int:
             "height_px": int(rgb.shape[0]),
             "detector": "opencv-hog+haar-frontalface",
             "pose_model": None,
+            "face_encoder": None if args.known is None else "dlib-resnet-v1 (match < 0.6)",
             "people": people,
         }
         print(json.dumps(out))
     else:
         print(_summary(args.image, rgb.shape, people))
     return 0
+
+
+def _name_faces(known_dir: Path, rgb: Any, described: list[Any], people: list[dict]) -> None:  # type: ignore[type-arg]
+    """Fill ``face_name`` / ``face_distance`` from the people in ``known_dir``."""
+    import sys
+
+    from executive.cli import EXIT_USAGE, CliError
+    from skills.perception.faces.dlib_encoder import DlibFaceEncoder, FaceModelMissing
+    from skills.perception.photo.known_faces import KnownFacesError, load_known, name_faces
+
+    try:
+        encoder = DlibFaceEncoder()
+        known = load_known(known_dir, encoder, load_rgb)
+    except (FaceModelMissing, KnownFacesError) as exc:
+        raise CliError(str(exc), EXIT_USAGE) from exc
+    for line in known.skipped:
+        print(f"warning: {line}", file=sys.stderr)
+    matches = name_faces(rgb, [d.face for d in described], encoder, known.gallery)
+    for p, m in zip(people, matches, strict=True):
+        if m is not None:
+            p["face_name"] = m.name
+            p["face_distance"] = round(m.distance, 3) if m.distance != float("inf") else None

@@ -219,6 +219,11 @@ class CameraFrame:
     (P, 18, 3) float32: per detected person, :data:`COCO18_KEYPOINTS` as
     ``(u_px, v_px, confidence)``; a missing keypoint has confidence 0.
     ``camera_pose`` maps the optical frame to the map frame.
+
+    ``face_boxes_px`` (F, 4) float32 ``(x, y, w, h)`` and ``face_encodings`` (F, D) float32
+    are the faces a face node (detector plus encoder, e.g. dlib's 128-D ResNet) found in this
+    frame, in no particular order and not tied to the keypoint rows (the robot assigns them by
+    the head box); empty when the camera has no face node.
     """
 
     stamp_s: float
@@ -230,6 +235,8 @@ class CameraFrame:
         default_factory=lambda: np.zeros((0, len(COCO18_KEYPOINTS), 3), dtype=np.float32)
     )
     frame_id: str = "head_camera_optical"
+    face_boxes_px: np.ndarray = field(default_factory=lambda: np.zeros((0, 4), dtype=np.float32))
+    face_encodings: np.ndarray = field(default_factory=lambda: np.zeros((0, 128), dtype=np.float32))
 
 
 @dataclass(frozen=True, slots=True)

@@ -12,6 +12,7 @@ from matplotlib.figure import Figure
 
 from executive.port import CameraFrame, LaserScan
 from executive.report import draw_arena
+from executive.topview import plain_label
 from sim_adapters.sim.scenario import load_scenario, resolve_scenario
 from sim_adapters.sim.world import SimWorld
 
@@ -73,8 +74,8 @@ def topview(world: SimWorld, scan: LaserScan | None, frame: CameraFrame | None) 
         ax.add_patch(_circle(p.x_m, p.y_m, 0.22, "#d95f02"))
         ax.arrow(p.x_m, p.y_m, 0.35 * math.cos(p.theta_rad), 0.35 * math.sin(p.theta_rad),
                  width=0.02, color="#d95f02", zorder=9)  # fmt: skip
-        ax.annotate(p.spec.name, (p.x_m, p.y_m), xytext=(5, 5), textcoords="offset points",
-                    fontsize=7, color="#d95f02", zorder=9)  # fmt: skip
+        ax.annotate(plain_label(p.spec.name), (p.x_m, p.y_m), xytext=(5, 5),
+                    textcoords="offset points", fontsize=7, color="#d95f02", zorder=9)  # fmt: skip
     x, y, th = world.robot_xyth()
     ax.add_patch(_circle(x, y, world.robot_radius_m, "#1b9e77"))
     ax.arrow(x, y, 0.4 * math.cos(th), 0.4 * math.sin(th), width=0.03, color="#1b9e77", zorder=9)
@@ -87,7 +88,8 @@ def topview(world: SimWorld, scan: LaserScan | None, frame: CameraFrame | None) 
     ax.set_aspect("equal")
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
-    ax.set_title(f"{arena.get('name', 'scenario')} at t = {world.t_s:.1f} s (seed {world.seed})")
+    name = plain_label(arena.get("name", "scenario"))
+    ax.set_title(f"{name} at t = {world.t_s:.1f} s (seed {world.seed})")
     if scan is not None or frame is not None:
         ax.legend(loc="upper right", fontsize=7)
     fig.tight_layout()

@@ -45,7 +45,7 @@ def test_skills_and_tasks_need_no_union_attr_ignores() -> None:
     root = Path(__file__).resolve().parents[2]
     found = [
         f"{path.relative_to(root)}:{i}"
-        for package in ("skills", "tasks", "athome")
+        for package in ("skills", "tasks", "athome", "examples")
         for path in sorted((root / package).rglob("*.py"))
         for i, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1)
         if "type: ignore[union-attr]" in line

@@ -83,3 +83,16 @@ def test_out_that_cannot_be_written_is_one_line(tmp_path: Path) -> None:
     if os.access(read_only, os.W_OK):  # root ignores the mode; sysfs refuses even root
         read_only = Path("/sys")
     _one_line_exit_2(sim_view(str(SCENE), "--out", str(read_only)), "cannot write there")
+
+
+def test_names_the_font_lacks_draw_quietly(tmp_path: Path) -> None:
+    """Emoji in the scenario's or a person's name: "?" in the top view, not one multi-line
+    matplotlib glyph warning per character on stderr (issue 6)."""
+    text = SCENE.read_text(encoding="utf-8").replace("name: Ada", 'name: "Ada 🤖"')
+    text = text.replace("name: bench_five_people", 'name: "five 🏠 people"')
+    scene = tmp_path / "five_people.yaml"
+    scene.write_text(text, encoding="utf-8")  # extends the shipped apartment by name
+    out = sim_view(str(scene), "--seed", "3", "--at", "0", "--out", str(tmp_path / "out"))
+    assert out.returncode == 0, out.stderr
+    assert "Glyph" not in out.stderr and out.stderr == "", out.stderr
+    assert (tmp_path / "out" / "topview.png").stat().st_size > 10_000

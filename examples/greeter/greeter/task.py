@@ -65,7 +65,7 @@ class TellTheTime(HandleSkill):
         now = time_of_day(self.clock_at_start, self.ctx.now_s())
         text = f"The time is {now:%H:%M}."
         self.ctx.emit(events.SAID, {"text": text})
-        return self.ctx.robot.speech_out.say(text)  # type: ignore[union-attr]
+        return self.parts.speech_out.say(text)
 
 
 def build_tree(ctx: TaskContext) -> py_trees.behaviour.Behaviour:

@@ -35,6 +35,7 @@ from sim_adapters.sim.body import Body, BodyParams, CapsuleArrays, capsule_array
 from sim_adapters.sim.doors import DoorState
 from sim_adapters.sim.head import HEAD_HEIGHT_M
 from sim_adapters.sim.scenario.schema import ArenaSpec, CameraSpec
+from sim_adapters.sim.sensors.face_codes import FaceCoder
 from sim_adapters.sim.sensors.faces import (
     LONG_HAIR_CAPSULES,
     FacePainter,
@@ -163,6 +164,7 @@ class CameraSensor:
         self._edge_anchor = (2 * e, e)
         self._picture_subjects = self.renderer.display_subjects(self.detector.config.picture_factor)
         self.faces = FacePainter(k)
+        self.face_coder = FaceCoder(k, np.random.default_rng(seed.spawn(1)[0]))
         self._looks: dict[str, _Look] = {}
 
     # ------------------------------------------------------------------ capture
@@ -181,6 +183,9 @@ class CameraSensor:
         capsules, subjects, heads = self._people(seen)
         rendered = self.renderer.render(view, closed_doors, capsules)
         self.faces.paint(rendered.rgb, rendered.depth_m, heads, view.position_m, view.rotation)
+        face_boxes, face_codes = self.face_coder.observe(
+            [b.id for b in seen], heads, view.position_m, view.rotation, rendered.depth_m
+        )
         subjects += self._picture_subjects
         clutter = ~rendered.person & np.isfinite(rendered.depth_m)
         brightness = self.renderer.brightness_at(
@@ -191,7 +196,8 @@ class CameraSensor:
         )
         rgb = self._rgb(rendered, brightness, view, t_s)
         depth = self._depth(rendered, brightness)
-        return CameraFrame(t_s, pose_of(view), self.intrinsics, rgb, depth, keypoints)
+        return CameraFrame(t_s, pose_of(view), self.intrinsics, rgb, depth, keypoints,
+                           face_boxes_px=face_boxes, face_encodings=face_codes)  # fmt: skip
 
     def _maybe_in_view(self, view: View, bodies: Sequence[Body]) -> list[Body]:
         """The bodies that may show in ``view``: within the horizontal field of view (widened

@@ -43,6 +43,8 @@ from skills.perception.colour.clothing_colour import region_colour
 from skills.perception.colour.clothing_regions import clothing_regions
 from skills.perception.colour.colour_constancy import corrected, correction_gain, unsaturated
 from skills.perception.colour.colour_names import ColourName
+from skills.perception.faces.encoder import Face, FaceEncoder
+from skills.perception.faces.frame_faces import faces_for_detections
 from world_model.geometry import Pose2D
 from world_model.people import Clothing, PersonObservation, Posture
 
@@ -57,6 +59,8 @@ class PerceptionConfig:
     keep_flat: bool = False
     """Return flat candidates (pictures, TVs) too, marked ``flat`` (default: drop them)."""
     colours: bool = True
+    face_encoder: FaceEncoder | None = None
+    """Run on the image when the camera port delivers no faces (None: no faces then)."""
 
 
 @dataclass(frozen=True, slots=True, eq=False)
@@ -88,6 +92,8 @@ class PersonPercept:
     hand: HandPosture
     upper_colour: ColourName | None
     lower_colour: ColourName | None
+    face: Face | None = None
+    """The face found in this detection's head box, with its encoding (None: none)."""
 
     def observation(self, source: str = "camera") -> PersonObservation | None:
         """This percept as a world-model observation (``None`` without a position)."""
@@ -104,6 +110,7 @@ class PersonPercept:
         return PersonObservation(
             pose=Pose2D(*self.position_xy_m, theta), posture=posture, clothing=clothing,
             source=source, upper_lab=_lab(self.upper_colour), lower_lab=_lab(self.lower_colour),
+            face_embedding=None if self.face is None else self.face.encoding,
         )  # fmt: skip
 
 
@@ -152,8 +159,9 @@ def perceive_frame(
     gain = correction_gain(frame.rgb) if cfg.colours else None
     flat_rgb = frame.rgb.reshape(-1, 3)
     cam_xy = (frame.camera_pose.position_m[0], frame.camera_pose.position_m[1])
+    faces = faces_for_detections(frame, kps[keep], cfg.face_encoder)
     out = []
-    for i in keep:
+    for i, face in zip(keep, faces, strict=True):
         kp = kps[i]
         body = body_parts_3d(kp, frame.depth_m, frame.intrinsics, frame.camera_pose)
         if body.centre_m is None:
@@ -220,6 +228,7 @@ def perceive_frame(
                 hand=hand_posture(kp),
                 upper_colour=upper,
                 lower_colour=lower,
+                face=face,
             )
         )
     return out

@@ -1,0 +1,208 @@
+"""``DescribeGuest``: look at a person, describe them from several frames, enrol their face.
+
+The skill turns the head to the person's track, then takes each new frame's sightings
+(:mod:`.sightings`) of that track (or, if the tracker split it, the sighting nearest to it
+within :data:`SAME_PERSON_M`) until it has ``frames`` of them; it fuses them
+(:func:`~skills.perception.camera.description.fuse_description`), writes the perceived
+traits into the people model (posture and clothing colours through
+:meth:`~world_model.people.PeopleModel.update`), enrols one face encoding per frame when it
+has a :class:`FaceEncoder` (the track's face set is what re-identification matches), and
+words the sentence (:func:`~skills.perception.camera.description.describe_sentence`) with the
+track's name and where the person is in the semantic map ("sitting on the sofa").
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from typing import ClassVar, Protocol
+
+import numpy as np
+
+from executive import events
+from executive.port import ActionHandle, CameraFrame, Capability, GoalStatus
+from executive.skill import ExecutionResult
+from executive.task import TaskContext
+from skills.navigate import PersonRef, find_person
+from skills.people.find_person import head_of
+from skills.people.sightings import PerceivingSkill, Sighting
+from skills.perception.camera.description import (
+    MIN_FRAMES,
+    PersonDescription,
+    describe_sentence,
+    fuse_description,
+)
+from skills.perception.camera.percept import PersonPercept
+from world_model.geometry import Pose2D
+from world_model.people import Clothing, PersonObservation, PersonTrack, Posture
+from world_model.places import SemanticMap
+
+SAME_PERSON_M = 0.6
+"""A sighting this close to the described track is taken as them if the tracker gave it
+another id [m]."""
+ON_SEAT_M = 0.5
+"""A person this close to a seat is "on" its piece of furniture [m]."""
+NEAR_FURNITURE_M = 1.2
+"""A person this close to a piece's centre is "near" it [m]."""
+REAIM_M = 0.3
+"""The head is turned again when the person has moved this far [m]."""
+
+
+class FaceEncoder(Protocol):
+    """Encodes the face of one detected person, or says there is none (``None``).
+
+    ``keypoints`` are that person's COCO-18 keypoints (18, 3) in ``frame`` (their head box
+    guides the face detector). Encodings of one encoder are compared by Euclidean distance
+    (the tracker's face score)."""
+
+    def encode(self, frame: CameraFrame, keypoints: np.ndarray) -> np.ndarray | None: ...
+
+
+def where_phrase(places: SemanticMap, pose: Pose2D) -> str | None:
+    """Where a person is, in words: "on the sofa" (near a seat), "near the table", "in the
+    kitchen", or ``None`` outside every room."""
+    x, y = pose.x_m, pose.y_m
+    best, best_d = None, ON_SEAT_M
+    for piece in places.furniture.values():
+        for seat in piece.seats:
+            d = math.hypot(seat.pose.x_m - x, seat.pose.y_m - y)
+            if d <= best_d:
+                best, best_d = piece, d
+    if best is not None:
+        return f"on the {best.kind}"
+    near = places.nearest_furniture(x, y)
+    if near is not None and math.hypot(near.centre_m[0] - x, near.centre_m[1] - y) <= (
+        NEAR_FURNITURE_M
+    ):
+        return f"near the {near.kind}"
+    room = places.room_at(x, y)
+    return None if room is None else f"in the {room.name.replace('_', ' ')}"
+
+
+class DescribeGuest(PerceivingSkill):
+    """Describe the person ``who`` (a track id, a name, or a function giving one when the
+    skill starts) from ``frames`` frames; see the module docstring.
+
+    Results: :attr:`description` (the fused traits), :attr:`sentence`, :attr:`faces_enrolled`.
+    Fails when there is no such track, or at the timeout with how many frames showed them.
+    The person is followed by track id, or (if the tracker dropped or split the track) by
+    position: the description goes to the track that was seen last.
+    """
+
+    requires: ClassVar[tuple[Capability, ...]] = (Capability.CAMERA, Capability.HEAD)
+
+    def __init__(
+        self,
+        ctx: TaskContext,
+        who: PersonRef | Callable[[], PersonRef | None],
+        *,
+        frames: int = 5,
+        face_encoder: FaceEncoder | None = None,
+        name: str = "Describe the guest",
+        timeout_s: float = 20.0,
+    ) -> None:
+        super().__init__(name, ctx, timeout_s)
+        if frames < MIN_FRAMES:
+            raise ValueError(f"DescribeGuest: frames must be >= {MIN_FRAMES}, got {frames}")
+        self.who = who
+        self.frames = frames
+        self.face_encoder = face_encoder
+        self.description: PersonDescription | None = None
+        self.sentence: str | None = None
+        self.faces_enrolled = 0
+        self._track_id: int | None = None
+        self._percepts: list[PersonPercept] = []
+        self._faces: list[np.ndarray] = []
+        self._head: ActionHandle[None] | None = None
+        self._aimed_at: tuple[float, float] | None = None
+        self._last_xy: tuple[float, float] | None = None
+        self._missing: str | None = None
+
+    def start(self) -> None:
+        super().start()
+        self.description, self.sentence, self.faces_enrolled = None, None, 0
+        self._percepts, self._faces, self._head, self._aimed_at = [], [], None, None
+        who = self.who() if callable(self.who) else self.who
+        track = None if who is None else find_person(self.ctx, who)
+        self._track_id = None if track is None else track.id
+        self._last_xy = None if track is None else (track.pose.x_m, track.pose.y_m)
+        self._missing = None
+        if track is None:
+            self._missing = "nobody to describe" + ("" if who is None else f": no track for {who}")
+            return
+        self.feedback(f"looking at person {track.id}")
+        self._aim(track)
+
+    def _aim(self, track: PersonTrack) -> None:
+        self._aimed_at = (track.pose.x_m, track.pose.y_m)
+        self._head = self.track(self.parts.head.look_at(head_of(track)))
+
+    def _pick(self, sightings: list[Sighting]) -> Sighting | None:
+        """The sighting of the described person: their track, else (the tracker dropped or
+        split it) the one nearest to where they were last, within :data:`SAME_PERSON_M`."""
+        for s in sightings:
+            if s.track.id == self._track_id:
+                return s
+        assert self._last_xy is not None
+        x, y = self._last_xy
+        best, best_d = None, SAME_PERSON_M
+        for s in sightings:
+            d = math.hypot(s.track.pose.x_m - x, s.track.pose.y_m - y)
+            if d < best_d:
+                best, best_d = s, d
+        return best
+
+    def step(self) -> ExecutionResult | None:
+        if self._missing is not None:
+            return ExecutionResult.failure(self._missing)
+        head = self._head
+        if head is not None and head.status is GoalStatus.ACTIVE:
+            self.look()  # frames taken while the head turns are tracked, not counted
+            return None
+        seen = self.look()
+        if seen is None:
+            return None
+        frame, sightings = seen
+        s = self._pick(sightings)
+        if s is None:
+            return None
+        target = s.track
+        self._track_id, self._last_xy = target.id, (target.pose.x_m, target.pose.y_m)
+        self._percepts.append(s.percept)
+        if self.face_encoder is not None:
+            code = self.face_encoder.encode(frame, s.percept.keypoints)
+            if code is not None:
+                self._faces.append(np.asarray(code, dtype=np.float32))
+        got = len(self._percepts)
+        self.feedback(f"person {target.id} seen in {got} of {self.frames} frames")
+        assert self._aimed_at is not None
+        if math.hypot(target.pose.x_m - self._aimed_at[0],
+                      target.pose.y_m - self._aimed_at[1]) > REAIM_M:  # fmt: skip
+            self._aim(target)
+        if got < self.frames:
+            return None
+        return self._finish(target)
+
+    def _finish(self, target: PersonTrack) -> ExecutionResult:
+        people, now = self.ctx.world.people, self.ctx.now_s()
+        desc = fuse_description(self._percepts)
+        clothing = Clothing(upper_colour=desc.upper_colour, lower_colour=desc.lower_colour,
+                            hair_colour=desc.hair_colour, glasses=desc.glasses)  # fmt: skip
+        posture = Posture(desc.posture) if desc.posture is not None else None
+        people.update(target.id, PersonObservation(posture=posture, clothing=clothing,
+                                                   source="description"), now)  # fmt: skip
+        for code in self._faces:
+            people.update(target.id, PersonObservation(face_embedding=code, source="face"), now)
+        self.faces_enrolled = len(self._faces)
+        self.description = desc
+        where = where_phrase(self.ctx.world.places, target.pose)
+        self.sentence = describe_sentence(desc, name=target.name, where=where)
+        self.ctx.emit(events.PERCEPTION, {"what": "description", "track": target.id,
+                                          "traits": desc.traits(), "sentence": self.sentence,
+                                          "faces_enrolled": self.faces_enrolled})  # fmt: skip
+        return ExecutionResult.success(self.sentence)
+
+    def timeout_reason(self) -> str:
+        return (f"timed out after {self.timeout_s:g} s: person {self._track_id} seen in "
+                f"{len(self._percepts)} of the {self.frames} frames wanted "
+                f"({self.frames_seen} frames taken)")  # fmt: skip

@@ -1,0 +1,131 @@
+"""A person's description from several frames: fused traits and the sentence a robot says.
+
+Seed 000 describes a person by posture and clothing colours gathered over several
+detections. :func:`fuse_description` takes the :class:`~.percept.PersonPercept` s of ONE
+person (one per frame) and keeps, per trait, the value most frames agree on: the posture by
+majority over the frames that decided one, each garment's colour name ("dark blue") by
+majority over the frames that saw the garment, falling back to the basic colour ("blue")
+when no full name reaches ``min_share`` of them. A trait seen in fewer than ``min_frames``
+frames is left out (``None``): the description says only what the robot perceived.
+
+:func:`describe_sentence` words it: "Charlie is wearing a dark blue top and grey trousers,
+sitting on the sofa". The garment types are not estimated, so the words are the neutral
+"top" and "trousers" (the regions are the torso and the legs).
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+
+from skills.perception.camera.percept import PersonPercept
+from skills.perception.camera.posture import BodyPosture
+from skills.perception.colour.colour_names import ColourName
+
+MIN_SHARE = 0.5
+"""A colour name must be the one of at least this share of the frames that saw the garment
+(else the basic colour is voted on instead)."""
+MIN_FRAMES = 2
+"""A trait seen in fewer frames than this is not reported."""
+
+
+@dataclass(frozen=True, slots=True)
+class PersonDescription:
+    """What the robot perceived of one person over ``frames`` frames; ``None``: not perceived
+    (or the frames did not agree)."""
+
+    frames: int
+    posture: str | None = None
+    upper_colour: str | None = None
+    lower_colour: str | None = None
+    hair_colour: str | None = None
+    glasses: bool | None = None
+    height_class: str | None = None
+
+    def traits(self) -> dict[str, str | bool]:
+        """The perceived traits only, by name (for events and the world model)."""
+        out: dict[str, str | bool] = {}
+        for key in ("posture", "upper_colour", "lower_colour", "hair_colour", "glasses",
+                    "height_class"):  # fmt: skip
+            value = getattr(self, key)
+            if value is not None:
+                out[key] = value
+        return out
+
+
+def _vote(values: Iterable[str], min_frames: int) -> tuple[str | None, float]:
+    """The most common value (ties: the one seen first) and its share; None below
+    ``min_frames`` votes in all."""
+    counts = Counter(values)
+    total = sum(counts.values())
+    if total < min_frames:
+        return None, 0.0
+    value, n = counts.most_common(1)[0]
+    return value, n / total
+
+
+def fuse_colour(
+    colours: Sequence[ColourName | None], min_share: float = MIN_SHARE, min_frames: int = MIN_FRAMES
+) -> str | None:
+    """The colour most frames saw ("dark blue"), else their basic colour ("blue"), else None."""
+    seen = [c for c in colours if c is not None]
+    name, share = _vote((c.name for c in seen), min_frames)
+    if name is not None and share >= min_share:
+        return name
+    basic, share = _vote((c.basic for c in seen), min_frames)
+    return basic if basic is not None and share >= min_share else None
+
+
+def fuse_description(
+    percepts: Sequence[PersonPercept],
+    min_share: float = MIN_SHARE,
+    min_frames: int = MIN_FRAMES,
+) -> PersonDescription:
+    """One person's percepts (one per frame) fused into a description (see the module)."""
+    postures = [p.posture.value for p in percepts if p.posture is not BodyPosture.UNKNOWN]
+    posture, share = _vote(postures, min_frames)
+    return PersonDescription(
+        frames=len(percepts),
+        posture=posture if share >= min_share else None,
+        upper_colour=fuse_colour([p.upper_colour for p in percepts], min_share, min_frames),
+        lower_colour=fuse_colour([p.lower_colour for p in percepts], min_share, min_frames),
+    )
+
+
+def _article(word: str) -> str:
+    return "an" if word[:1].lower() in "aeiou" else "a"
+
+
+def describe_sentence(
+    desc: PersonDescription, *, name: str | None = None, where: str | None = None
+) -> str:
+    """The description as one spoken sentence.
+
+    ``name``: who it is (else "The person"); ``where``: a place phrase without the posture
+    ("on the sofa", "in the kitchen"), joined to the posture when one was perceived
+    ("sitting on the sofa"). Traits not perceived are not mentioned; with none at all the
+    sentence says so.
+    """
+    subject = name.strip() if name and name.strip() else "The person"
+    clothes = []
+    if desc.upper_colour:
+        clothes.append(f"{_article(desc.upper_colour)} {desc.upper_colour} top")
+    if desc.lower_colour:
+        clothes.append(f"{desc.lower_colour} trousers")
+    parts = []
+    if clothes:
+        parts.append("wearing " + " and ".join(clothes))
+    if desc.glasses:
+        parts.append("with glasses")
+    if desc.hair_colour:
+        parts.append(f"with {desc.hair_colour} hair")
+    if desc.height_class:
+        parts.append(f"{_article(desc.height_class)} {desc.height_class} person")
+    if desc.posture:
+        parts.append(f"{desc.posture} {where}" if where else desc.posture)
+    elif where:
+        parts.append(where)
+    if not parts:
+        return f"I could not make out what {subject if name else 'the person'} looks like."
+    return f"{subject} is " + ", ".join(parts) + "."

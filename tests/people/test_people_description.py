@@ -1,0 +1,122 @@
+"""Description fusion and wording, criteria and the search plan, with known answers."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from skills.people.criteria import PersonCriteria, colour_matches
+from skills.people.search_plan import aim_point, room_viewpoints, search_looks
+from skills.perception.camera.description import (
+    PersonDescription,
+    describe_sentence,
+    fuse_colour,
+    fuse_description,
+)
+from skills.perception.camera.hand_posture import HandPosture
+from skills.perception.camera.orientation import FourWay
+from skills.perception.camera.percept import PersonPercept
+from skills.perception.camera.posture import BodyPosture
+from skills.perception.colour.colour_names import ColourName
+from world_model import Clothing, PeopleModel, PersonObservation, Pose2D, SemanticMap
+from world_model.places import NamedLocation, Room
+
+NAVY = ColourName("blue", "dark", "navy", (230.0, 0.8, 0.3))
+BLUE = ColourName("blue", "", "royalblue", (225.0, 0.7, 0.7))
+GREY = ColourName("grey", "", "grey", (0.0, 0.05, 0.5))
+RED = ColourName("red", "", "red", (0.0, 0.9, 0.8))
+
+
+def percept(posture: BodyPosture, upper: ColourName | None, lower: ColourName | None):  # type: ignore[no-untyped-def]
+    return PersonPercept(
+        keypoints=np.zeros((18, 3)), certainty=0.9, box_px=(0, 0, 1, 1), body=None, flat=False,
+        position_xy_m=(1.0, 1.0), position_source="rgbd", position_2d=None, range_m=2.0,
+        heading_rad=0.0, heading_source="rgbd", four_way=FourWay.TOWARD,
+        four_way_heading_rad=0.0, posture=posture, hand=HandPosture.NONE,
+        upper_colour=upper, lower_colour=lower,
+    )  # fmt: skip
+
+
+def test_fusion_keeps_what_most_frames_saw() -> None:
+    s, st = BodyPosture.SITTING, BodyPosture.STANDING
+    frames = [percept(s, NAVY, GREY), percept(s, NAVY, None), percept(st, RED, GREY),
+              percept(s, NAVY, GREY), percept(BodyPosture.UNKNOWN, None, GREY)]  # fmt: skip
+    d = fuse_description(frames)
+    assert (d.frames, d.posture, d.upper_colour, d.lower_colour) == (5, "sitting", "dark blue",
+                                                                      "grey")  # fmt: skip
+    assert d.hair_colour is None and d.glasses is None  # not perceived: not reported
+
+
+def test_colour_falls_back_to_the_basic_name_and_needs_two_frames() -> None:
+    assert fuse_colour([NAVY, BLUE, NAVY, BLUE]) in ("dark blue", "blue")
+    assert fuse_colour([NAVY, BLUE, RED]) == "blue"  # no full name has half; basic blue does
+    assert fuse_colour([NAVY, RED, GREY]) is None  # no agreement at all
+    assert fuse_colour([NAVY, None, None]) is None  # seen once only
+
+
+def test_sentence_mentions_only_perceived_traits() -> None:
+    d = PersonDescription(frames=5, posture="sitting", upper_colour="dark blue",
+                          lower_colour="grey")  # fmt: skip
+    assert describe_sentence(d, name="Charlie", where="on the sofa") == (
+        "Charlie is wearing a dark blue top and grey trousers, sitting on the sofa."
+    )
+    assert describe_sentence(PersonDescription(3, upper_colour="orange")) == (
+        "The person is wearing an orange top."
+    )
+    assert describe_sentence(PersonDescription(3), where="in the kitchen") == (
+        "The person is in the kitchen."
+    )
+    assert (
+        describe_sentence(PersonDescription(3))
+        == "I could not make out what the person looks like."
+    )
+
+
+def test_criteria_match_track_and_sighting() -> None:
+    room = Room("kitchen", ((0.0, 0.0), (4.0, 0.0), (4.0, 4.0), (0.0, 4.0)))
+    places = SemanticMap(rooms=[room])
+    people = PeopleModel()
+    t = people.add(PersonObservation(pose=Pose2D(1.0, 1.0, 0.0), posture="sitting",
+                                     clothing=Clothing(upper_colour="dark blue")), 0.0)  # fmt: skip
+    assert PersonCriteria().matches(t, None, places)
+    assert PersonCriteria(upper_colour="blue", posture="sitting", room="kitchen").matches(
+        t, None, places
+    )
+    assert not PersonCriteria(upper_colour="light blue").matches(t, None, places)
+    assert not PersonCriteria(lower_colour="grey").matches(t, None, places)  # not seen
+    assert not PersonCriteria(name="Charlie").matches(t, None, places)
+    assert not PersonCriteria(waving=True).matches(t, HandPosture.RAISED, places)
+    assert PersonCriteria(waving=True).matches(t, HandPosture.WAVING, places)
+    people.mark_greeted(t.id, 1.0)
+    assert not PersonCriteria(not_greeted=True).matches(t, None, places)
+    people.identify(t.id, name="Charlie", t_s=1.0)
+    assert PersonCriteria(name=" charlie ").matches(t, None, places)
+    assert colour_matches("dark blue", "dark blue") and not colour_matches("dark", "blue")
+    assert PersonCriteria(waving=True, room="living_room").label() == (
+        "someone waving in the living room"
+    )
+
+
+def test_search_plan_pans_turns_then_visits_viewpoints_nearest_first() -> None:
+    robot = Pose2D(0.0, 0.0, 0.0)
+    far, near = Pose2D(5.0, 0.0, 0.0), Pose2D(2.0, 0.0, math.pi)
+    looks = search_looks(robot, [far, near], pans_rad=(0.0, 0.6))
+    assert [(lk.goal, lk.pan_rad) for lk in looks[:4]] == [
+        (None, 0.0), (None, 0.6), (Pose2D(0.0, 0.0, math.pi), 0.0), (None, 0.6)
+    ]  # fmt: skip
+    assert looks[4].goal == near and looks[8].goal == far and len(looks) == 12
+    assert [lk.where for lk in looks[4:8]] == ["viewpoint 1"] * 2 + ["viewpoint 1, turned"] * 2
+    assert len(search_looks(robot, [near], pans_rad=(0.0,), turn=False, here=False)) == 1
+    x, y = aim_point(Pose2D(1.0, 1.0, math.pi / 2), -math.pi / 2, 3.0)
+    assert (x, y) == pytest.approx((4.0, 1.0))
+
+
+def test_room_viewpoints_are_its_named_locations_else_its_centre() -> None:
+    a = Room("a", ((0.0, 0.0), (2.0, 0.0), (2.0, 2.0), (0.0, 2.0)))
+    b = Room("b", ((2.0, 0.0), (4.0, 0.0), (4.0, 2.0), (2.0, 2.0)))
+    spot = NamedLocation("sofa_view", Pose2D(1.0, 1.5, 0.0), "a")
+    places = SemanticMap(rooms=[a, b], locations=[spot])
+    assert room_viewpoints(places, "a") == [spot.pose]
+    assert room_viewpoints(places, "b") == [Pose2D(3.0, 1.0, 0.0)]

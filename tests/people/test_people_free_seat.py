@@ -1,0 +1,91 @@
+"""FindFreeSeat in the apartment: the host's seat taken, the others free; every seat taken;
+a seat left empty seen free on the next look (occupancy is observed, not remembered)."""
+
+from __future__ import annotations
+
+import copy
+import math
+from pathlib import Path
+from typing import Any
+
+from people_sim import apartment_variant, people_sim
+from py_trees.common import Status
+
+from athome.testing import load, scenario_data
+from skills.navigate import NavigateTo
+from skills.people.free_seat import FindFreeSeat
+
+SEATS = {"sofa_left": [5.85, 3.35], "sofa_right": [7.15, 3.35], "armchair_west": [5.55, 2.3],
+         "armchair_east": [7.45, 2.3]}  # fmt: skip
+
+
+def _sitter(
+    host: dict[str, Any], i: int, seat: str, script: list[dict[str, Any]]
+) -> dict[str, Any]:
+    p = copy.deepcopy(host)
+    x, y = SEATS[seat]
+    p.update(id=f"sitter_{i}", name=f"Sitter{i}", role="passive", start=[x, y, 0.0],
+             script=[{"do": "sit", "seat": seat}, *script])  # fmt: skip
+    return p
+
+
+def _host() -> dict[str, Any]:
+    return next(p for p in scenario_data(load("apartment"))["people"] if p["id"] == "host")
+
+
+def _to_living_room(s) -> None:  # type: ignore[no-untyped-def]
+    assert s.run(NavigateTo(s.ctx, "living_room", planner="base"), 60) is Status.SUCCESS
+
+
+def test_the_hosts_seat_is_taken_and_the_nearest_free_one_is_chosen() -> None:
+    s = people_sim("apartment", seed=1)
+    _to_living_room(s)
+    fs = FindFreeSeat(s.ctx, "living_room")
+    assert s.run(fs, 60) is Status.SUCCESS, fs.feedback_message
+    occ = fs.occupancy
+    assert set(occ) == {"sofa_left", "sofa_middle", "sofa_right", "armchair_west",
+                        "armchair_east"}  # fmt: skip
+    assert [sid for sid, o in occ.items() if o.taken] == ["sofa_middle"]
+    assert occ["sofa_middle"].posture == "sitting"
+    host = s.world.people.get(occ["sofa_middle"].track_id)
+    hx, hy = s.truth_xy("host")
+    assert math.hypot(host.pose.x_m - hx, host.pose.y_m - hy) < 0.5
+    assert host.seat_id == "sofa_middle"
+    assert fs.seat is not None and fs.seat.id == "armchair_west"  # nearest to (4.0, 2.6)
+
+
+def test_every_seat_taken_fails_naming_the_occupants(tmp_path: Path) -> None:
+    host = _host()
+    extra = [_sitter(host, i, seat, []) for i, seat in enumerate(SEATS)]
+    path = apartment_variant(tmp_path, "apartment_full", lambda p: p if p["id"] == "host"
+                             else None, extra)  # fmt: skip
+    s = people_sim(path, seed=1)
+    _to_living_room(s)
+    fs = FindFreeSeat(s.ctx, "living_room")
+    assert s.run(fs, 60) is Status.FAILURE
+    assert fs.feedback_message.startswith("no free seat in living_room: ")
+    assert fs.feedback_message.count("taken (person") == 5
+    assert fs.seat is None
+    assert len({o.track_id for o in fs.occupancy.values()}) == 5
+
+
+def test_a_seat_left_is_seen_free_on_the_next_look(tmp_path: Path) -> None:
+    host = _host()
+    leaves = [{"do": "wait_until", "t_s": 30}, {"do": "stand_up"},
+              {"do": "go_to", "target": [8.5, 1.0]}]  # fmt: skip
+    extra = [_sitter(host, 0, "armchair_west", leaves)]
+    path = apartment_variant(tmp_path, "apartment_leave", lambda p: p if p["id"] == "host"
+                             else None, extra)  # fmt: skip
+    s = people_sim(path, seed=2)
+    _to_living_room(s)
+    first = FindFreeSeat(s.ctx, "living_room")
+    assert s.run(first, 40) is Status.SUCCESS, first.feedback_message
+    assert first.occupancy["armchair_west"].taken and first.seat.id != "armchair_west"
+    sitter = first.occupancy["armchair_west"].track_id
+    assert s.world.people.get(sitter).seat_id == "armchair_west"
+    s.session.robot.clock.sleep_until(45.0)
+    again = FindFreeSeat(s.ctx, "living_room")
+    assert s.run(again, 40) is Status.SUCCESS, again.feedback_message
+    assert not again.occupancy["armchair_west"].taken
+    assert again.seat is not None and again.seat.id == "armchair_west"
+    assert sitter not in s.world.people or s.world.people.get(sitter).seat_id is None
