@@ -5,22 +5,23 @@ The skill turns the head to the person's track, then takes each new frame's sigh
 within :data:`SAME_PERSON_M`) until it has ``frames`` of them; it fuses them
 (:func:`~skills.perception.camera.description.fuse_description`), writes the perceived
 traits into the people model (posture and clothing colours through
-:meth:`~world_model.people.PeopleModel.update`), enrols one face encoding per frame when it
-has a :class:`FaceEncoder` (the track's face set is what re-identification matches), and
-words the sentence (:func:`~skills.perception.camera.description.describe_sentence`) with the
-track's name and where the person is in the semantic map ("sitting on the sofa").
+:meth:`~world_model.people.PeopleModel.update`), enrols the person's face (every frame whose
+detection has a face, from the camera port's face node or from ``face_encoder`` run on the
+image, adds its encoding to the track's face set through the tracker: the set the tracker's
+face score matches against, and what a :class:`~world_model.face_gallery.FaceGallery` of the
+named people is made from), and words the sentence
+(:func:`~skills.perception.camera.description.describe_sentence`) with the track's name and
+where the person is in the semantic map ("sitting on the sofa").
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from typing import ClassVar, Protocol
-
-import numpy as np
+from typing import ClassVar
 
 from executive import events
-from executive.port import ActionHandle, CameraFrame, Capability, GoalStatus
+from executive.port import ActionHandle, Capability, GoalStatus
 from executive.skill import ExecutionResult
 from executive.task import TaskContext
 from skills.navigate import PersonRef, find_person
@@ -32,7 +33,8 @@ from skills.perception.camera.description import (
     describe_sentence,
     fuse_description,
 )
-from skills.perception.camera.percept import PersonPercept
+from skills.perception.camera.percept import PerceptionConfig, PersonPercept
+from skills.perception.faces.encoder import FaceEncoder
 from world_model.geometry import Pose2D
 from world_model.people import Clothing, PersonObservation, PersonTrack, Posture
 from world_model.places import SemanticMap
@@ -46,16 +48,6 @@ NEAR_FURNITURE_M = 1.2
 """A person this close to a piece's centre is "near" it [m]."""
 REAIM_M = 0.3
 """The head is turned again when the person has moved this far [m]."""
-
-
-class FaceEncoder(Protocol):
-    """Encodes the face of one detected person, or says there is none (``None``).
-
-    ``keypoints`` are that person's COCO-18 keypoints (18, 3) in ``frame`` (their head box
-    guides the face detector). Encodings of one encoder are compared by Euclidean distance
-    (the tracker's face score)."""
-
-    def encode(self, frame: CameraFrame, keypoints: np.ndarray) -> np.ndarray | None: ...
 
 
 def where_phrase(places: SemanticMap, pose: Pose2D) -> str | None:
@@ -101,18 +93,17 @@ class DescribeGuest(PerceivingSkill):
         name: str = "Describe the guest",
         timeout_s: float = 20.0,
     ) -> None:
-        super().__init__(name, ctx, timeout_s)
+        perception = None if face_encoder is None else PerceptionConfig(face_encoder=face_encoder)
+        super().__init__(name, ctx, timeout_s, perception)
         if frames < MIN_FRAMES:
             raise ValueError(f"DescribeGuest: frames must be >= {MIN_FRAMES}, got {frames}")
         self.who = who
         self.frames = frames
-        self.face_encoder = face_encoder
         self.description: PersonDescription | None = None
         self.sentence: str | None = None
         self.faces_enrolled = 0
         self._track_id: int | None = None
         self._percepts: list[PersonPercept] = []
-        self._faces: list[np.ndarray] = []
         self._head: ActionHandle[None] | None = None
         self._aimed_at: tuple[float, float] | None = None
         self._last_xy: tuple[float, float] | None = None
@@ -121,7 +112,7 @@ class DescribeGuest(PerceivingSkill):
     def start(self) -> None:
         super().start()
         self.description, self.sentence, self.faces_enrolled = None, None, 0
-        self._percepts, self._faces, self._head, self._aimed_at = [], [], None, None
+        self._percepts, self._head, self._aimed_at = [], None, None
         who = self.who() if callable(self.who) else self.who
         track = None if who is None else find_person(self.ctx, who)
         self._track_id = None if track is None else track.id
@@ -162,17 +153,12 @@ class DescribeGuest(PerceivingSkill):
         seen = self.look()
         if seen is None:
             return None
-        frame, sightings = seen
-        s = self._pick(sightings)
+        s = self._pick(seen[1])
         if s is None:
             return None
         target = s.track
         self._track_id, self._last_xy = target.id, (target.pose.x_m, target.pose.y_m)
         self._percepts.append(s.percept)
-        if self.face_encoder is not None:
-            code = self.face_encoder.encode(frame, s.percept.keypoints)
-            if code is not None:
-                self._faces.append(np.asarray(code, dtype=np.float32))
         got = len(self._percepts)
         self.feedback(f"person {target.id} seen in {got} of {self.frames} frames")
         assert self._aimed_at is not None
@@ -191,9 +177,7 @@ class DescribeGuest(PerceivingSkill):
         posture = Posture(desc.posture) if desc.posture is not None else None
         people.update(target.id, PersonObservation(posture=posture, clothing=clothing,
                                                    source="description"), now)  # fmt: skip
-        for code in self._faces:
-            people.update(target.id, PersonObservation(face_embedding=code, source="face"), now)
-        self.faces_enrolled = len(self._faces)
+        self.faces_enrolled = sum(p.face is not None for p in self._percepts)
         self.description = desc
         where = where_phrase(self.ctx.world.places, target.pose)
         self.sentence = describe_sentence(desc, name=target.name, where=where)

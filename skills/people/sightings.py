@@ -20,7 +20,7 @@ from executive.port import CameraFrame, Capability
 from executive.skill import SkillBehaviour
 from executive.task import TaskContext
 from skills.perception.camera.hand_posture import HandPosture, WaveDetector
-from skills.perception.camera.percept import PersonPercept, perceive_frame
+from skills.perception.camera.percept import PerceptionConfig, PersonPercept, perceive_frame
 from world_model.people import PeopleModel, PersonTrack
 from world_model.people_tracker import PeopleTracker
 
@@ -56,13 +56,16 @@ def _eyes(people: PeopleModel) -> _Eyes:
     return eyes
 
 
-def sightings(people: PeopleModel, frame: CameraFrame) -> list[Sighting]:
-    """The people of ``frame`` (percepts with a position), tracked into ``people``.
+def sightings(
+    people: PeopleModel, frame: CameraFrame, config: PerceptionConfig | None = None
+) -> list[Sighting]:
+    """The people of ``frame`` (percepts with a position), tracked into ``people`` (each
+    percept's face encoding, when it has one, joins its track's face set there).
 
     A frame with empty or mis-shaped images is a ValueError naming the problem.
     """
     eyes = _eyes(people)
-    percepts = perceive_frame(frame)
+    percepts = perceive_frame(frame, config)
     placed = [(p, o) for p, o in ((p, p.observation()) for p in percepts) if o is not None]
     ids = eyes.tracker.step([o for _, o in placed], frame.stamp_s)
     for tid in [t for t in eyes.waves if t not in people]:
@@ -81,8 +84,16 @@ class PerceivingSkill(SkillBehaviour):
 
     requires: ClassVar[tuple[Capability, ...]] = (Capability.CAMERA,)
 
-    def __init__(self, name: str, ctx: TaskContext, timeout_s: float) -> None:
+    def __init__(
+        self,
+        name: str,
+        ctx: TaskContext,
+        timeout_s: float,
+        perception: PerceptionConfig | None = None,
+    ) -> None:
         super().__init__(name, ctx, timeout_s)
+        self.perception = perception
+        """The per-frame pipeline's settings (e.g. a face encoder); None: the defaults."""
         self._last_stamp = -math.inf
         self.frames_seen = 0
 
@@ -106,7 +117,7 @@ class PerceivingSkill(SkillBehaviour):
         if frame is None:
             return None
         try:
-            return frame, sightings(self.ctx.world.people, frame)
+            return frame, sightings(self.ctx.world.people, frame, self.perception)
         except ValueError as exc:
             self.feedback(f"bad camera frame: {exc}")
             return frame, []

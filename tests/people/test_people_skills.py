@@ -8,16 +8,17 @@ import math
 from pathlib import Path
 from typing import Any
 
-import numpy as np
 import py_trees
 from people_sim import apartment_variant, people_sim
 from py_trees.common import Status
 
-from executive.port import CameraFrame
 from skills.navigate import NavigateTo
 from skills.people.criteria import PersonCriteria
 from skills.people.describe_guest import DescribeGuest
 from skills.people.find_person import FindPerson
+from skills.perception.camera.percept import perceive_frame
+from world_model import Pose2D
+from world_model.face_gallery import FaceGallery
 
 NEAR_M = 0.5
 
@@ -102,39 +103,43 @@ def test_find_person_times_out_with_a_reason() -> None:
     assert fp.feedback_message.startswith("did not find Nobody: timed out after 6 s")
 
 
-class _CountingEncoder:
-    """A stand-in face encoder: a fixed code per call (the skill's enrolment is tested, not
-    the encoder)."""
-
-    def __init__(self) -> None:
-        self.calls = 0
-
-    def encode(self, frame: CameraFrame, keypoints: np.ndarray) -> np.ndarray | None:
-        self.calls += 1
-        assert keypoints.shape == (18, 3)
-        return np.full(128, 0.1 * self.calls, dtype=np.float32)
-
-
-def test_describe_guest_says_the_colours_and_the_sofa_and_enrols_faces() -> None:
+def test_describe_guest_says_the_colours_and_the_sofa_and_enrols_the_face() -> None:
     s = people_sim("apartment", seed=3)
-    assert s.run(NavigateTo(s.ctx, "living_room", planner="base"), 60) is Status.SUCCESS
+    in_front = Pose2D(6.5, 1.5, math.pi / 2)  # facing the sofa across the coffee table
+    assert s.run(NavigateTo(s.ctx, in_front, planner="base"), 60) is Status.SUCCESS
     fp = FindPerson(s.ctx, PersonCriteria(room="living_room"))
     assert s.run(fp, 60) is Status.SUCCESS, fp.feedback_message
     assert fp.person is not None
     s.world.people.identify(fp.person.id, name="Charlie", t_s=s.now())
-    enc = _CountingEncoder()
-    d = DescribeGuest(s.ctx, "Charlie", frames=6, face_encoder=enc)
+    d = DescribeGuest(s.ctx, "Charlie", frames=6)
     assert s.run(d, 30) is Status.SUCCESS, d.feedback_message
     # the host wears navy and grey and sits on the sofa's middle seat
     assert d.sentence is not None and d.sentence.startswith("Charlie is wearing a ")
     assert "blue top" in d.sentence and "grey trousers" in d.sentence
     assert d.sentence.endswith("sitting on the sofa.")
-    assert d.faces_enrolled == enc.calls == 6
     track = s.world.people.by_name("Charlie")
     assert track is not None and track.clothing is not None
     assert track.clothing.lower_colour == "grey" and "blue" in (track.clothing.upper_colour or "")
-    assert len(track.face_embeddings) == 6
     assert s.events("description")[-1]["traits"]["posture"] == "sitting"
+    # the face: enrolled from the camera's face node, and it names the host in a new frame
+    assert d.faces_enrolled >= 3 and len(track.face_embeddings) >= d.faces_enrolled
+    gallery = FaceGallery(match_distance=0.6)
+    gallery.enrol_all("Charlie", track.face_embeddings)
+    s.session.robot.clock.sleep_until(s.now() + 1.0)
+    frame = s.session.robot.camera.latest_frame()
+    faces = [p.face for p in perceive_frame(frame) if p.face is not None]
+    assert faces and gallery.match(faces[0].encoding).name == "Charlie"
+
+
+def test_describe_guest_far_away_says_so_without_a_face() -> None:
+    s = people_sim("apartment", seed=1)
+    assert s.run(NavigateTo(s.ctx, "living_room", planner="base"), 60) is Status.SUCCESS
+    fp = FindPerson(s.ctx, PersonCriteria(room="living_room"))
+    assert s.run(fp, 60) is Status.SUCCESS, fp.feedback_message
+    d = DescribeGuest(s.ctx, fp.person.id, frames=4)
+    assert s.run(d, 30) is Status.SUCCESS, d.feedback_message
+    assert d.sentence is not None and d.sentence.startswith("The person is wearing")
+    assert d.faces_enrolled == 0  # seen from the side at 2.7 m: no face to enrol
 
 
 def test_describe_guest_without_a_track_or_out_of_view_fails_with_a_reason() -> None:
@@ -143,7 +148,7 @@ def test_describe_guest_without_a_track_or_out_of_view_fails_with_a_reason() -> 
     assert s.run(d, 5) is Status.FAILURE
     assert d.feedback_message == "nobody to describe: no track for Angel"
     # a track the camera cannot see (behind the robot, in the bedroom): timeout with counts
-    from world_model import PersonObservation, Pose2D
+    from world_model import PersonObservation
 
     t = s.world.people.add(PersonObservation(pose=Pose2D(2.0, 6.5, 0.0)), s.now(), ttl_s=1e6)
     d2 = DescribeGuest(s.ctx, t.id, timeout_s=4.0)
