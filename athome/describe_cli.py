@@ -43,6 +43,9 @@ def load_rgb(path: Path) -> Any:
         raise CliError(f"{path}: no such file", EXIT_USAGE)
     if path.is_dir():
         raise CliError(f"{path}: is a directory, not an image", EXIT_USAGE)
+    if not path.is_file():  # reading a FIFO would wait for a writer, a device may never end
+        what = "a named pipe (FIFO)" if path.is_fifo() else "not a regular file"
+        raise CliError(f"{path}: is {what}, not an image", EXIT_USAGE)
     try:
         data = path.read_bytes()
     except OSError as exc:

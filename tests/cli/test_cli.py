@@ -143,3 +143,22 @@ def test_out_of_range_numbers_are_one_line_and_exit_2(args: tuple[str, ...], lin
     out = athome("run", "inspection", "--quiet", *args, timeout_s=30)
     assert out.returncode == 2, out
     assert out.stderr.splitlines() == [f"athome: error: {line}"]
+
+
+@pytest.mark.parametrize("command", ["describe", "run"])
+def test_a_named_pipe_as_input_is_refused_not_waited_on(tmp_path: Path, command: str) -> None:
+    """``athome describe FIFO`` and ``--scenario FIFO`` blocked forever waiting for a writer."""
+    import os
+
+    fifo = tmp_path / "input"
+    os.mkfifo(fifo)
+    run = ["run", "inspection", "--scenario", str(fifo)]
+    args = ["describe", str(fifo)] if command == "describe" else run
+    try:
+        out = athome(*args, timeout_s=60.0)
+    except subprocess.TimeoutExpired:
+        pytest.fail(f"athome {command} blocked on a named pipe")
+    assert out.returncode == 2
+    assert out.stderr.strip() == f"athome: error: {fifo}: is a named pipe (FIFO), not " + (
+        "an image" if command == "describe" else "a scenario file"
+    )
