@@ -3,8 +3,9 @@
 The skill turns the head to the person's track, then takes each new frame's sightings
 (:mod:`.sightings`) of that track (or, if the tracker split it, the sighting nearest to it
 within :data:`SAME_PERSON_M`) until it has ``frames`` of them; it fuses them
-(:func:`~skills.perception.camera.description.fuse_description`), writes the perceived
-traits into the people model (posture and clothing colours through
+(:func:`~skills.perception.camera.description.fuse_description`, with each frame's hair
+colour and, standing, height from :mod:`~skills.perception.camera.head_traits`), writes the
+perceived traits into the people model (posture, clothing and hair colours through
 :meth:`~world_model.people.PeopleModel.update`), enrols the person's face (every frame whose
 detection has a face, from the camera port's face node or from ``face_encoder`` run on the
 image, adds its encoding to the track's face set through the tracker: the set the tracker's
@@ -21,7 +22,7 @@ from collections.abc import Callable
 from typing import ClassVar
 
 from executive import events
-from executive.port import ActionHandle, Capability, GoalStatus
+from executive.port import ActionHandle, CameraFrame, Capability, GoalStatus
 from executive.skill import ExecutionResult
 from executive.task import TaskContext
 from skills.navigate import PersonRef, find_person
@@ -33,7 +34,10 @@ from skills.perception.camera.description import (
     describe_sentence,
     fuse_description,
 )
+from skills.perception.camera.head_traits import hair_colour, stature_m
 from skills.perception.camera.percept import PerceptionConfig, PersonPercept
+from skills.perception.camera.posture import BodyPosture
+from skills.perception.colour.colour_constancy import correction_gain
 from skills.perception.faces.encoder import FaceEncoder
 from world_model.geometry import Pose2D
 from world_model.people import Clothing, PersonObservation, PersonTrack, Posture
@@ -104,6 +108,8 @@ class DescribeGuest(PerceivingSkill):
         self.faces_enrolled = 0
         self._track_id: int | None = None
         self._percepts: list[PersonPercept] = []
+        self._hair: list[str | None] = []
+        self._heights: list[float | None] = []
         self._head: ActionHandle[None] | None = None
         self._aimed_at: tuple[float, float] | None = None
         self._last_xy: tuple[float, float] | None = None
@@ -113,6 +119,7 @@ class DescribeGuest(PerceivingSkill):
         super().start()
         self.description, self.sentence, self.faces_enrolled = None, None, 0
         self._percepts, self._head, self._aimed_at = [], None, None
+        self._hair, self._heights = [], []
         who = self.who() if callable(self.who) else self.who
         track = None if who is None else find_person(self.ctx, who)
         self._track_id = None if track is None else track.id
@@ -153,12 +160,14 @@ class DescribeGuest(PerceivingSkill):
         seen = self.look()
         if seen is None:
             return None
-        s = self._pick(seen[1])
+        frame, sightings = seen
+        s = self._pick(sightings)
         if s is None:
             return None
         target = s.track
         self._track_id, self._last_xy = target.id, (target.pose.x_m, target.pose.y_m)
         self._percepts.append(s.percept)
+        self._head_traits(frame, s.percept)
         got = len(self._percepts)
         self.feedback(f"person {target.id} seen in {got} of {self.frames} frames")
         assert self._aimed_at is not None
@@ -169,9 +178,22 @@ class DescribeGuest(PerceivingSkill):
             return None
         return self._finish(target)
 
+    def _head_traits(self, frame: CameraFrame, p: PersonPercept) -> None:
+        """This frame's hair word and (standing) height of the person, when seen."""
+        hair = height = None
+        if p.body is not None:
+            gain = correction_gain(frame.rgb)
+            hair = hair_colour(p.keypoints, p.body, frame.rgb, frame.depth_m, frame.intrinsics,
+                               gain)  # fmt: skip
+            if p.posture is BodyPosture.STANDING:
+                height = stature_m(p.body)
+        self._hair.append(hair)
+        self._heights.append(height)
+
     def _finish(self, target: PersonTrack) -> ExecutionResult:
         people, now = self.ctx.world.people, self.ctx.now_s()
-        desc = fuse_description(self._percepts)
+        desc = fuse_description(self._percepts, hair_colours=self._hair,
+                                statures_m=self._heights)  # fmt: skip
         clothing = Clothing(upper_colour=desc.upper_colour, lower_colour=desc.lower_colour,
                             hair_colour=desc.hair_colour, glasses=desc.glasses)  # fmt: skip
         posture = Posture(desc.posture) if desc.posture is not None else None

@@ -120,3 +120,40 @@ def test_room_viewpoints_are_its_named_locations_else_its_centre() -> None:
     places = SemanticMap(rooms=[a, b], locations=[spot])
     assert room_viewpoints(places, "a") == [spot.pose]
     assert room_viewpoints(places, "b") == [Pose2D(3.0, 1.0, 0.0)]
+
+
+def test_head_traits_height_from_the_eyes_and_hair_words() -> None:
+    from skills.perception.camera.body3d import Body3D
+    from skills.perception.camera.coco import L_EAR, L_EYE, R_EAR, R_EYE
+    from skills.perception.camera.head_traits import hair_word, height_class, stature_m
+
+    parts = np.full((18, 3), np.nan)
+    parts[R_EYE] = (1.0, 0.0, 1.685)
+    parts[L_EYE] = (1.0, 0.1, 1.685)
+    body = Body3D(parts, parts.copy(), np.ones(18, bool), np.zeros(3), np.ones(18))
+    assert stature_m(body) == pytest.approx(1.685 / 0.936)  # 1.80 m: tall
+    parts[[R_EYE, L_EYE]] = np.nan
+    parts[[R_EAR, L_EAR]] = (1.0, 0.0, 1.40)
+    assert stature_m(Body3D(parts, parts, np.ones(18, bool), np.zeros(3), np.ones(18))) == (
+        pytest.approx(1.40 / 0.936)
+    )
+    assert [height_class(h) for h in (1.55, 1.7, 1.8, None)] == ["short", "average", "tall",
+                                                                 None]  # fmt: skip
+    assert hair_word(ColourName("yellow", "", "khaki", (50.0, 0.5, 0.8))) == "blond"
+    assert hair_word(ColourName("grey", "dark", "dimgray", (0.0, 0.05, 0.2))) == "black"
+    assert hair_word(ColourName("brown", "light", "tan", (30.0, 0.4, 0.7))) == "blond"
+    assert hair_word(ColourName("green", "", "green", (120.0, 0.8, 0.5))) is None
+
+
+def test_fused_hair_and_height_in_the_sentence() -> None:
+    st = BodyPosture.STANDING
+    frames = [percept(st, RED, GREY)] * 4
+    d = fuse_description(frames, hair_colours=["blond", "blond", None, "brown"],
+                         statures_m=[1.84, None, 1.86, 1.85])  # fmt: skip
+    assert (d.hair_colour, d.height_class, d.height_m) == ("blond", "tall", 1.85)
+    assert describe_sentence(d, name="Robin", where="near the sofa") == (
+        "Robin is tall, wearing a red top and grey trousers, with blond hair, standing near "
+        "the sofa."
+    )
+    one = fuse_description(frames, hair_colours=["blond"], statures_m=[1.5])
+    assert one.hair_colour is None and one.height_class is None  # one frame is not enough

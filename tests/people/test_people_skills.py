@@ -154,3 +154,38 @@ def test_describe_guest_without_a_track_or_out_of_view_fails_with_a_reason() -> 
     d2 = DescribeGuest(s.ctx, t.id, timeout_s=4.0)
     assert s.run(d2, 10) is Status.FAILURE
     assert d2.feedback_message.startswith(f"timed out after 4 s: person {t.id} seen in 0 of")
+
+
+STANDING = {"host": [5.6, 3.3, math.pi], "guest_1": [6.2, 1.3, math.pi],
+            "guest_2": [5.9, 0.6, 2.6]}  # fmt: skip
+
+
+def test_describe_three_standing_people_hair_and_height(tmp_path: Path) -> None:
+    """Host (navy, grey hair, 1.78 m), guest 1 (red, black hair, 1.65 m) and guest 2 (green,
+    blond hair, 1.85 m) standing in the living room: each found by the colour of their top,
+    then described with the hair colour and the height the camera saw."""
+
+    def stand(p: dict[str, Any]) -> dict[str, Any]:
+        return {**p, "start": STANDING[p["id"]], "script": []}
+
+    s = people_sim(apartment_variant(tmp_path, "apartment_standing", stand), seed=1)
+    assert s.run(NavigateTo(s.ctx, "living_room", planner="base"), 60) is Status.SUCCESS
+    want = {"guest_2": ("green", "blond", 1.85, "tall"), "guest_1": ("red", "black", 1.65, None),
+            "host": ("blue", "grey", 1.78, None)}  # fmt: skip
+    for who, (top, hair, height_m, said) in want.items():
+        fp = FindPerson(s.ctx, PersonCriteria(upper_colour=top, room="living_room"))
+        assert s.run(fp, 60) is Status.SUCCESS, fp.feedback_message
+        assert fp.person is not None
+        assert _dist((fp.person.pose.x_m, fp.person.pose.y_m), s.truth_xy(who)) < NEAR_M
+        d = DescribeGuest(s.ctx, fp.person.id, frames=5)
+        assert s.run(d, 30) is Status.SUCCESS, d.feedback_message
+        desc = d.description
+        assert desc is not None and d.sentence is not None
+        assert desc.hair_colour == hair and f"with {hair} hair" in d.sentence
+        assert desc.posture == "standing" and desc.height_m is not None
+        assert abs(desc.height_m - height_m) < 0.05
+        assert (said is not None and d.sentence.startswith(f"The person is {said}, ")) or (
+            said is None and "tall" not in d.sentence and "short" not in d.sentence
+        )
+        track = s.world.people.get(d._track_id)
+        assert track.clothing is not None and track.clothing.hair_colour == hair

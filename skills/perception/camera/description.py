@@ -5,12 +5,14 @@ detections. :func:`fuse_description` takes the :class:`~.percept.PersonPercept` 
 person (one per frame) and keeps, per trait, the value most frames agree on: the posture by
 majority over the frames that decided one, each garment's colour name ("dark blue") by
 majority over the frames that saw the garment, falling back to the basic colour ("blue")
-when no full name reaches ``min_share`` of them. A trait seen in fewer than ``min_frames``
+when no full name reaches ``min_share`` of them. The hair colour and the height
+(:mod:`.head_traits`) are fused the same way. A trait seen in fewer than ``min_frames``
 frames is left out (``None``): the description says only what the robot perceived.
 
-:func:`describe_sentence` words it: "Charlie is wearing a dark blue top and grey trousers,
-sitting on the sofa". The garment types are not estimated, so the words are the neutral
-"top" and "trousers" (the regions are the torso and the legs).
+:func:`describe_sentence` words it: "Robin is tall, wearing a green top and black
+trousers, with blond hair, standing near the sofa" (an average height is not mentioned).
+The garment types are not estimated, so the words are the neutral "top" and "trousers"
+(the regions are the torso and the legs).
 """
 
 from __future__ import annotations
@@ -19,6 +21,9 @@ from collections import Counter
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
+import numpy as np
+
+from skills.perception.camera.head_traits import height_class
 from skills.perception.camera.percept import PersonPercept
 from skills.perception.camera.posture import BodyPosture
 from skills.perception.colour.colour_names import ColourName
@@ -42,12 +47,13 @@ class PersonDescription:
     hair_colour: str | None = None
     glasses: bool | None = None
     height_class: str | None = None
+    height_m: float | None = None
 
-    def traits(self) -> dict[str, str | bool]:
+    def traits(self) -> dict[str, str | bool | float]:
         """The perceived traits only, by name (for events and the world model)."""
-        out: dict[str, str | bool] = {}
+        out: dict[str, str | bool | float] = {}
         for key in ("posture", "upper_colour", "lower_colour", "hair_colour", "glasses",
-                    "height_class"):  # fmt: skip
+                    "height_class", "height_m"):  # fmt: skip
             value = getattr(self, key)
             if value is not None:
                 out[key] = value
@@ -81,15 +87,29 @@ def fuse_description(
     percepts: Sequence[PersonPercept],
     min_share: float = MIN_SHARE,
     min_frames: int = MIN_FRAMES,
+    *,
+    hair_colours: Sequence[str | None] = (),
+    statures_m: Sequence[float | None] = (),
 ) -> PersonDescription:
-    """One person's percepts (one per frame) fused into a description (see the module)."""
+    """One person's percepts (one per frame) fused into a description (see the module).
+
+    ``hair_colours`` and ``statures_m`` are the same frames' hair words and standing heights
+    (:mod:`.head_traits`; ``None`` where a frame gave none): the hair by majority like a
+    garment, the height as the median of at least ``min_frames`` estimates, then its class.
+    """
     postures = [p.posture.value for p in percepts if p.posture is not BodyPosture.UNKNOWN]
     posture, share = _vote(postures, min_frames)
+    hair, hair_share = _vote([h for h in hair_colours if h is not None], min_frames)
+    heights = [h for h in statures_m if h is not None]
+    height = float(np.median(heights)) if len(heights) >= min_frames else None
     return PersonDescription(
         frames=len(percepts),
         posture=posture if share >= min_share else None,
         upper_colour=fuse_colour([p.upper_colour for p in percepts], min_share, min_frames),
         lower_colour=fuse_colour([p.lower_colour for p in percepts], min_share, min_frames),
+        hair_colour=hair if hair_share >= min_share else None,
+        height_class=height_class(height),
+        height_m=None if height is None else round(height, 2),
     )
 
 
@@ -114,14 +134,14 @@ def describe_sentence(
     if desc.lower_colour:
         clothes.append(f"{desc.lower_colour} trousers")
     parts = []
+    if desc.height_class in ("tall", "short"):
+        parts.append(desc.height_class)
     if clothes:
         parts.append("wearing " + " and ".join(clothes))
     if desc.glasses:
         parts.append("with glasses")
     if desc.hair_colour:
         parts.append(f"with {desc.hair_colour} hair")
-    if desc.height_class:
-        parts.append(f"{_article(desc.height_class)} {desc.height_class} person")
     if desc.posture:
         parts.append(f"{desc.posture} {where}" if where else desc.posture)
     elif where:
