@@ -27,3 +27,13 @@ def test_multi_word_entries_match_over_a_window() -> None:
 def test_nothing_similar_is_no_match() -> None:
     assert best_match("I do not want to say.", NAMES, 0.9) is None
     assert best_match("", NAMES, 0.9) is None
+
+
+def test_a_drink_inside_a_longer_one_loses_to_it_and_is_no_runner_up() -> None:
+    drinks = ["water", "wine", "tea", "red wine", "iced tea"]
+    m = best_match("I would like a red wine.", drinks, 0.9)
+    assert m is not None and m.value == "red wine" and m.runner_up < 75
+    m = best_match("Iced tea please", drinks, 0.9)
+    assert m is not None and m.value == "iced tea"
+    m = best_match("Just tea", drinks, 0.9)
+    assert m is not None and m.value == "tea"
