@@ -6,7 +6,7 @@ BIN    := $(VENV)/bin
 SEED   ?= 1
 RUN_DIR ?= runs/demo-$(shell date +%Y%m%d-%H%M%S)
 
-.PHONY: demo test lint bench install install-dev wheel-check clean
+.PHONY: demo test lint bench install install-dev wheel-check clean pose
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -52,6 +52,17 @@ wheel-check: $(VENV)/.installed-dev
 	tail -n 1 $(WHEEL_DIR)/run.txt | grep -q '"outcome":"SUCCESS"' \
 	  || { echo "wheel-check: the installed wheel did not run inspection:"; cat $(WHEEL_DIR)/run.txt; exit 1; }
 	@echo "wheel-check: the wheel installs and runs inspection"
+
+# Optional: mediapipe's BlazePose for `athome describe` (docs/perception.md). Not an extra:
+# mediapipe 0.10.21's metadata asks for numpy<2 and opencv-contrib-python, which clash with
+# ours, so it goes in with --no-deps beside the four packages it needs at run time; the
+# check fails unless exactly one OpenCV is installed afterwards. Not part of CI.
+pose: $(VENV)/.installed
+	$(BIN)/python -m pip install -q --no-deps mediapipe==0.10.21 absl-py attrs flatbuffers 'protobuf<5'
+	@n=$$($(BIN)/python -m pip list 2>/dev/null | grep -ci '^opencv'); \
+	  [ "$$n" = 1 ] || { echo "pose: expected exactly one OpenCV package, found $$n"; exit 1; }
+	$(BIN)/python -c "from skills.perception.photo.blazepose import load_blazepose as f; assert f(), 'mediapipe did not import'"
+	@echo "pose: mediapipe BlazePose installed; athome describe reports COCO-18 keypoints"
 
 bench: $(VENV)/.installed-dev
 	$(BIN)/python -m benchmarks

@@ -2,7 +2,9 @@
 
 Registered under the ``athome.commands`` entry point group; the work is in
 :mod:`skills.perception.photo.describe_image` (HOG bodies, Haar faces, clothing colours from the
-box and face geometry; no pose model, so no keypoints). With ``--known DIR`` (the ``faces``
+box and face geometry); with mediapipe installed (``make pose``) BlazePose's keypoints
+mapped to COCO-18 (:mod:`skills.perception.photo.blazepose`) and the keypoint clothing
+regions, unless ``--no-pose``. With ``--known DIR`` (the ``faces``
 extra) each face is named from DIR's person sub-folders by
 :mod:`skills.perception.photo.known_faces`. Exit 0 with the description (also when nobody is
 found); 2 with one error line for a missing, unreadable, empty or non-image file, a known
@@ -22,6 +24,11 @@ def register(subparsers: Any) -> None:
     )
     p.add_argument("image", type=Path, metavar="IMAGE", help="a photograph (JPEG, PNG, ...)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.add_argument(
+        "--no-pose",
+        action="store_true",
+        help="do not use mediapipe's BlazePose even when installed (HOG and faces only)",
+    )
     p.add_argument(
         "--known",
         type=Path,
@@ -58,17 +65,23 @@ def load_rgb(path: Path) -> Any:
     return cv2.cvtColor(bgr, cv2.COLOR_BGR2RGB)
 
 
-def _summary(path: Path, shape: tuple[int, ...], people: list[dict[str, Any]]) -> str:
+def _summary(
+    path: Path, shape: tuple[int, ...], people: list[dict[str, Any]], pose: str | None
+) -> str:
     n = len(people)
     who = f"{n} {'person' if n == 1 else 'people'}"
-    lines = [f"{path}: {shape[1]}x{shape[0]} px, {who} (no pose model: no keypoints)"]
+    model = "no pose model: no keypoints" if pose is None else "keypoints from BlazePose"
+    lines = [f"{path}: {shape[1]}x{shape[0]} px, {who} ({model})"]
     for i, p in enumerate(people, 1):
         x, y, w, h = p["box_xywh_px"]
         face = "face found" if p["face_found"] else "no face"
+
         shirt = p["shirt"]["name"] if p["shirt"] else "not visible"
         trousers = p["trousers"]["name"] if p["trousers"] else "not visible"
         if p.get("face_name") is not None:
             face += f" ({p['face_name']}, distance {p['face_distance']:.2f})"
+        if p["keypoints"] is not None:
+            face += f", {sum(1 for k in p['keypoints'] if k[2] > 0)} keypoints"
         lines.append(
             f"  person {i}: box ({x}, {y}, {w}, {h}) from {p['source']}, {face}, "
             f"shirt {shirt}, trousers {trousers}"
@@ -79,10 +92,12 @@ def _summary(path: Path, shape: tuple[int, ...], people: list[dict[str, Any]]) -
 def _handle(args: argparse.Namespace) -> int:
     import json
 
+    from skills.perception.photo.blazepose import load_blazepose
     from skills.perception.photo.describe_image import describe_image
 
     rgb = load_rgb(args.image)
-    described = describe_image(rgb)
+    pose = None if args.no_pose else load_blazepose()
+    described = describe_image(rgb, pose=pose)
     people = [d.to_dict() for d in described]
     for p in people:
         p["face_name"] = p["face_distance"] = None
@@ -94,13 +109,13 @@ def _handle(args: argparse.Namespace) -> int:
             "width_px": int(rgb.shape[1]),
             "height_px": int(rgb.shape[0]),
             "detector": "opencv-hog+haar-frontalface",
-            "pose_model": None,
+            "pose_model": None if pose is None else pose.name,
             "face_encoder": None if args.known is None else "dlib-resnet-v1 (match < 0.6)",
             "people": people,
         }
         print(json.dumps(out))
     else:
-        print(_summary(args.image, rgb.shape, people))
+        print(_summary(args.image, rgb.shape, people, None if pose is None else pose.name))
     return 0
 
 

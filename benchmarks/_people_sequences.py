@@ -13,10 +13,16 @@ per-frame pipeline shows on simulator frames, so every term of the tracker is ex
 - Occlusion: a person behind another (angular gap below the nearer one's half-width of
   0.25 m) is not seen; 5 % of the rest are missed; 0.05 spurious detections per frame.
 - Noise: position sigma 0.05 m + 2 % of the range; CIELAB colour noise sigma 3 per channel
-  plus the lighting: L* + 6 sin(x / 2 m) (rooms lit unevenly); faces only when facing the
-  camera (within 60°) closer than 4 m, a 128-D encoding: identity + noise whose scale varies
-  per frame (lognormal sigma 0.35), so that same-person distances straddle the 0.6 match
-  threshold at a realistic rate (the detail of the benchmark reports the measured rates).
+  plus the lighting: L* + 6 sin(x / 2 m) (rooms lit unevenly).
+- Faces (``face_model``); everything else is the same under both models:
+  - ``"camera"`` (the default): the simulated camera's face node
+    (:mod:`sim_adapters.sim.sensors.face_codes`, calibrated to dlib's 99.38 % LFW accuracy
+    at 0.6 on frontal faces): a face turned up to 30° from the camera is found, to 60° with a
+    falling probability, at least 16 px wide on a 640 px image of this 90° camera (within
+    3.4 m), its encoding noisier when small or turned;
+  - ``"legacy"``: the previous model: faces when facing the camera within 60° closer than
+    4 m, identity + noise whose scale varies per frame (lognormal sigma 0.35), so that about
+    20 % of same-person pairs are over the 0.6 threshold and no stranger pair under it.
 """
 
 from __future__ import annotations
@@ -26,6 +32,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from sim_adapters.sim.sensors import face_codes
 from world_model import PersonObservation, Pose2D
 
 ROOM_X_M = (0.5, 8.0)
@@ -38,8 +45,11 @@ DURATION_S = 90.0
 PEOPLE = 5
 AWAY_S = (30.0, 34.0)
 FACE_DIM = 128
-IDENTITY_SIGMA = 0.053  # distinct people ~0.85 apart
-FACE_NOISE_SIGMA = 0.028  # two views of one person ~0.45 apart (median)
+IDENTITY_SIGMA = 0.053  # legacy: distinct people ~0.85 apart
+FACE_NOISE_SIGMA = 0.028  # legacy: two views of one person ~0.45 apart (median)
+FOCAL_PX = 320.0
+"""The face model's camera: 640 px wide over the 90° field of view."""
+HEAD_RADIUS_M = 0.1
 
 
 @dataclass(frozen=True, slots=True)
@@ -114,8 +124,39 @@ def _walk(rng: np.random.Generator, away: tuple[float, float] | None) -> np.ndar
     return out
 
 
-def make_sequence(seed: int) -> Sequence:
+def _face(
+    model: str, seed: int, p: int, identity: np.ndarray, range_m: float, yaw_deg: float,
+    rng: np.random.Generator, face_rng: np.random.Generator,
+) -> np.ndarray | None:  # fmt: skip
+    """One observation's face encoding, or None when no face is found. The legacy draws are
+    taken from the sequence's stream under both models, so that everything but the faces is
+    the same under both (and as in the figures measured before the camera model)."""
+    legacy = None
+    if yaw_deg < 60.0 and range_m < 4.0:
+        scale = FACE_NOISE_SIGMA * math.exp(rng.normal(0, 0.35))
+        legacy = identity[p] + rng.normal(0, scale, FACE_DIM)
+    if model == "legacy":
+        return legacy
+    fc = face_codes
+    rng = face_rng
+    if yaw_deg >= fc.MAX_YAW_DEG:
+        return None
+    if yaw_deg > fc.FRONTAL_DEG and rng.random() > (fc.MAX_YAW_DEG - yaw_deg) / (
+        fc.MAX_YAW_DEG - fc.FRONTAL_DEG
+    ):
+        return None
+    face_px = fc.BOX_PER_RADIUS * HEAD_RADIUS_M * FOCAL_PX / range_m
+    if face_px < fc.MIN_FACE_PX:
+        return None
+    mean = fc.face_mean(f"sequence-{seed}/person-{p}")
+    return fc.noisy_code(mean, fc.view_gain(face_px, yaw_deg), rng)
+
+
+def make_sequence(seed: int, face_model: str = "camera") -> Sequence:
+    if face_model not in ("camera", "legacy"):
+        raise ValueError(f"face_model must be 'camera' or 'legacy', got {face_model!r}")
     rng = np.random.default_rng(seed)
+    face_rng = np.random.default_rng([seed, 1])
     clothes = _lab_palette(rng)
     clothes[1] = (clothes[0][0] + rng.normal(0, 3.5, 3), clothes[0][1] + rng.normal(0, 3.5, 3))
     identity = rng.normal(0, IDENTITY_SIGMA, (PEOPLE, FACE_DIM))
@@ -156,11 +197,8 @@ def make_sequence(seed: int) -> Sequence:
             up = clothes[p][0] + light + rng.normal(0, 3.0, 3)
             lo = clothes[p][1] + light + rng.normal(0, 3.0, 3)
             toward = math.atan2(CAMERA_XY_M[1] - y, CAMERA_XY_M[0] - x)
-            facing = abs((h - toward + math.pi) % (2 * math.pi) - math.pi) < math.radians(60)
-            face = None
-            if facing and rng_m[p] < 4.0:
-                scale = FACE_NOISE_SIGMA * math.exp(rng.normal(0, 0.35))
-                face = identity[p] + rng.normal(0, scale, FACE_DIM)
+            yaw = math.degrees(abs((h - toward + math.pi) % (2 * math.pi) - math.pi))
+            face = _face(face_model, seed, p, identity, rng_m[p], yaw, rng, face_rng)
             obs.append(_obs(ox, oy, sigma, up, lo, face))
             src.append(p)
         if rng.random() < 0.05:

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import time
 from collections import Counter
+from dataclasses import replace
 from functools import lru_cache
 
 import numpy as np
@@ -38,9 +39,9 @@ RANK1_GOAL = 0.95
 UPDATE_GOAL_MS = 1.0
 
 
-@lru_cache(maxsize=2)
-def _sequences(seeds: tuple[int, ...] = SEEDS) -> tuple[Sequence, ...]:
-    return tuple(make_sequence(s) for s in seeds)
+@lru_cache(maxsize=4)
+def _sequences(seeds: tuple[int, ...] = SEEDS, faces: str = "camera") -> tuple[Sequence, ...]:
+    return tuple(make_sequence(s, faces) for s in seeds)
 
 
 def _run(seq: Sequence, config: TrackerConfig) -> tuple[MotScores, list[bool], list[bool]]:
@@ -86,13 +87,18 @@ def _owner(history: list[tuple[float, int, int]], track: int | None) -> int:
     return got.most_common(1)[0][0] if got else -2
 
 
-@lru_cache(maxsize=4)
+@lru_cache(maxsize=8)
 def _evaluate(
-    appearance: bool, seeds: tuple[int, ...] = SEEDS
+    appearance: bool,
+    seeds: tuple[int, ...] = SEEDS,
+    faces: str = "camera",
+    face_weight: float | None = None,
 ) -> tuple[list[MotScores], list[bool], list[bool]]:
     cfg = TrackerConfig(appearance=appearance)
+    if face_weight is not None:
+        cfg = replace(cfg, face_weight=face_weight)
     scores, rank1, assigned = [], [], []
-    for seq in _sequences(seeds):
+    for seq in _sequences(seeds, faces):
         s, r, a = _run(seq, cfg)
         scores.append(s)
         rank1 += r
@@ -112,10 +118,10 @@ def _pooled(scores: list[MotScores]) -> dict[str, float]:
     }
 
 
-def _face_rates() -> dict[str, float]:
+def _face_rates(faces: str = "camera") -> dict[str, float]:
     """Measured same-person / stranger face-distance rates at the match threshold."""
     by_person: dict[int, list[np.ndarray]] = {}
-    for f in _sequences()[0].frames:
+    for f in _sequences(SEEDS, faces)[0].frames:
         for o, p in zip(f.observations, f.observed, strict=True):
             if o.face_embedding is not None and p >= 0:
                 by_person.setdefault(p, []).append(o.face_embedding)
@@ -144,6 +150,8 @@ def run_idf1(repeats: int) -> Figure:
     ours, _, _ = _evaluate(True)
     base, _, _ = _evaluate(False)
     held, held_rank1, _ = _evaluate(True, HELD_OUT_SEEDS)
+    legacy, _, _ = _evaluate(True, SEEDS, "legacy")
+    no_faces, _, _ = _evaluate(True, SEEDS, "camera", 0.0)
     o, b = _pooled(ours), _pooled(base)
     return Figure(
         "people_tracking_idf1",
@@ -163,7 +171,10 @@ def run_idf1(repeats: int) -> Figure:
             "per_sequence_idf1_baseline": [round(s.idf1, 3) for s in base],
             "sequences": f"synthetic observations, seeds {list(SEEDS)}, 90 s at 10 Hz, 5 people",
             "scorer": "CLEAR MOT + IDF1 computed with scipy, 0.5 m threshold",
-            **_face_rates(),
+            "faces": "the simulated camera's face node (face_codes, dlib's LFW error rates)",
+            "face_rates": _face_rates(),
+            "without_face_term": _pooled(no_faces),
+            "legacy_face_model": {**_pooled(legacy), **_face_rates("legacy")},
         },
     )  # fmt: skip
 

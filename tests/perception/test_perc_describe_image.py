@@ -104,7 +104,7 @@ def test_a_coloured_shirt_under_a_synthetic_face_box_is_named() -> None:
 
 
 def test_cli_json_on_the_portrait(capsys: pytest.CaptureFixture[str]) -> None:
-    assert main(["describe", str(_hopper_path()), "--json"]) == 0
+    assert main(["describe", str(_hopper_path()), "--json", "--no-pose"]) == 0
     out = capsys.readouterr().out.strip().splitlines()
     assert len(out) == 1
     result = json.loads(out[0])
@@ -116,7 +116,7 @@ def test_cli_json_on_the_portrait(capsys: pytest.CaptureFixture[str]) -> None:
 def test_cli_summary_on_a_synthetic_image(tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
     path = tmp_path / "empty_room.png"
     cv2.imwrite(str(path), np.full((200, 300, 3), 90, dtype=np.uint8))
-    assert main(["describe", str(path)]) == 0
+    assert main(["describe", str(path), "--no-pose"]) == 0
     out = capsys.readouterr().out
     assert "0 people" in out and "no keypoints" in out
 

@@ -72,3 +72,19 @@ def test_port_faces_first_else_the_encoder_else_none() -> None:
     bad = replace(port, face_encodings=np.zeros((2, 128), np.float32))
     with pytest.raises(ValueError, match="1 face boxes but 2 face encodings"):
         frame_faces(bad)
+
+
+def test_detection_encoder_gives_one_persons_face() -> None:
+    from skills.perception.faces.frame_faces import DetectionFaceEncoder
+
+    rgb = np.zeros((K.height_px, K.width_px, 3), np.uint8)
+    depth = np.full((K.height_px, K.width_px), np.nan, np.float32)
+    kps = np.stack([_person(60, 50), _person(200, 60)]).astype(np.float32)
+    codes = np.stack([np.full(128, 0.1), np.full(128, 0.7)]).astype(np.float32)
+    frame = CameraFrame(0.0, IDENTITY, K, rgb, depth, kps,
+                        face_boxes_px=np.array([[190, 45, 22, 22], [48, 38, 24, 24]], np.float32),
+                        face_encodings=codes)  # fmt: skip
+    enc = DetectionFaceEncoder()
+    assert enc.encode(frame, kps[0])[0] == pytest.approx(0.7)  # type: ignore[index]
+    assert enc.encode(frame, kps[1])[0] == pytest.approx(0.1)  # type: ignore[index]
+    assert enc.encode(frame, _person(300, 150)) is None

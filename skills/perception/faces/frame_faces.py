@@ -47,3 +47,16 @@ def faces_for_detections(
     faces = frame_faces(frame, encoder)
     idx = assign_faces([f.box_xywh_px for f in faces], keypoints)
     return [None if i is None else faces[i] for i in idx]
+
+
+class DetectionFaceEncoder:
+    """One detection's face encoding in a frame (``encode(frame, keypoints)``, the interface
+    :class:`skills.people.describe_guest.DescribeGuest` takes): the port's faces, else
+    ``encoder``'s, the one whose centre lies in that detection's head box."""
+
+    def __init__(self, encoder: FaceEncoder | None = None) -> None:
+        self.encoder = encoder
+
+    def encode(self, frame: CameraFrame, keypoints: np.ndarray) -> np.ndarray | None:
+        face = faces_for_detections(frame, np.asarray(keypoints)[None], self.encoder)[0]
+        return None if face is None else face.encoding

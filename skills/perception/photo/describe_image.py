@@ -10,15 +10,16 @@ Without a pose model there are no keypoints: each person's ``keypoints`` is None
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Protocol
 
 import numpy as np
 
 from skills.perception.colour.box_clothing import Box, box_clothing_regions
 from skills.perception.colour.clothing_colour import region_colour
+from skills.perception.colour.clothing_regions import clothing_regions
 from skills.perception.colour.colour_constancy import corrected, correction_gain, unsaturated
 from skills.perception.colour.colour_names import ColourName
-from skills.perception.photo.image_people import DetectParams, detect_people
+from skills.perception.photo.image_people import DetectParams, ImagePerson, detect_people
 
 
 @dataclass(frozen=True, slots=True)
@@ -68,16 +69,90 @@ def _colour(rgb: np.ndarray, region: Box | None, gain: np.ndarray) -> ColourName
     return region_colour(corrected(unsaturated(px), gain)) if px.shape[0] else None
 
 
-def describe_image(rgb: np.ndarray, params: DetectParams | None = None) -> list[PersonDescription]:
-    """One :class:`PersonDescription` per person found in an (H, W, 3) uint8 RGB image."""
+class PoseModel(Protocol):
+    """A pose network on photographs: COCO-18 keypoints ``(P, 18, 3)`` of the people."""
+
+    name: str
+
+    def keypoints(self, rgb: np.ndarray) -> np.ndarray: ...
+
+
+def _pixels_box(idx: np.ndarray, width: int) -> Box | None:
+    if idx.size == 0:
+        return None
+    v, u = np.divmod(idx, width)
+    return int(u.min()), int(v.min()), int(u.max() - u.min() + 1), int(v.max() - v.min() + 1)
+
+
+def _kp_colour(rgb: np.ndarray, idx: np.ndarray, gain: np.ndarray) -> ColourName | None:
+    return (
+        region_colour(corrected(unsaturated(rgb.reshape(-1, 3)[idx]), gain)) if idx.size else None
+    )
+
+
+def _kp_box(kp: np.ndarray, shape: tuple[int, int]) -> Box:
+    seen = kp[:, 2] > 0
+    u, v = kp[seen, 0], kp[seen, 1]
+    pad = 0.1 * max(float(np.ptp(u)), float(np.ptp(v)), 10.0)
+    x0, y0 = max(0, int(u.min() - pad)), max(0, int(v.min() - 2 * pad))
+    x1, y1 = min(shape[1], int(u.max() + pad) + 1), min(shape[0], int(v.max() + pad) + 1)
+    return x0, y0, x1 - x0, y1 - y0
+
+
+def _owner(kp: np.ndarray, people: list[ImagePerson]) -> int | None:
+    """The person a detection belongs to: the one whose face holds the nose, else whose box
+    holds the keypoints' centre (the largest such)."""
+    seen = kp[:, 2] > 0
+    if not seen.any():
+        return None
+    cu, cv = kp[seen, 0].mean(), kp[seen, 1].mean()
+    nose = kp[0] if kp[0, 2] > 0 else None
+    best, best_area = None, -1
+    for i, p in enumerate(people):
+        if nose is not None and p.face is not None:
+            fx, fy, fw, fh = p.face
+            if fx <= nose[0] <= fx + fw and fy <= nose[1] <= fy + fh:
+                return i
+        x, y, w, h = p.box
+        if x <= cu <= x + w and y <= cv <= y + h and w * h > best_area:
+            best, best_area = i, w * h
+    return best
+
+
+def describe_image(
+    rgb: np.ndarray, params: DetectParams | None = None, pose: PoseModel | None = None
+) -> list[PersonDescription]:
+    """One :class:`PersonDescription` per person found in an (H, W, 3) uint8 RGB image.
+
+    With a ``pose`` model each of its detections is given to the person it overlaps (or is a
+    person of its own, ``source`` "pose"), that person's ``keypoints`` are set and the shirt
+    and trousers are read from the keypoint regions of
+    :func:`~skills.perception.colour.clothing_regions.clothing_regions`, as on the robot."""
     people = detect_people(rgb, params)
+    shape = (int(rgb.shape[0]), int(rgb.shape[1]))
+    kps: dict[int, np.ndarray] = {}
+    if pose is not None:
+        for kp in pose.keypoints(rgb):
+            if int((kp[:, 2] > 0).sum()) < 3:
+                continue
+            i = _owner(kp, people)
+            if i is None or i in kps:
+                people.append(ImagePerson(_kp_box(kp, shape), "pose", None, None))
+                i = len(people) - 1
+            kps[i] = kp
     if not people:
         return []
     gain = correction_gain(rgb)
-    shape = (int(rgb.shape[0]), int(rgb.shape[1]))
     out = []
-    for p in people:
-        shirt_r, trouser_r = box_clothing_regions(p.box, p.face, shape)
+    for i, p in enumerate(people):
+        kp = kps.get(i)
+        if kp is not None:
+            shirt_px, trouser_px = clothing_regions(kp, shape)
+            shirt_r, trouser_r = _pixels_box(shirt_px, shape[1]), _pixels_box(trouser_px, shape[1])
+            shirt, trousers = _kp_colour(rgb, shirt_px, gain), _kp_colour(rgb, trouser_px, gain)
+        else:
+            shirt_r, trouser_r = box_clothing_regions(p.box, p.face, shape)
+            shirt, trousers = _colour(rgb, shirt_r, gain), _colour(rgb, trouser_r, gain)
         out.append(
             PersonDescription(
                 box=p.box,
@@ -86,8 +161,9 @@ def describe_image(rgb: np.ndarray, params: DetectParams | None = None) -> list[
                 face=p.face,
                 shirt_region=shirt_r,
                 trouser_region=trouser_r,
-                shirt=_colour(rgb, shirt_r, gain),
-                trousers=_colour(rgb, trouser_r, gain),
+                shirt=shirt,
+                trousers=trousers,
+                keypoints=kp,
             )
         )
     return out
