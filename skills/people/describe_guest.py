@@ -65,12 +65,12 @@ def where_phrase(places: SemanticMap, pose: Pose2D) -> str | None:
             if d <= best_d:
                 best, best_d = piece, d
     if best is not None:
-        return f"on the {best.kind}"
+        return f"on the {best.kind.replace('_', ' ')}"
     near = places.nearest_furniture(x, y)
     if near is not None and math.hypot(near.centre_m[0] - x, near.centre_m[1] - y) <= (
         NEAR_FURNITURE_M
     ):
-        return f"near the {near.kind}"
+        return f"near the {near.kind.replace('_', ' ')}"
     room = places.room_at(x, y)
     return None if room is None else f"in the {room.name.replace('_', ' ')}"
 
@@ -194,6 +194,13 @@ class DescribeGuest(PerceivingSkill):
         people, now = self.ctx.world.people, self.ctx.now_s()
         desc = fuse_description(self._percepts, hair_colours=self._hair,
                                 statures_m=self._heights)  # fmt: skip
+        if not desc.traits():
+            ranges = [p.range_m for p in self._percepts if math.isfinite(p.range_m)]
+            at = f" at {min(ranges):.1f} m" if ranges else ""
+            return ExecutionResult.failure(
+                f"person {target.id} seen in {desc.frames} frames{at} but nothing about them "
+                "could be made out (no posture, colours or hair agreed)"
+            )
         clothing = Clothing(upper_colour=desc.upper_colour, lower_colour=desc.lower_colour,
                             hair_colour=desc.hair_colour, glasses=desc.glasses)  # fmt: skip
         posture = Posture(desc.posture) if desc.posture is not None else None

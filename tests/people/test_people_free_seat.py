@@ -1,5 +1,6 @@
 """FindFreeSeat in the apartment: the host's seat taken, the others free; every seat taken;
-a seat left empty seen free on the next look (occupancy is observed, not remembered)."""
+a seat left empty seen free on the next look (occupancy is observed, not remembered). And the
+three skills in the second house (house_b)."""
 
 from __future__ import annotations
 
@@ -13,6 +14,9 @@ from py_trees.common import Status
 
 from athome.testing import load, scenario_data
 from skills.navigate import NavigateTo
+from skills.people.criteria import PersonCriteria
+from skills.people.describe_guest import DescribeGuest
+from skills.people.find_person import FindPerson
 from skills.people.free_seat import FindFreeSeat
 
 SEATS = {"sofa_left": [5.85, 3.35], "sofa_right": [7.15, 3.35], "armchair_west": [5.55, 2.3],
@@ -63,7 +67,7 @@ def test_every_seat_taken_fails_naming_the_occupants(tmp_path: Path) -> None:
     _to_living_room(s)
     fs = FindFreeSeat(s.ctx, "living_room")
     assert s.run(fs, 60) is Status.FAILURE
-    assert fs.feedback_message.startswith("no free seat in living_room: ")
+    assert fs.feedback_message.startswith("no free seat seen in living_room: ")
     assert fs.feedback_message.count("taken (person") == 5
     assert fs.seat is None
     assert len({o.track_id for o in fs.occupancy.values()}) == 5
@@ -89,3 +93,39 @@ def test_a_seat_left_is_seen_free_on_the_next_look(tmp_path: Path) -> None:
     assert not again.occupancy["armchair_west"].taken
     assert again.seat is not None and again.seat.id == "armchair_west"
     assert sitter not in s.world.people or s.world.people.get(sitter).seat_id is None
+
+
+def test_house_b_find_describe_and_seat_from_its_living_room() -> None:
+    """The second house (sofa on the east wall, dimmer warm light): the host Jordan (white
+    shirt, black trousers) on the sofa's north seat."""
+    s = people_sim("house_b", seed=2)
+    assert s.run(NavigateTo(s.ctx, "living_room", planner="base"), 60) is Status.SUCCESS
+    fp = FindPerson(s.ctx, PersonCriteria(room="living_room"))
+    assert s.run(fp, 60) is Status.SUCCESS, fp.feedback_message
+    assert fp.person is not None
+    hx, hy = s.truth_xy("host")
+    assert math.hypot(fp.person.pose.x_m - hx, fp.person.pose.y_m - hy) < 0.5
+    d = DescribeGuest(s.ctx, fp.person.id)
+    assert s.run(d, 30) is Status.SUCCESS, d.feedback_message
+    assert (
+        d.sentence == "The person is wearing a white top and black trousers, sitting on the sofa."
+    )
+    fs = FindFreeSeat(s.ctx, "living_room")
+    assert s.run(fs, 60) is Status.SUCCESS, fs.feedback_message
+    assert [sid for sid, o in fs.occupancy.items() if o.taken] == ["sofa_north"]
+    assert fs.occupancy["sofa_north"].track_id == fp.person.id
+    assert fs.seat is not None and fs.seat.id != "sofa_north"
+
+
+def test_house_b_from_the_hallway_seats_are_not_seen_and_the_host_too_far_to_describe() -> None:
+    s = people_sim("house_b", seed=1)
+    fp = FindPerson(s.ctx, PersonCriteria(room="living_room"))
+    assert s.run(fp, 60) is Status.SUCCESS, fp.feedback_message  # seen through the door
+    assert fp.person is not None
+    d = DescribeGuest(s.ctx, fp.person.id)
+    assert s.run(d, 30) is Status.FAILURE
+    assert "could be made out" in d.feedback_message
+    fs = FindFreeSeat(s.ctx, "living_room")
+    assert s.run(fs, 60) is Status.FAILURE
+    assert fs.feedback_message.startswith("no free seat seen in living_room: ")
+    assert fs.feedback_message.count("not seen (out of view or past 4.5 m)") == 4
