@@ -355,11 +355,12 @@ class Renderer:
         face_bin = np.where(seg >= 0, self._seg_ids[np.maximum(seg, 0)], 0).astype(np.intp)
         r_bin = np.minimum(r_bin, FAR_M).astype(np.float32)
         room = self.scene.rooms.along_rays(c[:2], dirs, rays.sample_r)
+        r_cols = r_bin[None, ::-1]  # level camera: horizontal range to the wall per column
         if rays.columns:
-            np.copyto(b.f1, r_bin[None, ::-1])  # horizontal range to the wall
+            np.multiply(r_cols, rays.slope, out=b.f2)  # the ray's height there, above the camera
         else:
             np.take(r_bin, rays.bin, out=b.f1, mode="clip")
-        np.multiply(b.f1, rays.slope, out=b.f2)  # the ray's height there, above the camera
+            np.multiply(b.f1, rays.slope, out=b.f2)
         np.greater_equal(b.f2, -float(c[2]), out=b.m1)
         np.less_equal(b.f2, self.ceiling_m - float(c[2]), out=b.m2)
         np.logical_and(b.m1, b.m2, out=b.m1)
@@ -371,12 +372,13 @@ class Renderer:
             np.take(room, rays.sample_idx, out=b.ids, mode="clip")
             b.ids += rays.fc_id0
         if rays.columns:
-            np.copyto(b.i1, face_bin[None, ::-1])
+            np.copyto(b.ids, face_bin[None, ::-1], where=b.m1)
+            np.multiply(r_cols, rays.inv_hn, out=b.f1)
         else:
             np.take(face_bin, rays.bin, out=b.i1, mode="clip")
-        np.copyto(b.ids, b.i1, where=b.m1)
+            np.copyto(b.ids, b.i1, where=b.m1)
+            np.multiply(b.f1, rays.inv_hn, out=b.f1)
         np.copyto(b.depth, rays.fc_depth)
-        np.multiply(b.f1, rays.inv_hn, out=b.f1)
         np.copyto(b.depth, b.f1, where=b.m1)
 
     def _objects(self, view: View) -> None:
