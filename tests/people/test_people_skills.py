@@ -116,7 +116,7 @@ def test_describe_guest_says_the_colours_and_the_sofa_and_enrols_the_face() -> N
     # the host wears navy and grey and sits on the sofa's middle seat
     assert d.sentence is not None and d.sentence.startswith("Charlie is wearing a ")
     assert "blue top" in d.sentence and "grey trousers" in d.sentence
-    assert d.sentence.endswith("sitting on the sofa.")
+    assert d.sentence.endswith("with grey hair, sitting on the sofa.")
     track = s.world.people.by_name("Charlie")
     assert track is not None and track.clothing is not None
     assert track.clothing.lower_colour == "grey" and "blue" in (track.clothing.upper_colour or "")
