@@ -88,11 +88,12 @@ def test_find_by_description_in_the_kitchen(tmp_path: Path) -> None:
 
 def test_find_person_fails_with_what_it_saw_when_nobody_matches() -> None:
     s = people_sim("apartment", seed=1)
-    fp = FindPerson(s.ctx, PersonCriteria(upper_colour="purple", room="living_room"))
+    fp = FindPerson(s.ctx, PersonCriteria(upper_colour="purple", room="living_room"),
+                    pans_rad=(0.0, 0.6, -0.6))  # fmt: skip
     assert s.run(fp, 130) is Status.FAILURE
     reason = fp.feedback_message
     assert reason.startswith("did not find someone in a purple top in the living room")
-    assert "searched everywhere planned" in reason and "sitting" in reason
+    assert "searched everywhere planned (12 views" in reason and "sitting" in reason
     assert fp.person is None
 
 
@@ -189,3 +190,17 @@ def test_describe_three_standing_people_hair_and_height(tmp_path: Path) -> None:
         )
         track = s.world.people.get(d._track_id)
         assert track.clothing is not None and track.clothing.hair_colour == hair
+
+
+def test_find_someone_not_yet_greeted_skips_the_greeted_host(tmp_path: Path) -> None:
+    standing = _guest_1_at([5.6, 1.4, 2.6], [])
+    s = people_sim(apartment_variant(tmp_path, "apartment_two", standing), seed=1)
+    host = FindPerson(s.ctx, PersonCriteria(upper_colour="blue", room="living_room"))
+    assert s.run(host, 130) is Status.SUCCESS, host.feedback_message
+    assert host.person is not None
+    s.world.people.mark_greeted(host.person.id, s.now())
+    other = FindPerson(s.ctx, PersonCriteria(not_greeted=True, room="living_room"))
+    assert s.run(other, 130) is Status.SUCCESS, other.feedback_message
+    assert other.person is not None and other.person.id != host.person.id
+    found = (other.person.pose.x_m, other.person.pose.y_m)
+    assert _dist(found, s.truth_xy("guest_1")) < NEAR_M
