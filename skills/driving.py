@@ -42,6 +42,13 @@ BLOCKED_WAIT_S = 45.0
 RETRY_PERIOD_S = 1.0
 """While waiting, it tries to plan again this often [s]."""
 
+BASE_WAIT_S = 2.0
+"""When the base has waited this long on a path it finds blocked, plan again keeping
+:data:`BASE_MARGIN_M` further off what the laser sees [s]."""
+BASE_MARGIN_M = 0.15
+"""How much further off laser obstacles a path is planned once the base refused one [m] (a
+base whose obstacle check grows every return, as Nav2's footprint check with a padding does)."""
+
 DriveState = Literal["running", "arrived"]
 
 NAV_PLAN = events.NAV_PLAN
@@ -90,6 +97,7 @@ class SocialDriver:
         self._last_check_s = -math.inf
         self._exclude: tuple[int, ...] = ()
         self._base_message = ""
+        self._base_message_s = 0.0
 
     # ------------------------------------------------------------------ costmap
     @property
@@ -123,6 +131,8 @@ class SocialDriver:
     ) -> str | None:
         """Plan (unless ``plan`` is given) and send the path; the failure reason, or None."""
         self.cancel()
+        if why == "start":
+            self.costmap.obstacle_grow_m = 0.0
         self.goal, self._exclude = goal, exclude_ids
         plan = plan if plan is not None else self.plan(goal, exclude_ids)
         if not plan.ok:
@@ -209,10 +219,22 @@ class SocialDriver:
         if h is None:
             return "not driving"
         if h.status is GoalStatus.ACTIVE:
+            now = self.ctx.now_s()
             if h.message and h.message != self._base_message:
                 self._base_message = h.message
+                self._base_message_s = now
                 self.ctx.emit(NAV_FEEDBACK, {"state": "base", "message": h.message})
-            now = self.ctx.now_s()
+            if (
+                self._base_message.startswith("waiting")
+                and now - self._base_message_s >= BASE_WAIT_S
+                and self.costmap.obstacle_grow_m < BASE_MARGIN_M
+            ):
+                # the base will not drive this close to what its laser sees: keep further off
+                self.costmap.obstacle_grow_m = BASE_MARGIN_M
+                failed = self.replan(f"the base waits ({self._base_message})")
+                if failed is not None and self.replans >= self.max_replans:
+                    return failed
+                return "running"
             if now - self._last_check_s >= self.check_period_s:
                 self._last_check_s = now
                 blocked = self.blocked_ahead()

@@ -169,6 +169,9 @@ class LayeredCostmap:
     obstacle: np.ndarray = field(init=False)
     inflation: np.ndarray = field(init=False)
     people: tuple[PersonState, ...] = ()
+    obstacle_grow_m: float = 0.0
+    """Laser obstacles are grown by this before inflation [m] (a driver keeping further off
+    what the laser sees, e.g. when the base's own, coarser check refuses a path)."""
 
     def __post_init__(self) -> None:
         self.obstacle = np.zeros(self.spec.shape, dtype=np.uint8)
@@ -197,7 +200,12 @@ class LayeredCostmap:
         """Replace the obstacle layer by ``scans`` and the people by ``people``; re-inflate."""
         self.obstacle = obstacle_layer(self.spec, scans)
         self.people = tuple(people)
-        lethal = (self.static.cost == LETHAL) | (self.obstacle == LETHAL)
+        seen = self.obstacle == LETHAL
+        if self.obstacle_grow_m > 0 and seen.any():
+            seen = ndimage.distance_transform_edt(~seen) * self.spec.resolution_m <= (
+                self.obstacle_grow_m
+            )
+        lethal = (self.static.cost == LETHAL) | seen
         if self.people:
             bodies = np.zeros(self.spec.shape, dtype=bool)
             mark_disks(

@@ -77,6 +77,17 @@ def test_scan_obstacle_is_inflated_in_the_master() -> None:
     assert cost_at(cm, cm.master(), 3.03 - 0.2, 1.0) == 0
 
 
+def test_grown_scan_obstacles_keep_the_inscribed_zone_further_off_but_not_the_walls() -> None:
+    cm = LayeredCostmap.from_map(walled_rooms(split_x_m=None))
+    cm.update(scans=[_scan([2.03])])
+    assert cost_at(cm, cm.master(), 3.03 - 0.38, 1.0) < INSCRIBED
+    wall = cost_at(cm, cm.master(), 0.06 + 0.35, 3.0)
+    cm.obstacle_grow_m = 0.15
+    cm.update(scans=[_scan([2.03])])
+    assert cost_at(cm, cm.master(), 3.03 - 0.38, 1.0) == INSCRIBED
+    assert cost_at(cm, cm.master(), 0.06 + 0.35, 3.0) == wall  # the map is not grown
+
+
 def test_proxemic_gaussian_reaches_1_2_m_and_stretches_ahead() -> None:
     spec = GridSpec.covering((0, 0, 6, 6), 0.05)
     p = PersonState(1, 3.0, 3.0, heading_rad=0.0)
