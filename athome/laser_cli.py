@@ -37,7 +37,40 @@ def register(subparsers: Any) -> None:
     p.add_argument("--data", type=Path, default=None, help="the leg_tracker recordings directory")
     p.add_argument("--out", type=Path, default=None, help="model directory (default: shipped)")
     p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--what", choices=("all", "legs", "aids"), default="all",
+                   help="the leg detectors, the walking-aid tree, or both")  # fmt: skip
     p.set_defaults(handler=_handle)
+
+
+def train_aids(data_dir: Path, out_dir: Path, seed: int, command: str) -> dict[str, Any]:
+    """Train and write the walking-aid tree (simulated aid scans plus the real training
+    files); the metadata written beside it (``laser_aid_models.json``)."""
+    from sim_adapters.sim.realism.aid_eval import AID_TEST, AID_TRAIN, aid_samples
+    from sim_adapters.sim.realism.aid_set import aid_set
+    from sim_adapters.sim.realism.leg_samples import TRAIN_FILES, read_files
+    from skills.perception.laser.laser_aids import CLASSES, fit_aid_tree
+
+    t0 = time.perf_counter()
+    x, y = aid_samples(aid_set(*AID_TRAIN), read_files(data_dir, TRAIN_FILES))
+    rng = np.random.default_rng(seed)
+    keep = (y != CLASSES.index("no person")) | (rng.random(y.shape[0]) < NEGATIVE_SHARE)
+    tree = fit_aid_tree(x[keep], y[keep], n_estimators=N_ESTIMATORS, max_depth=MAX_DEPTH,
+                        seed=seed)  # fmt: skip
+    meta: dict[str, Any] = {
+        "command": command, "seed": seed, "n_estimators": N_ESTIMATORS,
+        "max_depth": MAX_DEPTH, "negative_share": NEGATIVE_SHARE,
+        "sim_train (sequences, scans each, seed)": list(AID_TRAIN),
+        "sim_test (never trained on)": list(AID_TEST),
+        "real_train_files": [f"{b}:{t}" for b, t in TRAIN_FILES],
+        "samples_per_class": dict(zip(CLASSES, np.bincount(y[keep], minlength=4).tolist(),
+                                      strict=True)),
+    }  # fmt: skip
+    out_dir.mkdir(parents=True, exist_ok=True)
+    tree.save(out_dir, {"command": command, "seed": seed})
+    meta["thresholds"] = {n: getattr(tree, n).threshold_score for n in ("c1", "c2", "c3")}
+    meta["seconds"] = round(time.perf_counter() - t0, 1)
+    (out_dir / "laser_aid_models.json").write_text(json.dumps(meta, indent=2) + "\n")
+    return meta
 
 
 def train(data_dir: Path, out_dir: Path, seed: int, command: str) -> dict[str, Any]:
@@ -93,9 +126,15 @@ def _handle(args: argparse.Namespace) -> int:
         raise CliError(f"laser-train: no recordings directory {data or 'shared/data/leg_tracker'}",
                        EXIT_USAGE)  # fmt: skip
     command = f"athome laser-train --seed {args.seed}"
+    out = args.out or MODEL_DIR
     try:
-        meta = train(Path(data), args.out or MODEL_DIR, args.seed, command)
+        if args.what in ("all", "legs"):
+            meta = train(Path(data), out, args.seed, command)
+            print(json.dumps({k: meta[k] for k in ("models", "clusters", "leg_clusters",
+                                                   "seconds")}))  # fmt: skip
+        if args.what in ("all", "aids"):
+            meta = train_aids(Path(data), out, args.seed, command)
+            print(json.dumps({k: meta[k] for k in ("samples_per_class", "seconds")}))
     except BagError as e:
         raise CliError(f"laser-train: {e}", EXIT_USAGE) from e
-    print(json.dumps({k: meta[k] for k in ("models", "clusters", "leg_clusters", "seconds")}))
     return 0

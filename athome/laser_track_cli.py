@@ -10,10 +10,10 @@ shipped leg model (:data:`TRACK_KIND`), pairs legs into people
 written whole only once every scan is done, else to stdout). A missing or corrupt bag, a
 missing topic or a missing model gives one line and exit 2.
 
-``athome laser-eval [--data DIR] [--json]`` prints the benchmark object
+``athome laser-eval [--data DIR] [--json] [--plot FILE.png]`` prints the benchmark object
 (:func:`sim_adapters.sim.realism.laser_eval.evaluate`: laser_f1_leg_gdif, laser_f1_leg_arras,
-laser_f1_person_tracked, laser_gdif_ms_per_scan, plus laser_f1_leg_cnn and
-laser_walking_aid_accuracy marked as not built), as one JSON object last (``--json``: only
+laser_f1_person_tracked, laser_gdif_ms_per_scan, laser_walking_aid_accuracy, plus
+laser_f1_leg_cnn marked as not built), as one JSON object last (``--json``: only
 that).
 """
 
@@ -29,7 +29,7 @@ from pathlib import Path
 from typing import Any
 
 TRACK_KIND = "arras_ctx"
-NOT_BUILT = ("laser_f1_leg_cnn", "laser_walking_aid_accuracy")
+NOT_BUILT = ("laser_f1_leg_cnn",)
 
 
 def register(subparsers: Any) -> None:
@@ -44,6 +44,7 @@ def register_eval(subparsers: Any) -> None:
     p = subparsers.add_parser("laser-eval", help="issue 11's laser figures on the real test files")
     p.add_argument("--data", type=Path, default=None, help="the leg_tracker recordings directory")
     p.add_argument("--json", action="store_true", help="print only the JSON object")
+    p.add_argument("--plot", type=Path, default=None, help="write the precision-recall PNG")
     p.set_defaults(handler=_handle_eval)
 
 
@@ -104,7 +105,7 @@ def _handle_track(args: argparse.Namespace) -> int:
 def _handle_eval(args: argparse.Namespace) -> int:
     from executive.bags import BagError
     from executive.cli import EXIT_USAGE, CliError
-    from sim_adapters.sim.realism.laser_eval import evaluate
+    from sim_adapters.sim.realism.laser_eval import evaluate, plot_pr, pr_curves
     from sim_adapters.sim.realism.leg_samples import TEST_FILES, cluster_samples, read_files
     from sim_adapters.sim.realism.real_set import find_data_dir
     from skills.perception.laser.laser_boost import ModelError
@@ -115,7 +116,10 @@ def _handle_eval(args: argparse.Namespace) -> int:
                        EXIT_USAGE)  # fmt: skip
     try:
         scans = read_files(Path(data), TEST_FILES)
-        figs: dict[str, Any] = evaluate(scans, cluster_samples(scans))
+        te = cluster_samples(scans)
+        figs: dict[str, Any] = evaluate(scans, te)
+        if args.plot is not None:
+            plot_pr(pr_curves(scans, te), str(args.plot))
     except (BagError, ModelError) as e:
         raise CliError(f"laser-eval: {e}", EXIT_USAGE) from e
     for name in NOT_BUILT:

@@ -129,8 +129,8 @@ def per_scan_ms(scans: list[LabelledScan], kind: str) -> float:
     return 1e3 * (time.perf_counter() - t0) / max(len(prepared), 1)
 
 
-def evaluate(scans: list[LabelledScan], te: ClusterSamples, *, speed: bool = True
-             ) -> dict[str, dict[str, Any]]:  # fmt: skip
+def evaluate(scans: list[LabelledScan], te: ClusterSamples, *, speed: bool = True,
+             aids: bool = True) -> dict[str, dict[str, Any]]:  # fmt: skip
     """Issue 11's figures of the shipped models on the test scans ``scans`` (samples ``te``)."""
     from skills.perception.laser.laser_legs import load_leg_model
 
@@ -157,7 +157,20 @@ def evaluate(scans: list[LabelledScan], te: ClusterSamples, *, speed: bool = Tru
     )  # fmt: skip
     if speed:
         out["laser_gdif_ms_per_scan"] = speed_figure(scans)
+    if aids:
+        out["laser_walking_aid_accuracy"] = aid_figure()
     return out
+
+
+def aid_figure() -> dict[str, Any]:
+    """``laser_walking_aid_accuracy`` of the shipped walking-aid tree on the simulated test
+    set (:data:`.aid_eval.AID_TEST`)."""
+    from sim_adapters.sim.realism.aid_eval import AID_TEST, walking_aid_figure
+    from sim_adapters.sim.realism.aid_set import aid_set
+    from skills.perception.laser.laser_aids import AidTree
+    from skills.perception.laser.laser_legs import MODEL_DIR
+
+    return walking_aid_figure(AidTree.load(MODEL_DIR), aid_set(*AID_TEST))
 
 
 def speed_figure(scans: list[LabelledScan]) -> dict[str, Any]:
@@ -172,3 +185,51 @@ def speed_figure(scans: list[LabelledScan]) -> dict[str, Any]:
         beams=int(timed[0].scan.ranges_m.shape[0]) if timed else 0,
         what="segmentation + features + boosted trees, one core, shared machine",
     )  # fmt: skip
+
+
+def pr_curves(scans: list[LabelledScan], te: ClusterSamples, radius_m: float = RADII_M[0]
+              ) -> dict[str, tuple[np.ndarray, np.ndarray]]:  # fmt: skip
+    """Precision-recall curves ``{name: (recall, precision)}`` per leg cluster of the four
+    shipped leg models and per person (single scans and tracked, :data:`PERSON_KIND`)."""
+    from skills.perception.laser.laser_legs import FEATURE_KINDS, load_leg_model
+
+    def curve(det_scan, det_xy, sc, gt_scan, gt_xy, r):  # noqa: ANN001, ANN202
+        hit = greedy_hits(det_scan, det_xy, sc, gt_scan, gt_xy, r)
+        order = np.argsort(-sc, kind="stable")
+        tp = np.cumsum(hit[order])
+        return tp / max(gt_xy.shape[0], 1), tp / np.arange(1, sc.shape[0] + 1)
+
+    out: dict[str, tuple[np.ndarray, np.ndarray]] = {}
+    for kind in FEATURE_KINDS:
+        m = load_leg_model(kind)
+        s = m.score(te.features(kind))
+        out[f"leg {kind}"] = curve(te.scan, te.centre_m, s, te.leg_scan, te.legs_m, radius_m)
+        if kind == PERSON_KIND:
+            gt_xy, gt_scan = person_truth(scans)
+            for name, tracked in (("single", False), ("tracked", True)):
+                ds, dxy, dsc = person_detections(scans, te, s, m.threshold_score, tracked=tracked)
+                out[f"person {name} ({kind})"] = curve(ds, dxy, dsc, gt_scan, gt_xy,
+                                                       PERSON_RADIUS_M)  # fmt: skip
+    return out
+
+
+def plot_pr(curves: dict[str, tuple[np.ndarray, np.ndarray]], path: str) -> None:
+    """Write the curves as one PNG."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6.4, 4.8))
+    for name, (rec, prec) in curves.items():
+        ax.plot(rec, prec, label=name, ls="--" if name.startswith("person") else "-")
+    ax.set_xlabel("recall")
+    ax.set_ylabel("precision")
+    ax.set_xlim(0, 1)
+    ax.set_ylim(0, 1.02)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8, loc="lower left")
+    ax.set_title("issue 11 test files (legs 0.3 m, people 0.5 m)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    plt.close(fig)

@@ -1,0 +1,73 @@
+"""Covariance intersection and hypothesis fusion, and the walking-aid classifier tree trained
+tiny on a few simulated walking-aid scans."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from skills.perception.laser.laser_hypotheses import (
+    baseline_covariances,
+    covariance_intersection,
+    fuse,
+)  # fmt: skip
+
+
+def test_covariance_intersection_is_between_and_never_overconfident() -> None:
+    a, b = np.array([1.0, 0.0]), np.array([1.2, 0.1])
+    pa = np.diag([0.01, 0.09])
+    pb = np.diag([0.09, 0.01])
+    m, p = covariance_intersection(a, pa, b, pb)
+    assert a[0] <= m[0] <= b[0] and a[1] <= m[1] <= b[1]
+    assert np.trace(p) < min(np.trace(pa), np.trace(pb))
+    # the same estimate twice: CI does not shrink it (it may be fully correlated with itself)
+    m2, p2 = covariance_intersection(a, pa, a, pa)
+    np.testing.assert_allclose(m2, a)
+    np.testing.assert_allclose(p2, pa)
+
+
+def test_baseline_covariance_is_long_across_the_line_of_sight() -> None:
+    c = baseline_covariances(np.array([[3.0, 0.0]]))[0]
+    assert c[1, 1] > c[0, 0] and abs(c[0, 1]) < 1e-12
+
+
+def test_fuse_merges_overlapping_hypotheses_by_majority() -> None:
+    xy = np.array([[2.0, 0.0], [2.0, 0.1], [2.0, -0.1], [5.0, 3.0]])
+    cov = baseline_covariances(xy)
+    h = fuse(xy, cov, np.array([1, 0, 1, 2]), np.array([0.5, 0.9, 0.2, 0.4]), 3)
+    assert h.xy_m.shape == (2, 2)
+    near = int(np.argmin(np.hypot(*(h.xy_m - [2.0, 0.0]).T)))
+    assert h.label[near] == 1 and h.members[near] == 3 and h.score[near] == pytest.approx(0.9)
+    assert h.label[1 - near] == 2
+    assert fuse(np.zeros((0, 2)), np.zeros((0, 2, 2)), np.zeros(0), np.zeros(0), 3).xy_m.shape == (
+        0,
+        2,
+    )
+
+
+def test_tiny_walking_aid_tree_trains_saves_and_detects(tmp_path: Path) -> None:
+    from sim_adapters.sim.realism.aid_eval import aid_samples, walking_aid_figure
+    from sim_adapters.sim.realism.aid_set import CLASSES, aid_set
+    from skills.perception.laser.laser_aids import AidTree, detect_people, fit_aid_tree
+
+    sim = aid_set(12, 3, seed=5)
+    assert {s.label for s in sim} <= set(CLASSES[:3]) and len(sim) == 36
+    r = np.array([np.hypot(*s.centre_m) for s in sim])
+    assert np.all((r > 0.3) & (r < 8.6))
+    x, y = aid_samples(sim, [])
+    assert x.shape == (y.shape[0], 45) and set(np.unique(y)) >= {0, 3}
+    tree = fit_aid_tree(x, y, n_estimators=5, max_depth=2, seed=0)
+    tree.save(tmp_path, {"command": "test"})
+    back = AidTree.load(tmp_path)
+    lab, sc = back.classify(x)
+    assert np.array_equal(lab, tree.classify(x)[0]) and sc.shape == lab.shape
+    # on its own training scans the tiny tree finds some people
+    s = sim[0].scan
+    h = detect_people(s.ranges_m, s.angles_rad(), s.range_min_m, s.range_max_m, back)
+    assert h.xy_m.shape[1] == 2
+    fig = walking_aid_figure(back, sim)
+    assert 0.0 <= fig["value"] <= 1.0 and fig["test_scans"] == 36
+    rows = fig["confusion_rows_true_cols_predicted"]
+    assert sum(sum(v.values()) for k, v in rows.items() if k != "no person") == 36
