@@ -14,8 +14,9 @@ modifies a file that is not accepted (docs/store.md):
   ``immutable`` read-only connection (no locks, no ``-wal``/``-shm`` files created), which
   checks the tables' columns and runs ``PRAGMA quick_check``. Only a file that passes all of
   that is opened read-write (and then switched to WAL). A store of ours left with a non-empty
-  ``-wal`` by a crash is inspected through a plain read-only connection instead, so the
-  committed pages in its WAL are checked too.
+  ``-wal`` by a crash is inspected through a plain read-only connection on a copy of the two
+  files in a temporary directory (reading a WAL needs a ``-shm`` file, which must not appear
+  beside a file that is then refused), so the committed pages in its WAL are checked too.
 
 Writes use WAL with ``synchronous=FULL``; every save is one ``BEGIN IMMEDIATE`` transaction, so
 a crash mid-save loses only that save (never a committed one) and never leaves a half-saved
@@ -28,6 +29,7 @@ from __future__ import annotations
 import functools
 import math
 import os
+import shutil
 import sqlite3
 import stat
 import tempfile
@@ -255,9 +257,26 @@ def _inspect(path: Path) -> None:
     app_id = int.from_bytes(header[68:72], "big")
     wal = path.with_name(path.name + "-wal")
     recovering = app_id == APPLICATION_ID and wal.is_file() and wal.stat().st_size > 0
-    mode = "mode=ro" if recovering else "immutable=1"
+    if not recovering:
+        _check_contents(path, path, app_id, version, "immutable=1")
+        return
+    # Reading a WAL needs a -shm beside it, which a read-only connection would create next
+    # to a file that may then be refused: check a copy of the two in a temporary directory.
+    with tempfile.TemporaryDirectory(prefix="athome-store-check-") as tmp:
+        copy = Path(tmp) / path.name
+        try:
+            shutil.copyfile(path, copy, follow_symlinks=False)
+            shutil.copyfile(wal, copy.with_name(copy.name + "-wal"), follow_symlinks=False)
+        except OSError as e:
+            raise StoreError(f"{path}: cannot read for inspection ({e.strerror or e})") from e
+        _check_contents(copy, path, app_id, version, "mode=ro")
+
+
+def _check_contents(db: Path, path: Path, app_id: int, version: int, mode: str) -> None:
+    """The checks of :func:`_inspect` that need SQLite, on ``db`` (``path`` or a copy of it)
+    opened read-only with ``mode``; messages name ``path``."""
     try:
-        con = sqlite3.connect(f"{path.resolve().as_uri()}?{mode}", uri=True)
+        con = sqlite3.connect(f"{db.resolve().as_uri()}?{mode}", uri=True)
     except sqlite3.Error as e:
         raise StoreError(f"{path}: cannot open read-only for inspection ({e})") from e
     try:

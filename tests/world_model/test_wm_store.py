@@ -563,3 +563,51 @@ def test_a_foreign_file_with_a_damaged_schema_is_still_named_foreign(tmp_path: P
     path.write_bytes(bytes(data))
     with pytest.raises(StoreError, match=r"not an athome store \(foreign database: .*tables: "):
         Store(path)
+
+
+def _crashed_with_wal(path: Path, wrong_columns: bool) -> None:
+    """``path`` and a non-empty ``-wal`` as a crash leaves them (copied while a connection
+    holds the last commit in the WAL), no ``-shm``."""
+    work = path.parent / "work"
+    work.mkdir()
+    live = work / path.name
+    if wrong_columns:
+        con = sqlite3.connect(live)
+        con.execute(f"PRAGMA application_id = {APPLICATION_ID}")
+        con.execute("PRAGMA user_version = 1")
+        con.execute("CREATE TABLE people (id INTEGER PRIMARY KEY, nickname TEXT)")
+        con.commit()
+        con.execute("PRAGMA journal_mode = WAL")
+        con.execute("INSERT INTO people VALUES (1, 'Zed')")
+        con.commit()
+        closer = con.close
+    else:
+        store = Store(live)
+        store.save_people([person("Ann"), person("Bob", seed=1)])
+        closer = store.close
+    for name in (path.name, path.name + "-wal"):
+        (path.parent / name).write_bytes((work / name).read_bytes())
+    closer()
+    for p in work.iterdir():
+        p.unlink()
+    work.rmdir()
+    assert (path.parent / (path.name + "-wal")).stat().st_size > 0
+
+
+def test_a_refused_store_left_with_a_wal_gets_no_side_files(tmp_path: Path) -> None:
+    """Ours by its header, a WAL from a crash, wrong tables: the check read it through a
+    read-only connection, which created a -shm beside the refused file."""
+    path = tmp_path / "s.db"
+    _crashed_with_wal(path, wrong_columns=True)
+    before = {p.name: sha256(p) for p in tmp_path.iterdir()}
+    assert sorted(before) == ["s.db", "s.db-wal"]
+    with pytest.raises(StoreError, match="damaged athome store"):
+        Store(path)
+    assert {p.name: sha256(p) for p in tmp_path.iterdir()} == before
+
+
+def test_a_store_left_with_a_wal_by_a_crash_opens_with_its_last_commit(tmp_path: Path) -> None:
+    path = tmp_path / "s.db"
+    _crashed_with_wal(path, wrong_columns=False)
+    with Store(path) as store:
+        assert [p.name for p in store.known_people()] == ["Ann", "Bob"]
