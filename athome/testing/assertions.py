@@ -20,7 +20,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from executive import events as ev
-from skills.matching import contains_phrase
+from skills.matching import contains_phrase, words
 
 if TYPE_CHECKING:
     from athome.testing.trial import Trial
@@ -245,6 +245,10 @@ class TrialAssertions:
         return t
 
     def assert_never_said(self, phrase: str) -> None:
+        """The robot never said anything containing ``phrase``; ValueError for a phrase with
+        no words (it would match nothing, so the check could not fail)."""
+        if not words(phrase):
+            raise ValueError(f"assert_never_said: phrase {phrase!r} has no words to look for")
         hits = [ln for ln in self.said if contains_phrase(ln.text, phrase)]
         if hits:
             raise self.fail(f"the robot said {phrase!r} at {hits[0].t:.1f} s: {hits[0].text!r}")

@@ -88,6 +88,14 @@ def test_said_uses_the_robots_matcher(trial: Trial) -> None:
     trial.assert_never_said("goodbye")
 
 
+@pytest.mark.parametrize("phrase", ["", "  ", "?!"])
+def test_never_said_a_phrase_without_words_is_an_error(trial: Trial, phrase: str) -> None:
+    """An empty phrase matches nothing, so ``assert_never_said("")`` passed whatever the
+    robot said: a check that could not fail."""
+    with pytest.raises(ValueError, match="has no words"):
+        trial.assert_never_said(phrase)
+
+
 def test_place_assertions_fail_with_numbers(trial: Trial) -> None:
     with pytest.raises(TrialAssertionError, match="within 2 s; it got there at"):
         trial.assert_reached("inspection_point", within_s=2.0)
