@@ -52,7 +52,7 @@ class TrackerConfig:
 
     pose_weight: float = 0.4
     colour_weight: float = 0.35
-    face_weight: float = 0.25
+    face_weight: float = 0.4
     gate_sigma: float = 4.0
     """Pose gate: Mahalanobis distance to the prediction (standard deviations)."""
     gate_m: float = 2.0
@@ -75,7 +75,7 @@ class TrackerConfig:
     """Time constant of the decay of an unseen track's velocity [s]."""
     """A track seen fewer times than this is dropped the first frame it is missed (unless
     named): a spurious detection or a duplicate does not linger as a rival track."""
-    coast_s: float = 3.0
+    coast_s: float = 2.0
     """Unseen for longer than this, a track is lost: only re-identification can take it."""
     reid_max_cost: float = 0.45
     """Highest appearance cost that re-identifies a lost track (colour alone: ΔE* 13.5)."""
