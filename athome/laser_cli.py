@@ -37,9 +37,49 @@ def register(subparsers: Any) -> None:
     p.add_argument("--data", type=Path, default=None, help="the leg_tracker recordings directory")
     p.add_argument("--out", type=Path, default=None, help="model directory (default: shipped)")
     p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--what", choices=("all", "legs", "aids"), default="all",
-                   help="the leg detectors, the walking-aid tree, or both")  # fmt: skip
+    p.add_argument("--what", choices=("all", "legs", "aids", "cnn"), default="all",
+                   help="boosted leg detectors, walking-aid tree, CNN, or all")  # fmt: skip
     p.set_defaults(handler=_handle)
+
+
+CNN_EPOCHS = 10
+"""Chosen on a validation split of the training files (fit on positive_1, 2 and the first 300
+/left_scan scans, validated on positive_3 and the rest; max F1 0.312 / 0.418 / 0.572 / 0.624
+after 2 / 4 / 6 / 10 epochs), never on the test files."""
+
+
+def train_cnn(data_dir: Path, out_dir: Path, seed: int, command: str) -> dict[str, Any]:
+    """Train and write the 1-D CNN leg detector (``laser_leg_cnn.npz``, metadata inside)."""
+    import torch
+
+    from sim_adapters.sim.realism.leg_samples import (
+        TEST_FILES,
+        TRAIN_FILES,
+        cluster_samples,
+        detections_hit,
+        read_files,
+    )  # fmt: skip
+    from skills.perception.laser.laser_boost import max_f1
+    from skills.perception.laser.laser_cnn import fit_leg_cnn
+
+    t0 = time.perf_counter()
+    torch.set_num_threads(1)
+    tr = cluster_samples(read_files(data_dir, TRAIN_FILES))
+    rng = np.random.default_rng(seed)
+    keep = tr.leg | (rng.random(tr.leg.shape[0]) < NEGATIVE_SHARE)
+    model = fit_leg_cnn(tr.cutout[keep], tr.context[keep], tr.leg[keep], epochs=CNN_EPOCHS,
+                        seed=seed)  # fmt: skip
+    s = model.score(tr.cutout, tr.context)
+    f1, thr = max_f1(s, detections_hit(tr, s, ASSOCIATION_M), tr.legs_m.shape[0])
+    model.threshold_score = thr
+    model.meta = {"command": command, "seed": seed, "epochs": CNN_EPOCHS, "kind": "cnn",
+                  "negative_share": NEGATIVE_SHARE, "train_max_f1": round(f1, 4),
+                  "train_files": [f"{b}:{t}" for b, t in TRAIN_FILES],
+                  "test_files (never trained on)": [f"{b}:{t}" for b, t in TEST_FILES],
+                  "seconds": round(time.perf_counter() - t0, 1)}  # fmt: skip
+    out_dir.mkdir(parents=True, exist_ok=True)
+    model.save(out_dir / "laser_leg_cnn.npz")
+    return model.meta
 
 
 def train_aids(data_dir: Path, out_dir: Path, seed: int, command: str) -> dict[str, Any]:
@@ -135,6 +175,9 @@ def _handle(args: argparse.Namespace) -> int:
         if args.what in ("all", "aids"):
             meta = train_aids(Path(data), out, args.seed, command)
             print(json.dumps({k: meta[k] for k in ("samples_per_class", "seconds")}))
+        if args.what in ("all", "cnn"):
+            meta = train_cnn(Path(data), out, args.seed, command)
+            print(json.dumps({k: meta[k] for k in ("train_max_f1", "seconds")}))
     except BagError as e:
         raise CliError(f"laser-train: {e}", EXIT_USAGE) from e
     return 0

@@ -12,8 +12,8 @@ missing topic or a missing model gives one line and exit 2.
 
 ``athome laser-eval [--data DIR] [--json] [--plot FILE.png]`` prints the benchmark object
 (:func:`sim_adapters.sim.realism.laser_eval.evaluate`: laser_f1_leg_gdif, laser_f1_leg_arras,
-laser_f1_person_tracked, laser_gdif_ms_per_scan, laser_walking_aid_accuracy, plus
-laser_f1_leg_cnn marked as not built), as one JSON object last (``--json``: only
+laser_f1_leg_cnn, laser_f1_person_tracked, laser_gdif_ms_per_scan,
+laser_walking_aid_accuracy), as one JSON object last (``--json``: only
 that).
 """
 
@@ -29,7 +29,6 @@ from pathlib import Path
 from typing import Any
 
 TRACK_KIND = "arras_ctx"
-NOT_BUILT = ("laser_f1_leg_cnn",)
 
 
 def register(subparsers: Any) -> None:
@@ -122,8 +121,6 @@ def _handle_eval(args: argparse.Namespace) -> int:
             plot_pr(pr_curves(scans, te), str(args.plot))
     except (BagError, ModelError) as e:
         raise CliError(f"laser-eval: {e}", EXIT_USAGE) from e
-    for name in NOT_BUILT:
-        figs[name] = {"value": None, "ok": False, "error": "not built yet (issue 11)"}
     if not args.json:
         for name, f in figs.items():
             value = "n/a" if f["value"] is None else f"{f['value']:g}"

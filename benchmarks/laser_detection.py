@@ -5,7 +5,8 @@ laser tracker on issue 11's real test files (:mod:`sim_adapters.sim.realism.lase
 ``laser_f1_leg_gdif`` / ``laser_f1_leg_arras``: max F1 over the score threshold per leg
 cluster on single scans of positive_4, 6, 7 and negative_2's /rear_scan and /right_scan (never
 trained on), at 0.3 m association; the detail holds AP at 0.3 / 0.5 m, F1 per range bin and
-the same for the features alone. ``laser_f1_person_tracked``: max F1 per person with the
+the same for the features alone. ``laser_f1_leg_cnn``: the same for the 1-D CNN on
+cut-outs plus context. ``laser_f1_person_tracked``: max F1 per person with the
 tracker (0.5 m; single scans and 0.3 m in the detail). ``laser_walking_aid_accuracy``: the
 GDIF classifier tree on simulated walking-aid scans (confusion matrix in the detail).
 ``laser_gdif_ms_per_scan``: wall time
@@ -27,6 +28,7 @@ from sim_adapters.sim.realism.real_set import find_data_dir
 ABSENT = "real recordings absent: no shared/data/leg_tracker"
 GOALS = {"laser_f1_leg_gdif": (">= 0.8", "max F1 per leg cluster"),
          "laser_f1_leg_arras": (">= 0.8", "max F1 per leg cluster"),
+         "laser_f1_leg_cnn": (">= 0.8", "max F1 per leg cluster"),
          "laser_f1_person_tracked": (">= 0.9", "max F1 per person with tracking"),
          "laser_gdif_ms_per_scan": ("<= 1", "ms per scan"),
          "laser_walking_aid_accuracy": (">= 0.9", "share correct")}  # fmt: skip
@@ -66,6 +68,7 @@ def _run(name: str, speed: bool = False) -> Figure:
 BENCHMARKS = {
     "laser_f1_leg_gdif": lambda repeats=1: _run("laser_f1_leg_gdif"),
     "laser_f1_leg_arras": lambda repeats=1: _run("laser_f1_leg_arras"),
+    "laser_f1_leg_cnn": lambda repeats=1: _run("laser_f1_leg_cnn"),
     "laser_f1_person_tracked": lambda repeats=1: _run("laser_f1_person_tracked"),
     "laser_gdif_ms_per_scan": lambda repeats=1: _run("laser_gdif_ms_per_scan", speed=True),
     "laser_walking_aid_accuracy": _aid,

@@ -148,6 +148,15 @@ def evaluate(scans: list[LabelledScan], te: ClusterSamples, *, speed: bool = Tru
             f1, f">= {GOAL_LEG_F1:g}", f1 >= GOAL_LEG_F1, "max F1 per leg cluster (0.3 m)",
             with_context=ctx, features_alone=alone, model=f"laser_leg_{base}_ctx.npz",
         )  # fmt: skip
+    from skills.perception.laser.laser_cnn import LegCnn
+    from skills.perception.laser.laser_legs import MODEL_DIR
+
+    cnn = leg_figures(te, LegCnn.load(MODEL_DIR / "laser_leg_cnn.npz").score(te.cutout, te.context))
+    f1 = cnn["0.3"]["max_f1"]
+    out["laser_f1_leg_cnn"] = _figure(
+        f1, f">= {GOAL_LEG_F1:g}", f1 >= GOAL_LEG_F1, "max F1 per leg cluster (0.3 m)",
+        **cnn, model="laser_leg_cnn.npz",
+    )  # fmt: skip
     kind = PERSON_KIND
     people = person_figures(scans, te, scores[kind], models[kind].threshold_score)
     f1 = people["tracked"][f"{PERSON_RADIUS_M:g}"]["max_f1"]
@@ -190,7 +199,8 @@ def speed_figure(scans: list[LabelledScan]) -> dict[str, Any]:
 def pr_curves(scans: list[LabelledScan], te: ClusterSamples, radius_m: float = RADII_M[0]
               ) -> dict[str, tuple[np.ndarray, np.ndarray]]:  # fmt: skip
     """Precision-recall curves ``{name: (recall, precision)}`` per leg cluster of the four
-    shipped leg models and per person (single scans and tracked, :data:`PERSON_KIND`)."""
+    shipped boosted leg models and the CNN, and per person (single scans and tracked,
+    :data:`PERSON_KIND`)."""
     from skills.perception.laser.laser_legs import FEATURE_KINDS, load_leg_model
 
     def curve(det_scan, det_xy, sc, gt_scan, gt_xy, r):  # noqa: ANN001, ANN202
@@ -210,6 +220,11 @@ def pr_curves(scans: list[LabelledScan], te: ClusterSamples, radius_m: float = R
                 ds, dxy, dsc = person_detections(scans, te, s, m.threshold_score, tracked=tracked)
                 out[f"person {name} ({kind})"] = curve(ds, dxy, dsc, gt_scan, gt_xy,
                                                        PERSON_RADIUS_M)  # fmt: skip
+    from skills.perception.laser.laser_cnn import LegCnn
+    from skills.perception.laser.laser_legs import MODEL_DIR
+
+    s = LegCnn.load(MODEL_DIR / "laser_leg_cnn.npz").score(te.cutout, te.context)
+    out["leg cnn"] = curve(te.scan, te.centre_m, s, te.leg_scan, te.legs_m, radius_m)
     return out
 
 

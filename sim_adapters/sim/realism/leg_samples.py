@@ -22,6 +22,7 @@ from executive.bags import read_laser_scans
 from sim_adapters.sim.realism.leg_stats import LabelledScan, cluster_scan, matched_owners
 from sim_adapters.sim.realism.real_set import NEGATIVE_BAG, labelled_bag
 from skills.perception.laser.laser_arras import arras_features
+from skills.perception.laser.laser_cnn import cutouts
 from skills.perception.laser.laser_context import context_features
 from skills.perception.laser.laser_gdif import gdif_features
 from skills.perception.laser.laser_segments import Segments, valid_beams
@@ -44,13 +45,15 @@ TEST_FILES: tuple[tuple[str, str], ...] = (
 @dataclass(frozen=True, slots=True)
 class ClusterSamples:
     """One row per cluster: ``gdif`` ``(N, 45)``, ``arras`` ``(N, 13)``, ``context``
-    ``(N, 10)`` (:mod:`skills.perception.laser.laser_context`), ``leg`` (matched to a
+    ``(N, 10)`` (:mod:`skills.perception.laser.laser_context`), ``cutout`` ``(N, 48)``
+    (:func:`skills.perception.laser.laser_cnn.cutouts`), ``leg`` (matched to a
     labelled leg), ``centre_m`` ``(N, 2)``, ``scan`` (index of its scan); ``legs_m``: every
     labelled leg ``(L, 2)`` with ``leg_scan`` its scan index."""
 
     gdif: np.ndarray
     arras: np.ndarray
     context: np.ndarray
+    cutout: np.ndarray
     leg: np.ndarray
     centre_m: np.ndarray
     scan: np.ndarray
@@ -83,7 +86,7 @@ def matched_clusters(beam_owner_xy: np.ndarray, owner: np.ndarray, legs_m: np.nd
 
 def cluster_samples(scans: list[LabelledScan]) -> ClusterSamples:
     """Samples of every cluster of ``scans`` (see the module docstring)."""
-    g, ar, cx, lab, cen, sc, legs, leg_sc = [], [], [], [], [], [], [], []
+    g, ar, cx, cut, lab, cen, sc, legs, leg_sc = [], [], [], [], [], [], [], [], []
     for si, ls in enumerate(scans):
         scan = ls.scan
         cl = cluster_scan(scan)
@@ -106,11 +109,13 @@ def cluster_samples(scans: list[LabelledScan]) -> ClusterSamples:
         g.append(fg)
         ar.append(fa)
         cx.append(context_features(seg, ranges))
+        cut.append(cutouts(ranges, scan.angles_rad(), ok, centres))
         lab.append(np.isin(np.arange(seg.count), sorted(pos)))
         cen.append(centres)
         sc.append(np.full(seg.count, si))
     return ClusterSamples(
-        np.concatenate(g), np.concatenate(ar), np.concatenate(cx), np.concatenate(lab),
+        np.concatenate(g), np.concatenate(ar), np.concatenate(cx), np.concatenate(cut),
+        np.concatenate(lab),
         np.concatenate(cen),
         np.concatenate(sc), np.concatenate(legs), np.concatenate(leg_sc),
     )  # fmt: skip
