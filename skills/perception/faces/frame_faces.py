@@ -27,8 +27,8 @@ def port_faces(frame: CameraFrame) -> list[Face]:
     if not (np.all(np.isfinite(boxes)) and np.all(np.isfinite(codes))):
         raise ValueError("camera frame: face boxes or encodings contain NaN or inf")
     return [
-        Face((int(round(b[0])), int(round(b[1])), int(round(b[2])), int(round(b[3]))), c)
-        for b, c in zip(boxes, codes, strict=True)
+        Face((round(b[0]), round(b[1]), round(b[2]), round(b[3])), codes[i])
+        for i, b in enumerate(boxes.tolist())
     ]
 
 

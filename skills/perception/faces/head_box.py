@@ -4,16 +4,16 @@ The head box is centred on the mean of the detected head keypoints (nose, eyes, 
 sized from their spread, or from the neck-to-nose distance, or (head unseen) from the
 shoulders' width, so that a face detector or a face reported by the camera can be given to
 the right person. A face goes to the detection whose head box holds its centre, the nearest
-head centre winning when several do, each detection getting at most one face (optimal
-assignment on the centre distance, scipy).
+head centre winning when several do, each detection getting at most one face (pairs taken
+nearest first).
 """
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 
 import numpy as np
-from scipy.optimize import linear_sum_assignment
 
 from executive.port import COCO18_KEYPOINTS
 
@@ -32,54 +32,58 @@ HEAD_PER_SHOULDERS = 0.6
 
 def head_box(keypoints: np.ndarray) -> tuple[float, float, float, float] | None:
     """(x, y, w, h) [px] around the head of one detection ``(18, 3)``; None if no head part,
-    neck or shoulders was seen."""
-    kp = np.asarray(keypoints, dtype=np.float64)
-    seen = kp[:, 2] > MIN_CONFIDENCE
-    head = [i for i in _HEAD if seen[i]]
+    neck or shoulders was seen. (Plain floats: this runs for every person of every frame.)"""
+    kp = np.asarray(keypoints, dtype=np.float64).tolist()
+    seen = [row[2] > MIN_CONFIDENCE for row in kp]
+    head = [kp[i] for i in _HEAD if seen[i]]
     side = 0.0
     if head:
-        pts = kp[head, :2]
-        cx, cy = pts.mean(axis=0)
+        us, vs = [p[0] for p in head], [p[1] for p in head]
+        cx, cy = sum(us) / len(us), sum(vs) / len(vs)
         if len(head) >= 2:
-            side = 1.5 * float(np.ptp(pts[:, 0]))
+            side = 1.5 * (max(us) - min(us))
         if seen[_NECK] and seen[_NOSE]:
-            side = max(side, HEAD_PER_NECK_NOSE * float(np.hypot(*(kp[_NOSE, :2] - kp[_NECK, :2]))))
+            nose, neck = kp[_NOSE], kp[_NECK]
+            side = max(side, HEAD_PER_NECK_NOSE * math.hypot(nose[0] - neck[0], nose[1] - neck[1]))
     elif seen[_NECK]:
-        cx, cy = kp[_NECK, :2]  # moved up once the size is known
+        cx, cy = kp[_NECK][0], kp[_NECK][1]  # moved up once the size is known
     else:
         return None
-    if all(seen[i] for i in _SHOULDERS):
-        width = float(np.hypot(*(kp[_SHOULDERS[0], :2] - kp[_SHOULDERS[1], :2])))
+    rs, ls = _SHOULDERS
+    if seen[rs] and seen[ls]:
+        width = math.hypot(kp[rs][0] - kp[ls][0], kp[rs][1] - kp[ls][1])
         side = max(side, HEAD_PER_SHOULDERS * width)
     if side <= 0.0:
         return None
     if not head:  # only the neck: the head's centre is ~0.8 shoulder widths above it
         cy -= 1.3 * side
-    return (float(cx - side / 2), float(cy - side / 2), side, side)
+    return (cx - side / 2, cy - side / 2, side, side)
 
 
 def assign_faces(
     face_boxes: Sequence[tuple[float, float, float, float]], keypoints: np.ndarray
 ) -> list[int | None]:
     """For each detection in ``keypoints`` ``(P, 18, 3)``, the index of its face among
-    ``face_boxes`` (x, y, w, h) [px], or None."""
-    n = int(np.asarray(keypoints).shape[0]) if len(keypoints) else 0
+    ``face_boxes`` (x, y, w, h) [px], or None. Pairs (a face centre inside a head box) are
+    taken nearest first, each face and each detection at most once."""
+    n = len(keypoints)
     out: list[int | None] = [None] * n
     if n == 0 or not face_boxes:
         return out
-    heads = [head_box(keypoints[p]) for p in range(n)]
-    fc = np.array([(x + w / 2, y + h / 2) for x, y, w, h in face_boxes])
-    cost = np.full((n, len(face_boxes)), 1e9)
-    for p, hb in enumerate(heads):
+    centres = [(x + w / 2, y + h / 2) for x, y, w, h in face_boxes]
+    pairs = []
+    for p in range(n):
+        hb = head_box(keypoints[p])
         if hb is None:
             continue
         x, y, w, h = hb
-        centre = np.array([x + w / 2, y + h / 2])
-        d = np.linalg.norm(fc - centre, axis=1)
-        inside = (fc[:, 0] >= x) & (fc[:, 0] <= x + w) & (fc[:, 1] >= y) & (fc[:, 1] <= y + h)
-        cost[p, inside] = d[inside]
-    rows, cols = linear_sum_assignment(cost)
-    for r, c in zip(rows, cols, strict=True):
-        if cost[r, c] < 1e9:
-            out[int(r)] = int(c)
+        hx, hy = x + w / 2, y + h / 2
+        for j, (fx, fy) in enumerate(centres):
+            if x <= fx <= x + w and y <= fy <= y + h:
+                pairs.append((math.hypot(fx - hx, fy - hy), p, j))
+    used: set[int] = set()
+    for _, p, j in sorted(pairs):
+        if out[p] is None and j not in used:
+            out[p] = j
+            used.add(j)
     return out
