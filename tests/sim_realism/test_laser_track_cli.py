@@ -78,3 +78,21 @@ def test_tracking_raises_person_recall_on_a_real_sequence(data_dir: Path) -> Non
     single, tracked = figs["single"]["0.5"], figs["tracked"]["0.5"]
     assert tracked["recall"] > single["recall"]
     assert tracked["max_f1"] > 0.5
+
+
+def test_laser_track_reads_ros1_and_ros2_bags_alike(data_dir: Path, tmp_path: Path) -> None:
+    from bag_writers import write_bag
+
+    from sim_adapters.sim.realism.real_set import labelled_bag
+
+    scans = labelled_bag(data_dir / "positive_2_extracted.bag")[:30]
+    ranges = [ls.scan.ranges_m for ls in scans]
+    legs = [np.zeros((0, 2)) for _ in scans]
+    out = {}
+    for ros2 in (False, True):
+        bag = write_bag(tmp_path / ("b2" if ros2 else "b1.bag"), ranges, legs, ros2=ros2)
+        csv_path = tmp_path / f"t{int(ros2)}.csv"
+        assert main(["laser-track", str(bag), "--topic", "/scan", "--out", str(csv_path)]) == 0
+        out[ros2] = csv_path.read_text()
+    assert out[False] == out[True]
+    assert len(out[False].splitlines()) > 10  # the walking person is tracked

@@ -1,6 +1,8 @@
-"""Single-scan leg detection: segmentation, then GDIF or Arras features, then boosted trees.
+"""Single-scan leg detection: segmentation, then GDIF or Arras features (each optionally with
+the context features of :mod:`.laser_context`), then boosted trees.
 
-The shipped models (``skills/perception/data/laser_leg_{gdif,arras}.npz``, trained by
+The shipped models (``skills/perception/data/laser_leg_{gdif,arras,gdif_ctx,arras_ctx}.npz``,
+trained by
 ``athome laser-train``; command, split and seed in ``laser_leg_models.json`` beside them)
 score each segment of a scan; a segment scoring at least the model's threshold is a leg. The
 segmentation matches the one the models were trained on: :data:`.laser_segments.JUMP_M` on
