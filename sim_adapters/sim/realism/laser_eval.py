@@ -166,9 +166,30 @@ def evaluate(scans: list[LabelledScan], te: ClusterSamples, *, speed: bool = Tru
     )  # fmt: skip
     if speed:
         out["laser_gdif_ms_per_scan"] = speed_figure(scans)
+    out["laser_f1_leg_gdif"]["seed_tree_per_person"] = tree_person_figures(scans)
     if aids:
         out["laser_walking_aid_accuracy"] = aid_figure()
     return out
+
+
+def tree_person_figures(scans: list[LabelledScan]) -> dict[str, Any]:
+    """The seed's own person detector on the real test scans: the shipped walking-aid tree's
+    fused GDIF hypotheses (any person class) against each labelled person, max F1 and AP at
+    0.5 m and at the seed's 0.7 m."""
+    from skills.perception.laser.laser_aids import AidTree, detect_people
+    from skills.perception.laser.laser_legs import MODEL_DIR
+
+    tree = AidTree.load(MODEL_DIR)
+    ds, dxy, dsc = [], [], []
+    for si, ls in enumerate(scans):
+        sc = ls.scan
+        h = detect_people(sc.ranges_m, sc.angles_rad(), sc.range_min_m, sc.range_max_m, tree)
+        ds.append(np.full(h.score.shape[0], si))
+        dxy.append(h.xy_m)
+        dsc.append(h.score)
+    gt_xy, gt_scan = person_truth(scans)
+    d_scan, d_xy, d_sc = np.concatenate(ds), np.concatenate(dxy), np.concatenate(dsc)
+    return {f"{r:g}": _pr(d_scan, d_xy, d_sc, gt_scan, gt_xy, r) for r in (0.5, 0.7)}
 
 
 def aid_figure() -> dict[str, Any]:
