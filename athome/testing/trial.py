@@ -23,6 +23,7 @@ from athome.testing.assertions import TrialAssertions
 from athome.testing.scenarios import Scenario, write_scenario
 from executive import events as ev
 from executive.adapter import adapter_options, honour_trial
+from executive.record import prepare_record_dir
 from executive.registry import load_adapter, load_task, task_names
 from executive.runner import RunConfig, Runner, TrialResult
 from executive.task import TaskDefinition
@@ -289,8 +290,9 @@ def run_trial(
     ``scenario``: a shipped name, a file, a :class:`Scenario` object (e.g. from
     :func:`athome.testing.derive`; written to ``scenario.yaml`` in the record dir so the
     trial can be rerun), or None for the task's default. ``params`` override the scenario's
-    task parameters. ``record``: the record dir (a new temporary one if None; it must not
-    already hold a trace). The trial is always recorded: the trace is what a Trial reads.
+    task parameters. ``record``: the record dir (a new temporary one if None; refused with
+    a ValueError, as ``athome run --record``, if it holds a trace or report already). The
+    trial is always recorded: the trace is what a Trial reads.
     ``as_written``: run the scenario exactly as written; otherwise a task with randomised
     trials (a vocabulary) draws the trial from ``seed``, as ``athome run --seed`` does.
     ``faults``: names from :data:`executive.adapter.FAULT_NAMES` the adapter injects.
@@ -301,7 +303,7 @@ def run_trial(
     record = (
         Path(tempfile.mkdtemp(prefix=f"athome-{definition.name}-"))
         if record is None
-        else Path(record)
+        else prepare_record_dir(record)  # as --record: no old trace or report beside a new one
     )
     scenario_arg: Path | None
     if isinstance(scenario, Scenario):

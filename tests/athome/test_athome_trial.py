@@ -163,3 +163,13 @@ def test_written_scenarios_load_back_equal(tmp_path: Path) -> None:
     assert [p.id for p in at.without_person(load("apartment"), "host").people] == [
         "guest_1", "guest_2",
     ]  # fmt: skip
+
+
+@pytest.mark.parametrize("held", ["report.md", "trace.jsonl", "topview.png"])
+def test_a_record_dir_holding_a_run_is_refused_untouched(tmp_path: Path, held: str) -> None:
+    """As ``athome run --record``: run_trial recorded a new trace beside an old report.md."""
+    (tmp_path / held).write_text("an earlier run\n")
+    with pytest.raises(ValueError, match=f"already holds {held} of a recorded run"):
+        run_trial("inspection", seed=1, record=tmp_path)
+    assert sorted(p.name for p in tmp_path.iterdir()) == [held]
+    assert (tmp_path / held).read_text() == "an earlier run\n"
