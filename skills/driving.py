@@ -48,6 +48,11 @@ BASE_WAIT_S = 2.0
 BASE_MARGIN_M = 0.15
 """How much further off laser obstacles a path is planned once the base refused one [m] (a
 base whose obstacle check grows every return, as Nav2's footprint check with a padding does)."""
+HELD_UP_S = 5.0
+"""A robot driving a goal that has not moved for this long is held up [s] ..."""
+MOVED_M = 0.1
+TURNED_RAD = 0.3
+"""... moving meaning this far [m] or this much turning [rad]."""
 
 DriveState = Literal["running", "arrived"]
 
@@ -89,6 +94,8 @@ class SocialDriver:
         """When the driver began waiting for a blocked way to clear (None: not waiting)."""
         self._next_try_s = 0.0
         self._prior: LayeredCostmap | None = None
+        self._moved: tuple[float, float, float, float] | None = None
+        """``(t_s, x_m, y_m, theta_rad)`` when and where the robot last moved while driving."""
         self._costmap: LayeredCostmap | None = None
         self.handle: ActionHandle[None] | None = None
         self.goal: Pose2D | None = None
@@ -142,6 +149,7 @@ class SocialDriver:
             self.ctx.emit(NAV_FEEDBACK, {"state": "no_path", "message": plan.reason})
             return plan.reason
         self.waiting_since = None
+        self._moved = None
         self.path_m = thin_waypoints(plan.path_m)
         self.ctx.emit(
             NAV_PLAN,
@@ -169,6 +177,28 @@ class SocialDriver:
             return f"{why}; no new path: {plan.reason}"
         self.ctx.emit(NAV_FEEDBACK, {"state": "replanned", "message": why})
         return self.drive(self.goal, f"replan: {why}", plan, self._exclude)
+
+    def held_up_since(self, still_s: float = HELD_UP_S) -> float | None:
+        """Since when the robot is held up: waiting for a blocked way, or driving without
+        having moved (``MOVED_M``, ``TURNED_RAD``) for ``still_s``; None if it is not."""
+        if self.waiting_since is not None:
+            return self.waiting_since
+        if self._moved is None or self.ctx.now_s() - self._moved[0] < still_s:
+            return None
+        return self._moved[0]
+
+    def _note_motion(self) -> None:
+        base = self.ctx.robot.base
+        if base is None:
+            return
+        pose, now = base.pose(), self.ctx.now_s()
+        m = self._moved
+        if (
+            m is None
+            or math.hypot(pose.x_m - m[1], pose.y_m - m[2]) >= MOVED_M
+            or abs(math.remainder(pose.theta_rad - m[3], math.tau)) >= TURNED_RAD
+        ):
+            self._moved = (now, pose.x_m, pose.y_m, pose.theta_rad)
 
     def _map_has_path(self, goal: Pose2D) -> bool:
         """Whether the prior map alone (no laser, no people) has a way to ``goal``."""
@@ -220,6 +250,7 @@ class SocialDriver:
             return "not driving"
         if h.status is GoalStatus.ACTIVE:
             now = self.ctx.now_s()
+            self._note_motion()
             if h.message and h.message != self._base_message:
                 self._base_message = h.message
                 self._base_message_s = now

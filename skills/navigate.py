@@ -80,6 +80,8 @@ class NavigateTo(SkillBehaviour):
         self._handle: ActionHandle[None] | None = None
         self._failed: str | None = None
         self._asked_way_s = -math.inf
+        self._fell_back = False
+        self._planner = planner
 
     def on_setup(self) -> None:
         if isinstance(self.target, str):
@@ -99,6 +101,7 @@ class NavigateTo(SkillBehaviour):
              "target": self.target if isinstance(self.target, str) else None},
         )  # fmt: skip
         self._failed = None
+        self.planner, self._fell_back = self._planner, False
         if self.planner == "base":
             self._handle = self.track(
                 self.parts.base.navigate_to(goal, self.tolerance_m, self.tolerance_rad)
@@ -130,13 +133,24 @@ class NavigateTo(SkillBehaviour):
             return None
         if state == "arrived":
             return self._finish("SUCCEEDED", "goal reached")
+        if not self._fell_back and self.goal is not None and "stayed blocked" not in state:
+            # The social path keeps failing (the base stopped or got stuck): hand the goal to
+            # the base's own planner once, which plans around what its laser sees.
+            self._fell_back = True
+            self.driver.cancel()
+            self.ctx.emit(events.NAV_FEEDBACK, {"state": "base_planner", "message": state})
+            self.planner = "base"
+            self._handle = self.track(
+                self.parts.base.navigate_to(self.goal, self.tolerance_m, self.tolerance_rad)
+            )
+            return None
         return self._finish("FAILED", state)
 
     def _ask_for_way(self) -> None:
-        """While the driver waits for a blocked way, ask (every ``ASK_WAY_PERIOD_S``) that it
-        be cleared, if the robot can speak."""
+        """While the robot is held up (waiting for a blocked way, or not moving), ask every
+        ``ASK_WAY_PERIOD_S`` that the way be cleared, if the robot can speak."""
         assert self.driver is not None
-        since = self.driver.waiting_since
+        since = self.driver.held_up_since()
         if since is None:
             self._asked_way_s = -math.inf
             return

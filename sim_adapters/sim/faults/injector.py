@@ -10,6 +10,8 @@ on the robot side, and its messages name no fault:
   for a while (people and the laser see it; the robot's prior map does not);
 - ``nav_failures``: some navigation goals are aborted by the base's controller soon after they
   are sent (never more than a few in a row);
+- ``swapped_seats``: after the planned time, once every guest who came is seated, the first
+  guest swaps seats with the host;
 - ``seat_taken``: when the robot points at a free seat for the planned guest, a visitor sits on
   it at once (a simplification: the visitor appears seated);
 - ``camera_dropout``, ``laser_bursts``: sensor wrappers (:mod:`.sensors`).
@@ -35,7 +37,12 @@ from sim_adapters.sim.faults.scenario_edits import BLOCKER_SUFFIX, VISITOR_ID, g
 from sim_adapters.sim.faults.sensors import BurstyLaser, FrozenFrames
 from sim_adapters.sim.robot import SimBase, SimRobot
 from sim_adapters.sim.scenario.schema import PersonSpec
-from sim_adapters.sim.scenario.steps import GoToStep, WaitForRobotToSayStep, WaitStep
+from sim_adapters.sim.scenario.steps import (
+    GoToStep,
+    SwapSeatsStep,
+    WaitForRobotToSayStep,
+    WaitStep,
+)
 
 if TYPE_CHECKING:
     from sim_adapters.sim.people import Person
@@ -69,7 +76,11 @@ class FaultInjector:
         self._watch: list[tuple[Person, int, str, dict[str, Any]]] = []
         """``(person, step index, fault, data)``: note the fault once the person's script is
         past that step."""
-        self._watch_swap()
+        self._swap_done = plan.swap_delay_s is None or not self._guest_ids
+        arrivals = [
+            st.t_s or 0.0 for p in guests(world.scenario) for st in p.script if st.do == "arrive"
+        ]
+        self._swap_at_s = max(arrivals, default=0.0) + (plan.swap_delay_s or 0.0)
         self._away: tuple[Person, int, int] | None = None
         """The walking-away guest and the script steps (first, last) they are away in."""
         if plan.silent_guest is not None or plan.walk_away_guest is not None:
@@ -123,15 +134,25 @@ class FaultInjector:
         self._note("silent_guest", person=person.id, ignored=self._silenced)
         return False
 
-    def _watch_swap(self) -> None:
-        if self.plan.swap_delay_s is None or not self._guest_ids:
+    def _step_swap(self, t: float) -> None:
+        """Once the swap time has come and every guest who arrived is seated, the first guest
+        gets up and swaps seats with the host (a step added to the end of their script)."""
+        w, plan = self.world, self.plan
+        assert plan.swap_delay_s is not None
+        if t < self._swap_at_s:
             return
-        first = self.world.person(self._guest_ids[0])
-        at = [i for i, s in enumerate(first.spec.script) if s.do == "swap_seats"]
-        if at:
-            self._watch.append(
-                (first, at[-1], "swapped_seats", {"with": first.spec.script[at[-1]].with_})
-            )
+        gs = [w.person(g) for g in self._guest_ids]
+        host = next((p for p in w.people if p.spec.role == "host"), None)
+        first = gs[0]
+        if host is None or first.seat is None or host.seat is None or not first.finished:
+            return
+        if any(g.present and g.seat is None for g in gs):
+            return
+        step = SwapSeatsStep.model_validate({"do": "swap_seats", "with": host.id})
+        first.spec = first.spec.model_copy(update={"script": (*first.spec.script, step)})
+        first.finished = False
+        self._swap_done = True
+        self._watch.append((first, len(first.spec.script) - 1, "swapped_seats", {"with": host.id}))
 
     # ------------------------------------------------------------------ walking away
     def _plan_walk_away(self, guest_id: str) -> None:
@@ -269,6 +290,8 @@ class FaultInjector:
             self._step_aborts(t)
         if not self._seat_done:
             self._step_seat()
+        if not self._swap_done:
+            self._step_swap(t)
         if not self._block_done and self._doors:
             self._step_doorways(t)
 

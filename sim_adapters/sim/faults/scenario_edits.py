@@ -8,7 +8,6 @@ added here (a doorway's blocker, a visitor) is on the map the robot is given.
   open *blocker* (a door named ``<door>_blocked`` on the same line); the injector closes one
   while the robot nears it.
 - ``seat_taken``: a passive visitor, not in the arena until the injector seats them.
-- ``swapped_seats``: the first guest's script ends with swapping seats with the host.
 """
 
 from __future__ import annotations
@@ -71,30 +70,11 @@ def edit_scenario(scenario: Scenario, plan: FaultPlan) -> Scenario:
             update={"doors": (*scenario.arena.doors, *blockers)}
         )
     people = list(scenario.people)
-    if plan.swap_delay_s is not None:
-        people = _swap(scenario, people, plan.swap_delay_s)
     if plan.seat_taken_guest is not None:
         people.append(_visitor())
     if people != list(scenario.people):
         update["people"] = tuple(people)
     return scenario.model_copy(update=update) if update else scenario
-
-
-def _swap(scenario: Scenario, people: list[PersonSpec], delay_s: float) -> list[PersonSpec]:
-    gs, h = guests(scenario), host(scenario)
-    if not gs or h is None or not any(s.do == "sit" for s in gs[0].script):
-        return people
-    arrivals = [s.t_s or 0.0 for g in gs for s in g.script if s.do == "arrive"]
-    at = max(arrivals, default=0.0) + delay_s
-    first = gs[0]
-    steps = [*first.script, _step({"do": "wait_until", "t_s": at}),
-             _step({"do": "swap_seats", "with": h.id})]  # fmt: skip
-    edited = first.model_copy(update={"script": tuple(steps)})
-    return [edited if p.id == first.id else p for p in people]
-
-
-def _step(data: dict[str, Any]) -> Any:
-    return PersonSpec.model_validate({**_VISITOR, "id": "x", "script": [data]}).script[0]
 
 
 _VISITOR: dict[str, Any] = {

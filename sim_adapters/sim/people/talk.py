@@ -90,14 +90,27 @@ class WaitForRobotRunner(StepRunner):
         else:
             cx, cy, _ = host.place_xyth(self.step.near)
         v, w = host.robot_speed()
-        near = math.hypot(rx - cx, ry - cy) <= self.step.within_m
+        d = math.hypot(rx - cx, ry - cy)
+        near = d <= self.step.within_m
         still = abs(v) <= STILL_LINEAR_MPS and abs(w) <= STILL_ANGULAR_RADPS
+        if near and still and self.step.near == "me" and _robot_busy_with_another(p, host, d):
+            near = False  # the robot is attending to someone standing nearer: wait your turn
         if not (near and still):
             self.still_since = None
             return False
         if self.still_since is None:
             self.still_since = host.t_s
         return host.t_s - self.still_since >= self.step.still_for_s - 1e-9
+
+
+def _robot_busy_with_another(p: Person, host: PeopleHost, distance_m: float) -> bool:
+    """Whether another standing person is nearer the robot than ``p`` (``distance_m`` away)."""
+    rx, ry, _ = host.robot_xyth()
+    for a in host.walk_agents(p.id, rx, ry):
+        d = math.hypot(a.x_m - rx, a.y_m - ry)
+        if 0.05 < d < distance_m:  # (the robot itself, when listed, is at distance 0)
+            return True
+    return False
 
 
 class WaitForRobotToSayRunner(StepRunner):

@@ -104,7 +104,9 @@ class CloseDoorStep(StepModel):
 
 class WaitForRobotStep(StepModel):
     """Wait until the robot is within ``within_m`` of ``near`` (a location or ``me``, the
-    person) and has stayed there, nearly still, for ``still_for_s``."""
+    person) and has stayed there, nearly still, for ``still_for_s``. With ``me``, a robot
+    attending to another standing person nearer to it does not count (a guest arriving
+    while the robot talks with the previous one waits their turn)."""
 
     do: Literal["wait_for_robot"]
     near: Name
