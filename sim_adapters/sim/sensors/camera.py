@@ -250,9 +250,9 @@ class CameraSensor:
             rgb_rows.append(caps.rgb * gain)
             if look.style.hair_style == "long":
                 hair = long_hair_capsules(centre, radius, forward, up)
-                a_rows.append(np.array([h[0] for h in hair]))
-                b_rows.append(np.array([h[1] for h in hair]))
-                r_rows.append(np.array([h[2] for h in hair]))
+                a_rows.append(hair[:, 0:3])
+                b_rows.append(hair[:, 3:6])
+                r_rows.append(hair[:, 6])
                 rgb_rows.append(np.tile(np.asarray(pr.hair_rgb, dtype=np.float64) * gain,
                                         (len(hair), 1)))  # fmt: skip
             folds.append(look.folds)

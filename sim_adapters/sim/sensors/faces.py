@@ -142,19 +142,24 @@ LONG_HAIR_CAPSULES = 3
 
 def long_hair_capsules(
     centre_m: np.ndarray, radius_m: float, forward: np.ndarray, up: np.ndarray
-) -> list[tuple[np.ndarray, np.ndarray, float]]:
-    """Capsules ``(a, b, radius)`` of long hair: down both sides and the back of the head."""
+) -> np.ndarray:
+    """Capsules ``(3, 7)`` ``[a xyz, b xyz, radius]`` of long hair: down both sides and the
+    back of the head (plain floats: three 3-vectors cost more in numpy than in Python)."""
     r = radius_m
-    left = _cross(up, forward)
-    out = []
+    c = centre_m.tolist()
+    f = forward.tolist()
+    u = up.tolist()
+    lf = _cross(up, forward).tolist()
+    rows = []
     for side in (-1.0, 1.0):
-        a = centre_m + r * (-0.25 * forward + side * 0.72 * left + 0.15 * up)
-        b = centre_m + r * (-0.45 * forward + side * 0.8 * left - 1.7 * up)
-        out.append((a, b, 0.38 * r))
-    a = centre_m + r * (-0.55 * forward + 0.2 * up)
-    b = centre_m + r * (-0.85 * forward - 1.9 * up)
-    out.append((a, b, 0.55 * r))
-    return out
+        ka, kb = side * 0.72, side * 0.8
+        a = [c[i] + r * (-0.25 * f[i] + ka * lf[i] + 0.15 * u[i]) for i in range(3)]
+        b = [c[i] + r * (-0.45 * f[i] + kb * lf[i] - 1.7 * u[i]) for i in range(3)]
+        rows.append([*a, *b, 0.38 * r])
+    a = [c[i] + r * (-0.55 * f[i] + 0.2 * u[i]) for i in range(3)]
+    b = [c[i] + r * (-0.85 * f[i] - 1.9 * u[i]) for i in range(3)]
+    rows.append([*a, *b, 0.55 * r])
+    return np.array(rows)
 
 
 TEXTURE_PX = 64

@@ -208,8 +208,7 @@ class _Buffers:
     """Per-frame work arrays, allocated once (fresh large arrays cost page faults)."""
 
     def __init__(self, h: int, w: int) -> None:
-        self.ids = np.zeros((h, w), dtype=np.intp)
-        self.static_ids = np.zeros((h, w), dtype=np.intp)
+        self.ids = np.zeros((h, w), dtype=np.intp)  # the arena's surfaces (people: not here)
         self.static_depth = np.zeros((h, w), dtype=np.float32)
         self.i1 = np.zeros((h, w), dtype=np.intp)
         self.depth = np.zeros((h, w), dtype=np.float32)
@@ -319,13 +318,11 @@ class Renderer:
             rays = self._pixel_rays(view.tilt_rad, float(view.position_m[2]))
             self._background(view, rays)
             self._objects(view)
-            np.copyto(b.static_ids, b.ids)
             np.copyto(b.static_depth, b.depth)
             np.take(self._absorbs_lut, b.ids, out=b.static_absorbs, mode="clip")
             self._static_lut = self._frame_colours(view)
             self._static_key = key
         else:
-            np.copyto(b.ids, b.static_ids)
             np.copyto(b.depth, b.static_depth)
         px = self._drawer.draw(view.position_m, view.rotation, people, b.depth, b.person)
         # Colours: packed RGBA, one 4-byte gather per pixel.

@@ -106,13 +106,14 @@ class PeopleDrawer:
         pb = (caps.b_m - c[None, :]) @ rot
         za, zb = pa[:, 2], pb[:, 2]
         keep = np.maximum(za, zb) > NEAR_M
-        with np.errstate(divide="ignore", invalid="ignore"):
-            ta = np.clip((NEAR_M - za) / (zb - za), 0.0, 1.0)[:, None]
-            tb = np.clip((NEAR_M - zb) / (za - zb), 0.0, 1.0)[:, None]
-        pa, pb = (
-            np.where((za < NEAR_M)[:, None], pa + ta * (pb - pa), pa),
-            np.where((zb < NEAR_M)[:, None], pb + tb * (pa - pb), pb),
-        )
+        if float(min(za.min(), zb.min())) < NEAR_M:  # clip ends behind the near plane
+            with np.errstate(divide="ignore", invalid="ignore"):
+                ta = np.clip((NEAR_M - za) / (zb - za), 0.0, 1.0)[:, None]
+                tb = np.clip((NEAR_M - zb) / (za - zb), 0.0, 1.0)[:, None]
+            pa, pb = (
+                np.where((za < NEAR_M)[:, None], pa + ta * (pb - pa), pa),
+                np.where((zb < NEAR_M)[:, None], pb + tb * (pa - pb), pb),
+            )
         za, zb = np.maximum(pa[:, 2], NEAR_M), np.maximum(pb[:, 2], NEAR_M)
         uax, uay = k.fx_px * pa[:, 0] / za + k.cx_px, k.fy_px * pa[:, 1] / za + k.cy_px
         ubx, uby = k.fx_px * pb[:, 0] / zb + k.cx_px, k.fy_px * pb[:, 1] / zb + k.cy_px
@@ -130,26 +131,28 @@ class PeopleDrawer:
         # tapered hull (quad + two end discs), all in 1/16 px.
         seg_px = np.hypot(ubx - uax, uby - uay)
         inv_seg = 1.0 / np.maximum(seg_px, 1e-9)
-        nx, ny = -(uby - uay) * inv_seg, (ubx - uax) * inv_seg  # unit normal in the image
-        quads = np.rint(
-            np.stack(
-                [
-                    np.column_stack([uax + nx * ra, uay + ny * ra]),
-                    np.column_stack([ubx + nx * rb, uby + ny * rb]),
-                    np.column_stack([ubx - nx * rb, uby - ny * rb]),
-                    np.column_stack([uax - nx * ra, uay - ny * ra]),
-                ],
-                axis=1,
-            )
-            * _FIXED
-        ).astype(np.int32)
         rmax = np.maximum(ra, rb)
         kind = np.where(seg_px < 0.5, 0, np.where(np.abs(ra - rb) < 0.15 * rmax, 1, 2))
+        quads = None
+        if (kind[idx] == 2).any():
+            nx, ny = -(uby - uay) * inv_seg, (ubx - uax) * inv_seg  # unit normal in the image
+            quads = np.rint(
+                np.stack(
+                    [
+                        np.stack([uax + nx * ra, uay + ny * ra], axis=1),
+                        np.stack([ubx + nx * rb, uby + ny * rb], axis=1),
+                        np.stack([ubx - nx * rb, uby - ny * rb], axis=1),
+                        np.stack([uax - nx * ra, uay - ny * ra], axis=1),
+                    ],
+                    axis=1,
+                )
+                * _FIXED
+            ).astype(np.int32)
         order = idx[np.argsort(-(za[idx] + zb[idx]), kind="stable")]
-        fa = np.rint(np.column_stack([uax, uay])[order] * _FIXED).astype(np.int64).tolist()
-        fb = np.rint(np.column_stack([ubx, uby])[order] * _FIXED).astype(np.int64).tolist()
+        ends = np.rint(np.stack([uax, uay, ubx, uby], axis=1)[order] * _FIXED).astype(np.int64)
+        fa, fb = ends[:, 0:2].tolist(), ends[:, 2:4].tolist()
         thick = np.maximum(1, np.rint(ra + rb)).astype(np.int64)[order].tolist()
-        r16 = np.maximum(1, np.rint(np.column_stack([ra, rb, rmax]) * _FIXED)).astype(np.int64)
+        r16 = np.maximum(1, np.rint(np.stack([ra, rb, rmax], axis=1) * _FIXED)).astype(np.int64)
         rows = zip(order.tolist(), kind[order].tolist(), fa, fb, thick, r16[order].tolist(),
                    strict=True)  # fmt: skip
         for i, kd, a0, a1, th, (r0, r1, rm) in rows:
@@ -158,6 +161,7 @@ class PeopleDrawer:
             elif kd == 1:
                 cv2.line(pid, a0, a1, i + 1, th, cv2.LINE_8, _SHIFT)
             else:
+                assert quads is not None
                 cv2.fillConvexPoly(pid, quads[i], i + 1, cv2.LINE_8, _SHIFT)
                 cv2.circle(pid, a0, r0, i + 1, -1, cv2.LINE_8, _SHIFT)
                 cv2.circle(pid, a1, r1, i + 1, -1, cv2.LINE_8, _SHIFT)
@@ -191,12 +195,13 @@ class PeopleDrawer:
         d_flat = depth.reshape(-1)
         vis = zp < np.take(d_flat, flat)
         np.copyto(person, self._mask)
-        if not bool(vis.all()):
+        hidden = not bool(vis.all())
+        if hidden:  # shaded below with the rest (elementwise), then left out
             person.reshape(-1)[flat[~vis]] = False
             keep_px = np.flatnonzero(vis)
-            flat, ci, zp, bulge = flat[keep_px], ci[keep_px], zp[keep_px], bulge[keep_px]
-            ex, ey, tt = ex[keep_px], ey[keep_px], tt[keep_px]
-        d_flat[flat] = zp
+            d_flat[flat[keep_px]] = zp[keep_px]
+        else:
+            d_flat[flat] = zp
         # Shade: round across, lit from the image's left, creased cloth (and, per capsule in
         # the colour table, darker lower down).
         cloth = np.stack(
@@ -231,4 +236,7 @@ class PeopleDrawer:
         level = shade.astype(np.intp)
         np.clip(level, 0, SHADE_LEVELS - 1, out=level)
         level += ci * SHADE_LEVELS
-        return PeoplePixels(flat, np.take(table32, level), ci)
+        colour = np.take(table32, level)
+        if hidden:
+            return PeoplePixels(flat[keep_px], colour[keep_px], ci[keep_px])
+        return PeoplePixels(flat, colour, ci)
