@@ -10,9 +10,11 @@ which dlib reports 99.38 % accuracy on the LFW pairs benchmark. Above it the fac
 new automatic label, so the next sighting of the same stranger matches it.
 
 The same matching is used by ``athome describe --known DIR`` (one sub-folder of photos per
-person) and by the robot (:meth:`world_model.people.PeopleModel.known_faces` builds a gallery
-from the named tracks' face sets). Encodings are plain vectors: any encoder of fixed
-dimension works, with its own threshold.
+person) and by the robot (:func:`known_faces` builds a gallery from the people model's named
+tracks' face sets; the tracker's own face score is the seed's share of a track's face set,
+:func:`world_model.appearance.face_share`, and every face a track is updated with joins its
+set: the automatic enrolment of the people it tracks). Encodings are plain vectors: any
+encoder of fixed dimension works, with its own threshold.
 """
 
 from __future__ import annotations
@@ -23,6 +25,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from world_model.appearance import FACE_MATCH_DISTANCE
+from world_model.people import PeopleModel
 
 UNKNOWN = "unknown"
 """The name reported for a face that matches nobody."""
@@ -159,3 +162,12 @@ class FaceGallery:
                 f"face encoding of dimension {vec.size}; this gallery holds dimension {self._dim}"
             )
         return vec
+
+
+def known_faces(model: PeopleModel, match_distance: float = FACE_MATCH_DISTANCE) -> FaceGallery:
+    """A gallery of the named people in ``model``, each with their track's face set."""
+    gallery = FaceGallery(match_distance, max_per_identity=max(1, model.max_face_embeddings))
+    for track in model.all():
+        if track.name is not None and track.name != UNKNOWN:
+            gallery.enrol_all(track.name, track.face_embeddings)
+    return gallery

@@ -72,3 +72,16 @@ def test_gallery_keeps_the_latest_encodings() -> None:
     for x in (5.0, 1.0, 1.1):
         g.enrol("ann", _vec(x))
     assert g.match(_vec(5.0)).name == UNKNOWN  # the first encoding was dropped
+
+
+def test_known_faces_of_the_people_model_are_its_named_tracks() -> None:
+    from world_model import PeopleModel, PersonObservation, Pose2D
+    from world_model.face_gallery import known_faces
+
+    model = PeopleModel()
+    ann = model.add(PersonObservation(pose=Pose2D(0, 0), face_embedding=_vec(1.0)), 0.0)
+    model.add(PersonObservation(pose=Pose2D(2, 0), face_embedding=_vec(0.0, 1.0)), 0.0)
+    model.identify(ann.id, name="Ann", t_s=0.1)
+    g = known_faces(model)
+    assert g.names == ["Ann"]  # the unnamed track is not in the gallery
+    assert g.match(_vec(0.9)).name == "Ann" and g.match(_vec(0.0, 1.0)).name == UNKNOWN
