@@ -105,6 +105,7 @@ class SocialDriver:
         self._exclude: tuple[int, ...] = ()
         self._base_message = ""
         self._base_message_s = 0.0
+        self._kept_off = False
 
     # ------------------------------------------------------------------ costmap
     @property
@@ -139,7 +140,7 @@ class SocialDriver:
         """Plan (unless ``plan`` is given) and send the path; the failure reason, or None."""
         self.cancel()
         if why == "start":
-            self.costmap.obstacle_grow_m = 0.0
+            self.costmap.obstacle_grow_m, self._kept_off = 0.0, False
         self.goal, self._exclude = goal, exclude_ids
         plan = plan if plan is not None else self.plan(goal, exclude_ids)
         if not plan.ok:
@@ -258,14 +259,22 @@ class SocialDriver:
             if (
                 self._base_message.startswith("waiting")
                 and now - self._base_message_s >= BASE_WAIT_S
-                and self.costmap.obstacle_grow_m < BASE_MARGIN_M
+                and not self._kept_off
+                and self.goal is not None
             ):
-                # the base will not drive this close to what its laser sees: keep further off
+                # the base will not drive this close to what its laser sees: keep further off,
+                # if a path does so (else the base waits on, then fails and we plan again)
+                self._kept_off = True
                 self.costmap.obstacle_grow_m = BASE_MARGIN_M
-                failed = self.replan(f"the base waits ({self._base_message})")
-                if failed is not None and self.replans >= self.max_replans:
-                    return failed
-                return "running"
+                plan = self.plan(self.goal, self._exclude)
+                if not plan.ok or self.replans >= self.max_replans:
+                    self.costmap.obstacle_grow_m = 0.0
+                    return "running"
+                self.replans += 1
+                why = f"the base waits ({self._base_message})"
+                self.ctx.emit(NAV_FEEDBACK, {"state": "replanned", "message": why})
+                failed = self.drive(self.goal, f"replan: {why}", plan, self._exclude)
+                return "running" if failed is None else failed
             if now - self._last_check_s >= self.check_period_s:
                 self._last_check_s = now
                 blocked = self.blocked_ahead()

@@ -115,6 +115,67 @@ class GoToGuest(NavigateTo):
         super().start()
 
 
+GROUP_NEAR_M = 2.8
+"""Everyone to be introduced should be within this of the robot [m] (heard clearly, and far
+enough apart as seen from the robot to look at one of them)."""
+GROUP_STAND_M = 1.6
+"""How far from the middle of the group the robot stands when it has to move closer [m]."""
+GROUP_MOVE_M = 0.5
+"""Shorter moves are not worth it (a guest still sitting down would follow the robot) [m]."""
+
+
+class ApproachGroup(NavigateTo):
+    """Before introducing guest ``index``: if anyone to introduce (the host, the guests so
+    far, from their tracks) is farther than :data:`GROUP_NEAR_M`, drive to
+    :data:`GROUP_STAND_M` from the middle of them, facing it; else stay."""
+
+    def __init__(self, ctx: TaskContext, state: Reception, index: int) -> None:
+        super().__init__(ctx, Pose2D(0.0, 0.0, 0.0), name="Go near everyone",
+                         tolerance_m=0.3)  # fmt: skip
+        self.state, self.index = state, index
+        self._stay = True
+
+    def start(self) -> None:
+        pose = self.parts.base.pose()
+        self.target, self._stay = pose, True
+        people = [self.state.host, *self.state.guests[: self.index + 1]]
+        heads = [h for h in (head_of(self.ctx, p) for p in people) if h is not None]
+        if heads:
+            far = max(math.hypot(h.x_m - pose.x_m, h.y_m - pose.y_m) for h in heads)
+            cx = sum(h.x_m for h in heads) / len(heads)
+            cy = sum(h.y_m for h in heads) / len(heads)
+            dx, dy = pose.x_m - cx, pose.y_m - cy
+            d = math.hypot(dx, dy)
+            if far > GROUP_NEAR_M and d > GROUP_STAND_M + GROUP_MOVE_M:
+                x, y = cx + dx / d * GROUP_STAND_M, cy + dy / d * GROUP_STAND_M
+                self.target, self._stay = Pose2D(x, y, math.atan2(-dy, -dx)), False
+        if not self._stay:
+            super().start()
+
+    def step(self) -> ExecutionResult | None:
+        if self._stay:
+            return ExecutionResult.success("everyone is near enough")
+        return super().step()
+
+
+class StepBack(NavigateTo):
+    """After the introductions: back to ``place`` if :class:`ApproachGroup` moved the robot
+    (near seated people the way out may be too narrow for the base)."""
+
+    def __init__(self, ctx: TaskContext, approach: ApproachGroup, place: str) -> None:
+        super().__init__(ctx, place, name="Step back from the group")
+        self.approach = approach
+
+    def start(self) -> None:
+        if not self.approach._stay:
+            super().start()
+
+    def step(self) -> ExecutionResult | None:
+        if self.approach._stay:
+            return ExecutionResult.success("did not move to the group")
+        return super().step()
+
+
 FOLLOWER_BACK_M = 1.0
 """A guest who follows walks about this far behind the robot along its path [m]."""
 

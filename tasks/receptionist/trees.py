@@ -8,8 +8,8 @@ what differs between years is a subtree chosen here by name, never a flag inside
 - ``learn``: name and drink (2025: and interest); confirmation questions except in 2026.
 - ``guide``: to the living room, looking where it goes.
 - ``seat``: look at the seats, point at one seen free, watch the guest sit on it.
-- ``introduce``: to everyone present with name and drink, looking at the person introduced to
-  (and the reverse, looking at the guest).
+- ``introduce``: to everyone present with name and drink (first moving closer when someone is
+  far), looking at the person introduced to (and the reverse, looking at the guest).
 """
 
 from __future__ import annotations
@@ -31,6 +31,7 @@ from skills.speech import Say
 from tasks.receptionist.params import ReceptionistParams
 from tasks.receptionist.state import Person, Reception, head_of
 from tasks.receptionist.steps import (
+    ApproachGroup,
     AskGuest,
     FaceFollower,
     FindFollower,
@@ -40,6 +41,7 @@ from tasks.receptionist.steps import (
     LookAtSpot,
     PointAtSpot,
     SayNow,
+    StepBack,
     WatchDoor,
     WatchSeatTaken,
     descriptions,
@@ -255,9 +257,14 @@ def seat(ctx: TaskContext, st: Reception, i: int, p: ReceptionistParams) -> Beha
 
 def introduce(ctx: TaskContext, st: Reception, i: int, p: ReceptionistParams) -> Behaviour:
     """Introduce guest ``i`` to everyone present, and everyone present to the guest."""
-    steps: list[Behaviour] = [optional(FindHost(ctx, st, p.room))]
+    approach = ApproachGroup(ctx, st, i)
+    steps: list[Behaviour] = [
+        optional(FindHost(ctx, st, p.room)),
+        optional(while_moving(ctx, approach)),
+    ]
     for k, other in enumerate(st.present_before(i)):
         steps.append(_introduce_pair(ctx, st, lambda i=i: st.guest(i), other, f"{i + 1}.{k}"))
+    steps.append(optional(while_moving(ctx, StepBack(ctx, approach, p.living_room))))
     return sequence(f"Introduce guest {i + 1}", *steps)
 
 
