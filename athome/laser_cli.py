@@ -157,10 +157,11 @@ def train(data_dir: Path, out_dir: Path, seed: int, command: str) -> dict[str, A
 
 def _handle(args: argparse.Namespace) -> int:
     from executive.bags import BagError
-    from executive.cli import EXIT_USAGE, CliError
+    from executive.cli import EXIT_USAGE, CliError, check_seed
     from sim_adapters.sim.realism.real_set import find_data_dir
     from skills.perception.laser.laser_legs import MODEL_DIR
 
+    check_seed(args.seed)
     data = args.data or find_data_dir(Path(__file__).resolve().parents[1])
     if data is None or not Path(data).is_dir():
         raise CliError(f"laser-train: no recordings directory {data or 'shared/data/leg_tracker'}",

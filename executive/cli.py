@@ -52,6 +52,13 @@ class CliError(Exception):
         self.code = code
 
 
+def check_seed(seed: int) -> int:
+    """``seed`` if it is a valid ``--seed`` (0 to :data:`MAX_SEED`), else CliError (exit 2)."""
+    if not 0 <= seed <= MAX_SEED:
+        raise CliError(f"--seed must be between 0 and {MAX_SEED}, got {seed}", EXIT_USAGE)
+    return seed
+
+
 def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(
         prog="athome", description="Behaviour-tree task executive for RoboCup@Home robots."
@@ -196,8 +203,7 @@ def cmd_run(args: argparse.Namespace) -> int:
             f"got {args.tick_hz:g}",
             EXIT_USAGE,
         ) from exc
-    if not 0 <= args.seed <= MAX_SEED:
-        raise CliError(f"--seed must be between 0 and {MAX_SEED}, got {args.seed}", EXIT_USAGE)
+    check_seed(args.seed)
     try:
         faults = parse_faults(args.faults)
     except FaultsError as exc:

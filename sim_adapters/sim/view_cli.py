@@ -31,9 +31,10 @@ def register(subparsers: Any) -> None:
 
 def _handle(args: argparse.Namespace) -> int:
     from executive.adapter import AdapterError, ScenarioError
-    from executive.cli import EXIT_USAGE, CliError
+    from executive.cli import EXIT_USAGE, CliError, check_seed
     from sim_adapters.sim.view import write_views
 
+    check_seed(args.seed)
     if not (math.isfinite(args.at) and 0.0 <= args.at <= MAX_AT_S):
         raise CliError(f"--at must be a time from 0 to {MAX_AT_S:g} s, got {args.at}", EXIT_USAGE)
     problem = _unwritable(args.out)

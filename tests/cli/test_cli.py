@@ -162,3 +162,22 @@ def test_a_named_pipe_as_input_is_refused_not_waited_on(tmp_path: Path, command:
     assert out.stderr.strip() == f"athome: error: {fifo}: is a named pipe (FIFO), not " + (
         "an image" if command == "describe" else "a scenario file"
     )
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ("sim-view", "apartment_inspection", "--out", "{tmp}/views", "--seed", "-1"),
+        ("laser-train", "--data", "{tmp}", "--out", "{tmp}/models", "--seed", "-1"),
+        ("sim-view", "apartment_inspection", "--out", "{tmp}/views", "--seed", str(2**63)),
+    ],
+    ids=["sim-view", "laser-train", "sim-view-huge"],
+)
+def test_a_seed_out_of_range_is_one_line_and_exit_2(tmp_path: Path, args: tuple[str, ...]) -> None:
+    """As ``athome run --seed -1``: sim-view said so with exit 1, laser-train printed
+    "ValueError: expected non-negative integer" (exit 1) without naming --seed."""
+    out = athome(*(a.format(tmp=tmp_path) for a in args), timeout_s=60.0)
+    assert out.returncode == 2, out.stderr
+    assert out.stderr.strip().startswith("athome: error: --seed must be between 0 and ")
+    assert len(out.stderr.strip().splitlines()) == 1
+    assert sorted(p.name for p in tmp_path.iterdir()) == []
