@@ -12,7 +12,9 @@ image, adds its encoding to the track's face set through the tracker: the set th
 face score matches against, and what a :class:`~world_model.face_gallery.FaceGallery` of the
 named people is made from), and words the sentence
 (:func:`~skills.perception.camera.description.describe_sentence`) with the track's name and
-where the person is in the semantic map ("sitting on the sofa").
+where the person is in the semantic map ("sitting on the sofa") and, when others were seen
+in front of the robot in the last :data:`SIDE_RECENT_S`, on which side of them ("Charlie is
+the person on the left, ...").
 """
 
 from __future__ import annotations
@@ -33,6 +35,7 @@ from skills.perception.camera.description import (
     PersonDescription,
     describe_sentence,
     fuse_description,
+    side_of,
 )
 from skills.perception.camera.head_traits import hair_colour, stature_m
 from skills.perception.camera.percept import PerceptionConfig, PersonPercept
@@ -52,6 +55,9 @@ NEAR_FURNITURE_M = 1.2
 """A person this close to a piece's centre is "near" it [m]."""
 REAIM_M = 0.3
 """The head is turned again when the person has moved this far [m]."""
+SIDE_RECENT_S = 3.0
+"""People seen this recently (in front of the robot) are the others "on the left" is said
+among [s]."""
 
 
 def where_phrase(places: SemanticMap, pose: Pose2D) -> str | None:
@@ -94,6 +100,7 @@ class DescribeGuest(PerceivingSkill):
         *,
         frames: int = 5,
         face_encoder: FaceEncoder | None = None,
+        mention_side: bool = True,
         name: str = "Describe the guest",
         timeout_s: float = 20.0,
     ) -> None:
@@ -103,6 +110,7 @@ class DescribeGuest(PerceivingSkill):
             raise ValueError(f"DescribeGuest: frames must be >= {MIN_FRAMES}, got {frames}")
         self.who = who
         self.frames = frames
+        self.mention_side = mention_side
         self.description: PersonDescription | None = None
         self.sentence: str | None = None
         self.faces_enrolled = 0
@@ -209,11 +217,28 @@ class DescribeGuest(PerceivingSkill):
         self.faces_enrolled = sum(p.face is not None for p in self._percepts)
         self.description = desc
         where = where_phrase(self.ctx.world.places, target.pose)
-        self.sentence = describe_sentence(desc, name=target.name, where=where)
+        side = self._side(target) if self.mention_side else None
+        self.sentence = describe_sentence(desc, name=target.name, where=where, side=side)
         self.ctx.emit(events.PERCEPTION, {"what": "description", "track": target.id,
                                           "traits": desc.traits(), "sentence": self.sentence,
                                           "faces_enrolled": self.faces_enrolled})  # fmt: skip
         return ExecutionResult.success(self.sentence)
+
+    def _side(self, target: PersonTrack) -> str | None:
+        """Where the person is among the others seen just now in front of the robot."""
+        base = self.ctx.robot.base
+        if base is None:
+            return None
+        pose, since = base.pose(), self.ctx.now_s() - SIDE_RECENT_S
+
+        def bearing(t: PersonTrack) -> float:
+            a = math.atan2(t.pose.y_m - pose.y_m, t.pose.x_m - pose.x_m) - pose.theta_rad
+            return math.remainder(a, math.tau)
+
+        others = [bearing(t) for t in self.ctx.world.people
+                  if t.id != target.id and t.last_seen_s >= since
+                  and abs(bearing(t)) < math.pi / 2]  # fmt: skip
+        return side_of(bearing(target), others)
 
     def timeout_reason(self) -> str:
         return (f"timed out after {self.timeout_s:g} s: person {self._track_id} seen in "

@@ -157,3 +157,18 @@ def test_fused_hair_and_height_in_the_sentence() -> None:
     )
     one = fuse_description(frames, hair_colours=["blond"], statures_m=[1.5])
     assert one.hair_colour is None and one.height_class is None  # one frame is not enough
+
+
+def test_side_among_the_others_and_in_the_sentence() -> None:
+    from skills.perception.camera.description import side_of
+
+    assert side_of(0.3, [0.1]) == "on the left" and side_of(0.0, [0.3]) == "on the right"
+    assert side_of(0.1, [0.3, -0.2]) == "in the middle"
+    assert side_of(0.1, [0.3, -0.2, -0.4]) is None and side_of(0.1, []) is None
+    d = PersonDescription(frames=5, posture="sitting", upper_colour="dark blue",
+                          lower_colour="grey")  # fmt: skip
+    assert describe_sentence(d, name="Charlie", where="on the sofa", side="on the left") == (
+        "Charlie is the person on the left, wearing a dark blue top and grey trousers, "
+        "sitting on the sofa."
+    )
+    assert describe_sentence(d, side="on the right").startswith("The person on the right is ")

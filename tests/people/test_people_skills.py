@@ -173,6 +173,7 @@ def test_describe_three_standing_people_hair_and_height(tmp_path: Path) -> None:
     assert s.run(NavigateTo(s.ctx, "living_room", planner="base"), 60) is Status.SUCCESS
     want = {"guest_2": ("green", "blond", 1.85, "tall"), "guest_1": ("red", "black", 1.65, None),
             "host": ("blue", "grey", 1.78, None)}  # fmt: skip
+    sides: list[str] = []
     for who, (top, hair, height_m, said) in want.items():
         fp = FindPerson(s.ctx, PersonCriteria(upper_colour=top, room="living_room"))
         assert s.run(fp, 60) is Status.SUCCESS, fp.feedback_message
@@ -185,11 +186,15 @@ def test_describe_three_standing_people_hair_and_height(tmp_path: Path) -> None:
         assert desc.hair_colour == hair and f"with {hair} hair" in d.sentence
         assert desc.posture == "standing" and desc.height_m is not None
         assert abs(desc.height_m - height_m) < 0.05
-        assert (said is not None and d.sentence.startswith(f"The person is {said}, ")) or (
+        assert (said is not None and f" is {said}, " in d.sentence) or (
             said is None and "tall" not in d.sentence and "short" not in d.sentence
         )
+        sides.append(d.sentence.split(" is ")[0])
         track = s.world.people.get(d._track_id)
         assert track.clothing is not None and track.clothing.hair_colour == hair
+    # seen from the living-room spot, guest 2 is the rightmost and the host the leftmost of
+    # those in view with them
+    assert sides[0] == "The person on the right" and sides[2] == "The person on the left"
 
 
 def test_find_someone_not_yet_greeted_skips_the_greeted_host(tmp_path: Path) -> None:

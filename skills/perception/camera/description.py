@@ -117,17 +117,40 @@ def _article(word: str) -> str:
     return "an" if word[:1].lower() in "aeiou" else "a"
 
 
+def side_of(bearing_rad: float, others_rad: Sequence[float]) -> str | None:
+    """Where a person is among others as the robot sees them, from their bearings [rad,
+    counter-clockwise = left]: "on the left" / "on the right" for the outermost, "in the
+    middle" for the one between two; None alone, or between more than two."""
+    if not others_rad:
+        return None
+    left = sum(1 for b in others_rad if b > bearing_rad)  # others further left
+    if left == 0:
+        return "on the left"
+    if left == len(others_rad):
+        return "on the right"
+    return "in the middle" if len(others_rad) == 2 else None
+
+
 def describe_sentence(
-    desc: PersonDescription, *, name: str | None = None, where: str | None = None
+    desc: PersonDescription,
+    *,
+    name: str | None = None,
+    where: str | None = None,
+    side: str | None = None,
 ) -> str:
     """The description as one spoken sentence.
 
     ``name``: who it is (else "The person"); ``where``: a place phrase without the posture
     ("on the sofa", "in the kitchen"), joined to the posture when one was perceived
-    ("sitting on the sofa"). Traits not perceived are not mentioned; with none at all the
-    sentence says so.
+    ("sitting on the sofa"); ``side``: where they are among the others (:func:`side_of`):
+    "Charlie is the person on the left, wearing ...". Traits not perceived are not
+    mentioned; with none at all the sentence says so.
     """
     subject = name.strip() if name and name.strip() else "The person"
+    if side:
+        subject = (
+            f"{subject} is the person {side}," if name and name.strip() else (f"The person {side}")
+        )
     clothes = []
     if desc.upper_colour:
         clothes.append(f"{_article(desc.upper_colour)} {desc.upper_colour} top")
@@ -147,5 +170,8 @@ def describe_sentence(
     elif where:
         parts.append(where)
     if not parts:
-        return f"I could not make out what {subject if name else 'the person'} looks like."
+        who = name.strip() if name and name.strip() else "the person"
+        return f"I could not make out what {who} looks like."
+    if side and name and name.strip():
+        return f"{subject} " + ", ".join(parts) + "."
     return f"{subject} is " + ", ".join(parts) + "."
