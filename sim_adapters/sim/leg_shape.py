@@ -133,10 +133,13 @@ def ellipse_edges(
     x = c * f - s * lat
     y = s * f + c * lat
     lean = np.asarray(lean_xy, dtype=np.float64).reshape(-1, 2)
-    sin2 = np.einsum("ij,ij->i", lean, lean)
+    sin2 = lean[:, 0] * lean[:, 0] + lean[:, 1] * lean[:, 1]
     stretch = np.where(sin2 > 1e-6, 1.0 / np.sqrt(np.maximum(1.0 - sin2, 0.04)) - 1.0, 0.0)
     u = lean / np.sqrt(np.maximum(sin2, 1e-12))[:, None]
     along = (x * u[:, :1] + y * u[:, 1:]) * stretch[:, None]
     px = x + along * u[:, :1] + centres[:, :1]
     py = y + along * u[:, 1:] + centres[:, 1:]
-    return np.column_stack([px.ravel(), py.ravel(), px[:, _NEXT].ravel(), py[:, _NEXT].ravel()])
+    out = np.empty((px.shape[0], OUTLINE_VERTICES, 4))
+    out[:, :, 0], out[:, :, 1] = px, py
+    out[:, :, 2], out[:, :, 3] = px[:, _NEXT], py[:, _NEXT]
+    return out.reshape(-1, 4)

@@ -380,12 +380,13 @@ def find_straddles(fan: BeamFan, hits: FanHits, noise: LaserNoise) -> Straddles:
     expected = np.where(on_fg, r_fg[:, None], r_bg[:, None])
     consistent = np.abs(r[jc] - expected) <= 0.5 * gap[i][:, None]  # r[jc] may be inf
     sel = straddle & consistent
-    fg_fraction = np.where(fl, (h - dj) / (2.0 * h), (h + dj) / (2.0 * h))
     beams, first = np.unique(j[sel], return_index=True)
-    rows = np.nonzero(sel)[0][first]
-    outward = np.where(fl, 1, -1) * np.ones_like(sel, dtype=np.int64)
-    return Straddles(beams, r_fg[rows], r_bg[rows], fg_fraction[sel][first],
-                     outward[sel][first], ~on_fg[sel][first])  # fmt: skip
+    pick = np.flatnonzero(sel)[first]  # each beam's first (edge, offset) pair, row-major
+    rows = pick // sel.shape[1]
+    dp, hp, fp = dj.reshape(-1)[pick], half[rows], fg_left[rows]
+    fg_fraction = np.where(fp, (hp - dp) / (2.0 * hp), (hp + dp) / (2.0 * hp))
+    return Straddles(beams, r_fg[rows], r_bg[rows], fg_fraction, np.where(fp, 1, -1),
+                     ~on_fg.reshape(-1)[pick])  # fmt: skip
 
 
 # --------------------------------------------------------------------------- the sensor
