@@ -15,7 +15,7 @@ from skills.dialogue.ask import AskFor, Topic
 from skills.driving import point_ahead
 from skills.gaze import LookAt, PointAt
 from skills.navigate import NavigateTo
-from skills.people_watch import FindFreeSeat, WaitForPersonNear
+from skills.people_watch import SEAT_TAKEN_M, FindFreeSeat, WaitForPersonNear
 from skills.speech import Say
 from tasks.receptionist.state import Person, Reception, head_of, remember
 from world_model.people import Role
@@ -140,7 +140,7 @@ class ApproachGroup(NavigateTo):
         self.target, self._stay = pose, True
         people = [self.state.host, *self.state.guests[: self.index + 1]]
         heads = [h for h in (head_of(self.ctx, p) for p in people) if h is not None]
-        if heads:
+        if heads and self.state.guest(self.index).seated:  # never in a guest's way to a seat
             far = max(math.hypot(h.x_m - pose.x_m, h.y_m - pose.y_m) for h in heads)
             cx = sum(h.x_m for h in heads) / len(heads)
             cy = sum(h.y_m for h in heads) / len(heads)
@@ -262,8 +262,26 @@ class FindSeatFor(FindFreeSeat):
     def step(self) -> ExecutionResult | None:
         result = super().step()
         if result is not None and result.ok:
+            self._not_where_someone_sat()
             self.state.seat_point, self.state.seat_id = self.seat_point, self.seat
         return result
+
+    def _not_where_someone_sat(self) -> None:
+        """A seat the survey saw free but where the robot saw the host or a guest sit (and
+        has not seen them elsewhere since) is taken after all (the camera can miss a person
+        close by); prefer another free one if there is one. Swaps keep both seats taken."""
+        seated = [head_of(self.ctx, p) for p in (self.state.host, *self.state.guests) if p.seated]
+        spots = [(h.x_m, h.y_m) for h in seated if h is not None]
+
+        def sat_on(point: Point3D) -> bool:
+            return any(math.hypot(x - point.x_m, y - point.y_m) <= SEAT_TAKEN_M for x, y in spots)
+
+        if self.seat_point is None or not sat_on(self.seat_point):
+            return
+        for seat, point in self._free:
+            if not sat_on(point):
+                self.seat, self.seat_point = seat, point
+                return
 
 
 class WatchSeatTaken(WaitForPersonNear):
