@@ -21,7 +21,12 @@ from skills.perception.camera.coco import (
 )
 from skills.perception.colour.clothing_colour import dominant_hsv, region_colour
 from skills.perception.colour.clothing_regions import clothing_regions
-from skills.perception.colour.colour_constancy import corrected, correction_gain, illuminant
+from skills.perception.colour.colour_constancy import (
+    SCENE_REFLECTANCE,
+    corrected,
+    correction_gain,
+    illuminant,
+)
 from skills.perception.colour.colour_names import BASIC_COLOURS, basic_name, fine_name, name_colour
 
 
@@ -77,16 +82,33 @@ def test_the_main_hue_cluster_wins_and_hue_wraps_at_red() -> None:
 
 def test_grey_world_removes_a_cast_and_the_exposure() -> None:
     rng = np.random.default_rng(0)
-    albedo = rng.uniform(0.1, 0.9, size=(240, 320, 3))  # averages to grey
+    room = np.asarray(SCENE_REFLECTANCE)
+    albedo = rng.uniform(0.1, 0.9, size=(240, 320, 3)) * room  # a furnished room's average
+    albedo[:40, :40] = 0.9  # a white patch
     cast = np.array([1.3, 1.0, 0.6]) * 0.7  # a warm, dim room
     img = np.clip(albedo * cast * 255, 0, 255).astype(np.uint8)
     est = illuminant(img, p=1.0)
-    assert est / est[1] == pytest.approx(cast / cast[1], rel=0.05)
+    assert est / est[1] == pytest.approx(room * cast / cast[1], rel=0.05)
     gain = correction_gain(img, p=1.0, target=0.5)
     out = corrected(img, gain)
-    assert out.reshape(-1, 3).mean(axis=0) == pytest.approx([0.5, 0.5, 0.5], abs=0.02)
+    assert out.reshape(-1, 3).mean(axis=0) == pytest.approx(0.5 * room, abs=0.02)
+    white = out[:40, :40].reshape(-1, 3).mean(axis=0)
+    assert white / white[1] == pytest.approx([1.0, 1.0, 1.0], abs=0.03)  # neutral, not blue
     with pytest.raises(ValueError, match="non-empty"):
         illuminant(np.zeros((0, 0, 3), dtype=np.uint8))
+
+
+def test_without_the_room_prior_a_white_shirt_turns_blue() -> None:
+    """The known bias the prior removes: plain grey-world in a furnished (warm) room."""
+    rng = np.random.default_rng(1)
+    room = np.asarray(SCENE_REFLECTANCE)
+    albedo = rng.uniform(0.1, 0.9, size=(120, 160, 3)) * room
+    img = np.clip(albedo * 0.8 * 255, 0, 255).astype(np.uint8)  # neutral light
+    white = np.full((1, 3), 230, dtype=np.uint8)
+    plain = corrected(white, 0.5 / illuminant(img, p=1.0))[0]
+    assert plain[2] > plain[0] * 1.08  # blue cast without the prior
+    fixed = corrected(white, correction_gain(img, p=1.0, target=0.5))[0]
+    assert fixed[2] == pytest.approx(fixed[0], rel=0.03)
 
 
 def person() -> np.ndarray:

@@ -7,6 +7,12 @@ Minkowski ``p``-mean of the pixels, ``p = 1`` being grey-world (Buchsbaum 1980) 
 tending to white-patch (max-RGB). Very dark and clipped pixels are left out. The correction
 (a von Kries diagonal gain) maps that estimate to a neutral grey of level ``target``, so the
 cast and the exposure are both undone.
+
+Grey-world's assumption, that the scene averages to grey, is biased in rooms: floors, walls
+and furniture average warmer than grey, so the estimate is too red and not blue enough and a
+white shirt came out light blue after the correction (in every warm room). The estimate is
+divided by :data:`SCENE_REFLECTANCE`, the mean log bias of the estimate against the true light
+measured on simulator frames of a seed no benchmark uses (a known-bias grey-world).
 """
 
 from __future__ import annotations
@@ -17,6 +23,11 @@ DEFAULT_P = 4.0
 """Minkowski norm of the illuminant estimate (between grey-world and white-patch)."""
 DEFAULT_TARGET = 0.62
 """Level [0, 1] the estimated illuminant is mapped to."""
+SCENE_REFLECTANCE = (1.045, 1.0, 0.930)
+"""Relative (R, G, B) the shades-of-grey estimate reads for a neutral light in a furnished room
+(the room's mean reflectance colour, green = 1): measured as the mean log ratio of estimate to
+true light over 99 simulator frames (seed 7301, 10 lights; rms log error of the B/G gain
+0.085 -> 0.043, of R/G 0.052 -> 0.028)."""
 SATURATED = 250
 """A channel at or above this level (of 255) is taken as saturated by the sensor."""
 _STRIDE = 4
@@ -44,7 +55,8 @@ def correction_gain(
     rgb: np.ndarray, p: float = DEFAULT_P, target: float = DEFAULT_TARGET
 ) -> np.ndarray:
     """Per-channel gains (3,) that map the frame's estimated illuminant to grey ``target``."""
-    return (target / illuminant(rgb, p)).astype(np.float32)
+    prior = np.asarray(SCENE_REFLECTANCE, dtype=np.float32)
+    return (target / (illuminant(rgb, p) / prior)).astype(np.float32)
 
 
 def unsaturated(pixels_rgb: np.ndarray, min_share: float = 0.25) -> np.ndarray:
