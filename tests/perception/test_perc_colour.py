@@ -154,3 +154,22 @@ def test_saturated_pixels_are_left_out_when_enough_others_remain() -> None:
     gain = np.array([0.8, 0.9, 1.2], dtype=np.float32)
     out = corrected(np.array([[255, 255, 200]], dtype=np.uint8), gain)[0]
     assert out[0] == pytest.approx(out[2]) and out[1] == pytest.approx(out[2])
+
+
+def test_a_channel_clipped_all_over_is_named_from_the_darkest_pixels() -> None:
+    """Orange (255, 165, 0) under a bright warm light: red is clipped at every shade and then
+    blurred below SATURATED, green follows the shading; the plain test named it yellow."""
+    from skills.perception.colour.colour_constancy import unsaturated
+
+    rng = np.random.default_rng(2)
+    shade = rng.uniform(0.42, 1.15, 400)
+    red = np.minimum(255.0 * 2.6 * shade, 255.0) - rng.uniform(6, 15, 400)  # cut, then blurred
+    green = np.minimum(165.0 * 1.65 * shade, 245.0)
+    px = np.clip(np.stack([red, green, rng.uniform(0, 3, 400)], axis=1), 0, 255).astype(np.uint8)
+    assert (px.max(axis=1) < 250).all()  # the per-pixel test sees nothing saturated
+    gain = np.ones(3, dtype=np.float32)
+    assert region_colour(corrected(px, gain)).basic == "yellow"  # the bias
+    kept = unsaturated(px)
+    assert kept.shape[0] == pytest.approx(100, abs=5)
+    assert kept[:, 1].max() <= np.percentile(px[:, 1], 26)  # the darkest quarter
+    assert region_colour(corrected(kept, gain)).basic == "orange"

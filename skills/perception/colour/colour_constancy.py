@@ -59,11 +59,36 @@ def correction_gain(
     return (target / (illuminant(rgb, p) / prior)).astype(np.float32)
 
 
+CLIPPED_LEVEL = 230
+"""A channel whose 10th percentile over a region is at or above this (of 255) was clipped all
+over it: the sensor (or the pipeline before the noise) cut it at its top, and what is left is
+its top level blurred and noisy, so the per-pixel test (:data:`SATURATED`) misses it."""
+DARK_SHARE = 0.25
+"""With a channel clipped all over the region, its darkest quarter (by the other channels) is
+named: the least clipped pixels, whose hue is the nearest to the true one."""
+
+
 def unsaturated(pixels_rgb: np.ndarray, min_share: float = 0.25) -> np.ndarray:
-    """The pixels (N, 3) uint8 none of whose channels the sensor saturated, if they are at
-    least ``min_share`` of them (a saturated channel's true value is unknown, so its hue is
-    wrong: a bright orange with its red clipped reads as yellow); else all of them (a
-    white shirt in a bright room is saturated everywhere)."""
+    """The pixels (N, 3) uint8 of a region whose hue the sensor's clipping spoils least.
+
+    A saturated channel's true value is unknown, so its hue is wrong: a bright orange with
+    its red clipped reads as yellow (its green still follows the shading, its red does not),
+    a white shirt under warm light turns blue once the cast is removed.
+
+    - A channel clipped all over the region (10th percentile >= :data:`CLIPPED_LEVEL`) while
+      another is not: the :data:`DARK_SHARE` of the pixels darkest in the unclipped channels
+      (at least 10), where the clipped channel's true value is the least above its cut, so
+      the hue is the least biased toward the clipped channel.
+    - Else the pixels none of whose channels reach :data:`SATURATED`, if they are at least
+      ``min_share`` of them; else all of them (a white shirt in a bright room is saturated
+      everywhere, all three channels alike)."""
+    if pixels_rgb.shape[0] >= 10:
+        clipped = np.percentile(pixels_rgb, 10, axis=0) >= CLIPPED_LEVEL
+        if clipped.any() and not clipped.all():
+            rest = pixels_rgb[:, ~clipped].sum(axis=1, dtype=np.int32)
+            dark = pixels_rgb[rest <= np.percentile(rest, 100.0 * DARK_SHARE)]
+            if dark.shape[0] >= 10:
+                return dark
     ok = pixels_rgb.max(axis=-1) < SATURATED
     n = int(ok.sum())
     return pixels_rgb[ok] if n >= max(1, min_share * pixels_rgb.shape[0]) else pixels_rgb
