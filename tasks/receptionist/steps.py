@@ -120,6 +120,9 @@ GROUP_NEAR_M = 2.8
 enough apart as seen from the robot to look at one of them)."""
 GROUP_STAND_M = 1.6
 """How far from the middle of the group the robot stands when it has to move closer [m]."""
+GROUP_DRIVE_S = 15.0
+"""Moving closer gives up after this long (a blocked way is waited for up to 45 s otherwise;
+the introductions are then made from where the robot is) [s]."""
 GROUP_MOVE_M = 0.5
 """Shorter moves are not worth it (a guest still sitting down would follow the robot) [m]."""
 
@@ -131,7 +134,7 @@ class ApproachGroup(NavigateTo):
 
     def __init__(self, ctx: TaskContext, state: Reception, index: int) -> None:
         super().__init__(ctx, Pose2D(0.0, 0.0, 0.0), name="Go near everyone",
-                         tolerance_m=0.3)  # fmt: skip
+                         tolerance_m=0.3, timeout_s=GROUP_DRIVE_S)  # fmt: skip
         self.state, self.index = state, index
         self._stay = True
 
