@@ -9,7 +9,12 @@ import pytest
 from perception_helpers import IDENTITY, K, depth_of, keypoints_at, level_camera, project
 
 from skills.perception.camera.body3d import body_parts_3d, keypoint_depths
-from skills.perception.camera.flat_filter import FlatFilter, depth_relief_m, depth_spread_m
+from skills.perception.camera.flat_filter import (
+    FlatFilter,
+    depth_relief_m,
+    depth_spread_m,
+    surround_gap_m,
+)
 
 
 def grid_points(z_m: np.ndarray) -> np.ndarray:
@@ -115,3 +120,60 @@ def test_too_few_parts_are_not_called_flat_and_the_threshold_grows_with_range() 
     assert body.n_parts == 3 and not FlatFilter().is_flat(body)
     f = FlatFilter(min_relief_m=0.01, noise_ratio=1.0, depth_noise_per_m=1e-3)
     assert f.threshold_m(0.0) == pytest.approx(0.01) and f.threshold_m(4.0) == pytest.approx(0.026)
+
+
+def surround_case(body_z_m: float, wall_z_m: float, nearer_beside: bool = False):  # type: ignore[no-untyped-def]
+    """A flat-faced body (its 18 parts on one plane) at ``body_z_m`` before a wall at
+    ``wall_z_m``; optionally someone nearer (1.5 m) just right of it."""
+    pts = grid_points(np.full(18, body_z_m))
+    uv = project(pts)
+    depth = np.full((240, 320), wall_z_m, dtype=np.float32)
+    u0, u1 = int(uv[:, 0].min()) - 6, int(uv[:, 0].max()) + 7
+    v0, v1 = int(uv[:, 1].min()) - 6, int(uv[:, 1].max()) + 7
+    depth[v0:v1, u0:u1] = body_z_m
+    if nearer_beside:
+        depth[:, u1 + 12 :] = 1.5
+    kp = keypoints_at(uv)
+    return body_parts_3d(kp, depth, K, IDENTITY), kp, depth
+
+
+def test_the_surround_of_a_picture_lies_on_its_plane_and_a_real_body_stands_off_it() -> None:
+    flt = FlatFilter()
+    picture, kp, depth = surround_case(3.0, 3.0)
+    gap = surround_gap_m(picture, kp, depth, K.fx_px)
+    assert gap == pytest.approx(0.0, abs=0.01) and flt.is_flat(picture, gap)
+    # A real person whose parts happen to be coplanar (no relief) 1 m before the wall: the
+    # relief alone calls them flat, the surround does not.
+    person, kp, depth = surround_case(2.0, 3.0)
+    gap = surround_gap_m(person, kp, depth, K.fx_px)
+    assert gap == pytest.approx(1.0, abs=0.02)
+    assert flt.is_flat(person) and not flt.is_flat(person, gap)
+    # Someone nearer beside the picture (a surround point in front) does not make it real.
+    picture, kp, depth = surround_case(3.0, 3.0, nearer_beside=True)
+    gap = surround_gap_m(picture, kp, depth, K.fx_px)
+    assert gap == pytest.approx(0.0, abs=0.01) and flt.is_flat(picture, gap)
+
+
+def test_with_the_surround_fewer_parts_suffice_and_holes_fall_back_to_the_relief() -> None:
+    flt = FlatFilter()
+    picture, kp, depth = surround_case(3.0, 3.0)
+    weak = kp.copy()
+    weak[4:, 2] = 0.0  # only 4 parts seen: too few for the relief alone
+    body = body_parts_3d(weak, depth, K, IDENTITY)
+    gap = surround_gap_m(body, weak, depth, K.fx_px)
+    assert body.n_parts == 4 and not flt.is_flat(body) and flt.is_flat(body, gap)
+    body, kp, depth = surround_case(3.0, 5.0)
+    depth[depth == 5.0] = np.nan  # the surround reads nothing (out of range, holes)
+    gap = surround_gap_m(body, kp, depth, K.fx_px)
+    assert math.isnan(gap) and flt.is_flat(body, gap)  # the relief alone decides
+
+
+def test_is_flat_in_reads_the_surround_from_the_depth_image() -> None:
+    flt = FlatFilter()
+    picture, kp, depth = surround_case(3.0, 3.0)
+    assert flt.is_flat_in(picture, kp, depth, K.fx_px)
+    person, kp, depth = surround_case(2.0, 3.0)
+    assert not flt.is_flat_in(person, kp, depth, K.fx_px)
+    relief = np.tile([0.0, -0.09, 0.0], 6) + np.repeat([0.0, 0.04, 0.0, 0.03, 0.0, -0.03], 3)
+    body = relief_case(3.0 + relief, noise_m=0.004)  # relief far above: no surround needed
+    assert not flt.is_flat_in(body, keypoints_at(np.zeros((18, 2))), np.zeros((1, 1)), K.fx_px)

@@ -36,25 +36,54 @@ DEPTH_NOISE_PER_M = 1.5e-3
 @dataclass(frozen=True, slots=True)
 class FlatFilter:
     """Thresholds of the relief test: a candidate is flat when its relief is below
-    ``min_relief_m + noise_ratio * depth_noise_per_m * z^2`` at its range ``z`` [m]."""
+    ``min_relief_m + noise_ratio * depth_noise_per_m * z^2`` at its range ``z`` [m], and, where
+    the surround beside the body has depth, when that surround lies on the body's plane."""
 
     min_relief_m: float = 0.005
     noise_ratio: float = 0.3
     depth_noise_per_m: float = DEPTH_NOISE_PER_M
     min_parts: int = 6
+    max_gap_m: float = 0.07
+    relief_factor: float = 3.0
+    min_parts_surround: int = 4
 
     def threshold_m(self, range_m: float) -> float:
         return self.min_relief_m + self.noise_ratio * self.depth_noise_per_m * range_m**2
 
-    def is_flat(self, body: Body3D) -> bool:
-        """True if ``body`` looks like a picture (too little relief); a candidate with fewer
-        than ``min_parts`` parts with depth cannot be told and is not called flat."""
-        if int(_relief_parts(body).sum()) < self.min_parts:
-            return False
-        relief = depth_relief_m(body)
-        if math.isnan(relief):
+    def is_flat(self, body: Body3D, surround_gap_m: float = float("nan")) -> bool:
+        """True if ``body`` looks like a picture.
+
+        With the surround's gap (:func:`surround_gap_m`, finite): flat when the surround lies
+        on the body's plane (gap below ``max_gap_m``: a picture's or a screen's surround is the
+        picture, the screen or the wall) and the relief is below ``relief_factor`` times the
+        threshold, on at least ``min_parts_surround`` parts (two cues agreeing need fewer
+        parts). Without it (holes, the image's edge): the relief alone, below the threshold on
+        at least ``min_parts`` parts. A candidate with too few parts is not called flat."""
+        n = int(_relief_parts(body).sum())
+        relief = depth_relief_m(body) if n >= 3 else float("nan")
+        if math.isfinite(surround_gap_m):
+            if n < self.min_parts_surround or surround_gap_m >= self.max_gap_m:
+                return False
+            return math.isfinite(relief) and (
+                relief < self.relief_factor * self.threshold_m(body.range_m)
+            )
+        if n < self.min_parts or math.isnan(relief):
             return False
         return relief < self.threshold_m(body.range_m)
+
+    def is_flat_in(
+        self, body: Body3D, keypoints: np.ndarray, depth_m: np.ndarray, fx_px: float
+    ) -> bool:
+        """:meth:`is_flat` with the surround read from the depth image ``(H, W)`` [m] only when
+        the relief could make the candidate flat (most real people's relief is far above it,
+        and the surround costs about four times the relief)."""
+        n = int(_relief_parts(body).sum())
+        if n < min(self.min_parts, self.min_parts_surround):
+            return False
+        relief = depth_relief_m(body)
+        if not relief < self.relief_factor * self.threshold_m(body.range_m):
+            return False
+        return self.is_flat(body, surround_gap_m(body, keypoints, depth_m, fx_px))
 
 
 def depth_spread_m(body: Body3D) -> float:
@@ -106,3 +135,62 @@ def depth_relief_m(body: Body3D, max_tilt_deg: float = MAX_TILT_DEG) -> float:
     if keep.sum() >= TRIM_FROM and not keep.all():
         resid = _plane_residuals(pts[keep], limit)
     return float(np.sqrt(np.mean(resid**2)))
+
+
+SURROUND_M = 0.25
+"""The surround is read this far [m] beside the body's outermost parts (left and right, at the
+rows of its parts) and above its highest part."""
+NEARER_M = 0.1
+"""Surround points more than this nearer than the body's plane (someone or something in front
+of the surround) are left out of the gap."""
+_SURROUND_HALF_PX = 2
+
+
+def surround_gap_m(body: Body3D, keypoints: np.ndarray, depth_m: np.ndarray, fx_px: float) -> float:
+    """Median depth [m] of what lies beside the body beyond the body's own depth there (the
+    least-squares plane of the parts' depths over their pixels, extended sideways): about 0 for a
+    person on a picture or a TV, whose surround is the picture, the screen or the wall they
+    hang on; the gap to the wall or furniture behind for a real person. ``nan`` when fewer
+    than 3 surround points have a depth reading (holes, the image's edge) or lie behind."""
+    sel = _relief_parts(body)
+    if int(sel.sum()) < 3:
+        return float("nan")
+    pts = body.optical_m[sel]
+    uv = keypoints[sel, :2]
+    z_body = float(np.median(pts[:, 2]))
+    if not (math.isfinite(z_body) and z_body > 0):
+        return float("nan")
+    margin_px = fx_px * SURROUND_M / z_body
+    h, w = depth_m.shape
+    n = uv.shape[0]
+    pu = np.empty(2 * n + 1)
+    pv = np.empty(2 * n + 1)
+    pu[:n], pu[n : 2 * n] = uv[:, 0].min() - margin_px, uv[:, 0].max() + margin_px
+    pv[:n], pv[n : 2 * n] = uv[:, 1], uv[:, 1]
+    top = int(np.argmin(uv[:, 1]))
+    pu[-1], pv[-1] = uv[top, 0], uv[top, 1] - margin_px
+    r = _SURROUND_HALF_PX
+    ui, vi = np.rint(pu).astype(np.intp), np.rint(pv).astype(np.intp)
+    inside = (ui >= r) & (ui < w - r) & (vi >= r) & (vi < h - r)
+    if int(inside.sum()) < 3:
+        return float("nan")
+    ui, vi, pu, pv = ui[inside], vi[inside], pu[inside], pv[inside]
+    off = np.arange(-r, r + 1)
+    win = depth_m[
+        vi[:, None, None] + off[None, :, None], ui[:, None, None] + off[None, None, :]
+    ].reshape(ui.size, -1)
+    k = np.isfinite(win).sum(axis=1)
+    seen = k > 0
+    if int(seen.sum()) < 3:
+        return float("nan")
+    srt = np.sort(win[seen], axis=1)  # nan last: the median of each window's readings
+    z_probe = srt[np.arange(srt.shape[0]), (k[seen] - 1) // 2]
+    # The body's plane z = a + b u + c v through its parts (least squares, 3 x 3 normal eqs).
+    a_mat = np.column_stack([np.ones(n), uv[:, 0], uv[:, 1]])
+    try:
+        coef = np.linalg.solve(a_mat.T @ a_mat, a_mat.T @ pts[:, 2])
+    except np.linalg.LinAlgError:
+        coef = np.array([z_body, 0.0, 0.0])
+    gaps = z_probe - (coef[0] + coef[1] * pu[seen] + coef[2] * pv[seen])
+    behind = gaps[gaps > -NEARER_M]  # what is nearer (someone beside) tells nothing
+    return float(np.median(behind)) if behind.size >= 3 else float("nan")

@@ -169,7 +169,7 @@ def perceive_frame(
             flat = False
         else:
             body_or_none = body
-            flat = cfg.flat_filter.is_flat(body)
+            flat = cfg.flat_filter.is_flat_in(body, kp, frame.depth_m, frame.intrinsics.fx_px)
         if flat and not cfg.keep_flat:
             continue
         pos2d = position_2d(kp, frame.intrinsics, frame.camera_pose, table)
