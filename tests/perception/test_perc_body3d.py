@@ -177,3 +177,9 @@ def test_is_flat_in_reads_the_surround_from_the_depth_image() -> None:
     relief = np.tile([0.0, -0.09, 0.0], 6) + np.repeat([0.0, 0.04, 0.0, 0.03, 0.0, -0.03], 3)
     body = relief_case(3.0 + relief, noise_m=0.004)  # relief far above: no surround needed
     assert not flt.is_flat_in(body, keypoints_at(np.zeros((18, 2))), np.zeros((1, 1)), K.fx_px)
+
+
+def test_the_surround_gap_limit_grows_with_the_sensor_noise() -> None:
+    flt = FlatFilter()
+    assert flt.max_gap_at(0.0) == pytest.approx(0.07)
+    assert flt.max_gap_at(4.0) == pytest.approx(0.07 + 3 * 1.5e-3 * 16)

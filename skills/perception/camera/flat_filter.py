@@ -44,8 +44,14 @@ class FlatFilter:
     depth_noise_per_m: float = DEPTH_NOISE_PER_M
     min_parts: int = 6
     max_gap_m: float = 0.07
+    gap_noise_sigmas: float = 3.0
     relief_factor: float = 3.0
     min_parts_surround: int = 4
+
+    def max_gap_at(self, range_m: float) -> float:
+        """The surround gap [m] below which the surround lies on the body's plane at range
+        ``range_m``: ``max_gap_m`` plus ``gap_noise_sigmas`` times the sensor's depth noise."""
+        return self.max_gap_m + self.gap_noise_sigmas * self.depth_noise_per_m * range_m**2
 
     def threshold_m(self, range_m: float) -> float:
         return self.min_relief_m + self.noise_ratio * self.depth_noise_per_m * range_m**2
@@ -54,7 +60,7 @@ class FlatFilter:
         """True if ``body`` looks like a picture.
 
         With the surround's gap (:func:`surround_gap_m`, finite): flat when the surround lies
-        on the body's plane (gap below ``max_gap_m``: a picture's or a screen's surround is the
+        on the body's plane (gap below :meth:`max_gap_at`: a picture's or a screen's surround is the
         picture, the screen or the wall) and the relief is below ``relief_factor`` times the
         threshold, on at least ``min_parts_surround`` parts (two cues agreeing need fewer
         parts). Without it (holes, the image's edge): the relief alone, below the threshold on
@@ -62,7 +68,7 @@ class FlatFilter:
         n = int(_relief_parts(body).sum())
         relief = depth_relief_m(body) if n >= 3 else float("nan")
         if math.isfinite(surround_gap_m):
-            if n < self.min_parts_surround or surround_gap_m >= self.max_gap_m:
+            if n < self.min_parts_surround or surround_gap_m >= self.max_gap_at(body.range_m):
                 return False
             return math.isfinite(relief) and (
                 relief < self.relief_factor * self.threshold_m(body.range_m)
