@@ -8,7 +8,7 @@ from collections.abc import Callable, Sequence
 
 import numpy as np
 
-from executive.port import ActionHandle, Point3D, Pose2D
+from executive.port import ActionHandle, GoalStatus, Point3D, Pose2D
 from executive.skill import ExecutionResult, SkillBehaviour
 from executive.task import TaskContext
 from skills.dialogue.ask import AskFor, Topic
@@ -20,6 +20,11 @@ from skills.speech import Say
 from tasks.receptionist.state import Person, Reception, head_of, remember
 from world_model.people import Role
 
+STILL_FREE_FRAMES = 8
+"""Frames the robot looks at an offered seat again after pointing at it ..."""
+STILL_FREE_HITS = 2
+"""... and in how many of them someone must be seen on it for it to be taken (one frame can
+be a neighbour's arm or a detection flicker)."""
 TALK_DISTANCE_M = 1.1
 """How far from a guest the robot stops to talk [m]."""
 
@@ -285,6 +290,44 @@ class FindSeatFor(FindFreeSeat):
             if not sat_on(point):
                 self.seat, self.seat_point = seat, point
                 return
+
+
+class SeatStillFree(FindFreeSeat):
+    """After pointing: look at the offered seat for ``STILL_FREE_FRAMES`` new frames; fails
+    if someone is seen on it in ``STILL_FREE_HITS`` of them (someone sat down meanwhile)."""
+
+    def __init__(self, ctx: TaskContext, state: Reception, room: str) -> None:
+        super().__init__(ctx, room, name="Is the seat still free?", timeout_s=10.0)
+        self.state = state
+        self._hits = self._looked = 0
+
+    def start(self) -> None:
+        super().start()
+        self._hits = self._looked = 0
+        self._queue = [q for q in self._queue if q[0] == self.state.seat_id]
+        self._next()
+
+    def step(self) -> ExecutionResult | None:
+        point = self.state.seat_point
+        if point is None or not self._queue:
+            return ExecutionResult.success("no seat to check")
+        head = self._head
+        if head is not None and head.status is GoalStatus.ACTIVE:
+            self.new_frame()  # frames taken while the head moves do not count
+            return None
+        tracks = self.perceive()
+        if tracks is None:
+            return None
+        self._looked += 1
+        self._hits += any(
+            math.hypot(t.pose.x_m - point.x_m, t.pose.y_m - point.y_m) <= SEAT_TAKEN_M
+            for t in tracks
+        )
+        if self._looked < STILL_FREE_FRAMES:
+            return None
+        if self._hits >= STILL_FREE_HITS:
+            return ExecutionResult.failure(f"{self.state.seat_id} is taken now")
+        return ExecutionResult.success(f"{self.state.seat_id} is still free")
 
 
 class WatchSeatTaken(WaitForPersonNear):

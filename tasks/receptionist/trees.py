@@ -41,6 +41,7 @@ from tasks.receptionist.steps import (
     LookAtSpot,
     PointAtSpot,
     SayNow,
+    SeatStillFree,
     StepBack,
     WatchDoor,
     WatchSeatTaken,
@@ -249,6 +250,17 @@ def seat(ctx: TaskContext, st: Reception, i: int, p: ReceptionistParams) -> Beha
         f"Seat guest {i + 1}",
         FindSeatFor(ctx, st, p.room),
         PointAtSpot(ctx, lambda: st.seat_point, name="Point at the free seat"),
+        optional(
+            selector(
+                "Seat still free, or another",
+                SeatStillFree(ctx, st, p.room),
+                sequence(
+                    "Offer another seat",
+                    FindSeatFor(ctx, st, p.room),
+                    PointAtSpot(ctx, lambda: st.seat_point, name="Point at another seat"),
+                ),
+            )
+        ),
         Say(ctx, "Please take a seat there.", name="Offer the seat"),
         optional(LookAtSpot(ctx, lambda: st.seat_point, name="Look at the offered seat")),
         optional(WatchSeatTaken(ctx, st, i)),

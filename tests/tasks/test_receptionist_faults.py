@@ -77,10 +77,11 @@ def test_swapped_seats_both_guests_still_introduced_looking_at_them() -> None:
     t.assert_scored("look_at_introduced", times=2)
 
 
-def test_a_seat_taken_after_the_robot_chose_it_the_guest_is_still_seated_and_introduced() -> None:
+def test_a_seat_taken_after_the_robot_chose_it_the_robot_offers_another() -> None:
     t = faulty("seat_taken", "2025")
     assert happened(t, "seat_taken") == 1
-    assert t.items["offer_seat"] >= 1
+    assert len(t.events("point_at")) >= 3  # two guests, one seat offered again
+    t.assert_scored("offer_seat", times=2)
     t.assert_scored("introduce_both", times=1)
 
 

@@ -23,6 +23,9 @@ SEAT_APPROACH_M = 0.5
 """A person walks to this far in front of a seat before sitting down [m]."""
 POINT_MEMORY_S = 5.0
 """A ``sit`` without a seat accepts a robot pointing gesture made up to this long before it."""
+TAKEN_WAIT_S = 15.0
+"""Pointed at a seat someone sits on, a person waits this long for the robot to point at
+another one before taking the free seat nearest to where it pointed [s]."""
 LIE_BESIDE_M = 0.45
 """A person about to lie down stands this far beyond the furniture's long side [m]."""
 
@@ -34,21 +37,26 @@ class SitRunner(StepRunner):
         self.walk: Walk | None = None
 
     def _choose_seat(self, p: Person, host: PeopleHost) -> str | None:
-        """The free seat nearest to where the robot pointed (any seat if all are taken)."""
+        """The seat nearest to where the robot pointed. If someone sits on it, wait up to
+        :data:`TAKEN_WAIT_S` for the robot to point again, then take the free seat nearest
+        to where it pointed (any seat if all are taken)."""
         pointed = host.last_point_at()
         if pointed is None or pointed[0] < self.started_s - POINT_MEMORY_S:
             return None
-        _, px, py = pointed
+        t_point, px, py = pointed
         ids = list(host.seat_ids())
         if not ids:
             raise ScriptError(f"person {p.id!r}: 'sit' but the arena has no seats")
         taken = host.taken_seats()
-        free = [s for s in ids if s not in taken] or ids
 
         def distance(seat: str) -> float:
             x, y, _ = host.seat_xyth(seat)
             return math.hypot(x - px, y - py)
 
+        nearest = min(ids, key=distance)
+        if nearest in taken and host.t_s - t_point < TAKEN_WAIT_S:
+            return None  # that one is taken: wait for the robot to show another
+        free = [s for s in ids if s not in taken] or ids
         return min(free, key=distance)
 
     def update(self, p: Person, host: PeopleHost, dt_s: float) -> bool:

@@ -80,6 +80,7 @@ class WaitForRobotRunner(StepRunner):
     def __init__(self, step: WaitForRobotStep, host: PeopleHost) -> None:
         self.step = step
         self.still_since: float | None = None
+        self.turn_since: float | None = None
 
     def update(self, p: Person, host: PeopleHost, dt_s: float) -> bool:
         rx, ry, _ = host.robot_xyth()
@@ -94,13 +95,21 @@ class WaitForRobotRunner(StepRunner):
         near = d <= self.step.within_m
         still = abs(v) <= STILL_LINEAR_MPS and abs(w) <= STILL_ANGULAR_RADPS
         if near and still and self.step.near == "me" and _robot_busy_with_another(p, host, d):
-            near = False  # the robot is attending to someone standing nearer: wait your turn
+            if self.turn_since is None:
+                self.turn_since = host.t_s
+            if host.t_s - self.turn_since < TURN_WAIT_S:
+                near = False  # the robot attends to someone standing nearer: wait your turn
         if not (near and still):
             self.still_since = None
             return False
         if self.still_since is None:
             self.still_since = host.t_s
         return host.t_s - self.still_since >= self.step.still_for_s - 1e-9
+
+
+TURN_WAIT_S = 60.0
+"""A person waiting their turn (the robot attends to someone nearer) gives up waiting after
+this long and counts the robot as theirs [s]."""
 
 
 def _robot_busy_with_another(p: Person, host: PeopleHost, distance_m: float) -> bool:
