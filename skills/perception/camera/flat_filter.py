@@ -163,7 +163,7 @@ def surround_gap_m(body: Body3D, keypoints: np.ndarray, depth_m: np.ndarray, fx_
         return float("nan")
     pts = body.optical_m[sel]
     uv = keypoints[sel, :2]
-    z_body = float(np.median(pts[:, 2]))
+    z_body = body.range_m
     if not (math.isfinite(z_body) and z_body > 0):
         return float("nan")
     margin_px = fx_px * SURROUND_M / z_body
@@ -191,12 +191,19 @@ def surround_gap_m(body: Body3D, keypoints: np.ndarray, depth_m: np.ndarray, fx_
         return float("nan")
     srt = np.sort(win[seen], axis=1)  # nan last: the median of each window's readings
     z_probe = srt[np.arange(srt.shape[0]), (k[seen] - 1) // 2]
-    # The body's plane z = a + b u + c v through its parts (least squares, 3 x 3 normal eqs).
-    a_mat = np.column_stack([np.ones(n), uv[:, 0], uv[:, 1]])
-    try:
-        coef = np.linalg.solve(a_mat.T @ a_mat, a_mat.T @ pts[:, 2])
-    except np.linalg.LinAlgError:
-        coef = np.array([z_body, 0.0, 0.0])
-    gaps = z_probe - (coef[0] + coef[1] * pu[seen] + coef[2] * pv[seen])
-    behind = gaps[gaps > -NEARER_M]  # what is nearer (someone beside) tells nothing
-    return float(np.median(behind)) if behind.size >= 3 else float("nan")
+    # The body's plane z = a + b u + c v through its parts (least squares, 2 x 2 normal
+    # equations on centred pixels; a line of parts in the image: its slope only).
+    um, vm, zm = float(uv[:, 0].mean()), float(uv[:, 1].mean()), float(pts[:, 2].mean())
+    x, y, zc = uv[:, 0] - um, uv[:, 1] - vm, pts[:, 2] - zm
+    sxx, syy, sxy, sxz, syz = float(x @ x), float(y @ y), float(x @ y), float(x @ zc), float(y @ zc)
+    det = sxx * syy - sxy * sxy
+    if abs(det) > 1e-9 * max(sxx * syy, 1e-12):
+        b, c = (syy * sxz - sxy * syz) / det, (sxx * syz - sxy * sxz) / det
+    else:
+        b, c = (sxz / sxx if sxx > 1e-12 else 0.0), 0.0
+    gaps = z_probe - (zm + b * (pu[seen] - um) + c * (pv[seen] - vm))
+    behind = np.sort(gaps[gaps > -NEARER_M])  # what is nearer (someone beside) tells nothing
+    if behind.size < 3:
+        return float("nan")
+    mid = behind.size // 2
+    return float(behind[mid] if behind.size % 2 else 0.5 * (behind[mid - 1] + behind[mid]))
