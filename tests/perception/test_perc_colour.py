@@ -173,3 +173,14 @@ def test_a_channel_clipped_all_over_is_named_from_the_darkest_pixels() -> None:
     assert kept.shape[0] == pytest.approx(100, abs=5)
     assert kept[:, 1].max() <= np.percentile(px[:, 1], 26)  # the darkest quarter
     assert region_colour(corrected(kept, gain)).basic == "orange"
+
+
+def test_trousers_named_like_the_shirt_give_way_to_their_second_cluster() -> None:
+    shirt = region_colour(hsv_pixels([120] * 40, 1.0, 0.6))
+    assert shirt.basic == "green"
+    band = np.concatenate([hsv_pixels([120] * 55, 1.0, 0.6), hsv_pixels([0] * 45, 1.0, 0.6)])
+    assert region_colour(band).basic == "green"  # the band caught the shirt's hem
+    assert region_colour(band, unlike=shirt).basic == "red"
+    # A same-colour outfit with a few stray pixels (under SECOND_SHARE) stays as it is.
+    same = np.concatenate([hsv_pixels([120] * 90, 1.0, 0.6), hsv_pixels([0] * 10, 1.0, 0.6)])
+    assert region_colour(same, unlike=shirt).basic == "green"

@@ -203,7 +203,9 @@ def perceive_frame(
             if shirt.size:
                 upper = region_colour(corrected(unsaturated(flat_rgb[shirt]), gain))
             if trousers.size:
-                lower = region_colour(corrected(unsaturated(flat_rgb[trousers]), gain))
+                lower = region_colour(
+                    corrected(unsaturated(flat_rgb[trousers]), gain), unlike=upper
+                )
         out.append(
             PersonPercept(
                 keypoints=kp,

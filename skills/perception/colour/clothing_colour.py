@@ -6,7 +6,9 @@
    sit near the centre in a cluster of their own);
 3. the main (largest) cluster;
 4. its circular mean hue, median saturation and median value;
-5. named with the dark / light / grey / black / white thresholds (:mod:`.colour_names`).
+5. named with the dark / light / grey / black / white thresholds (:mod:`.colour_names`);
+   the trousers' main cluster, when it has the shirt's basic colour, gives way to a second
+   cluster of another colour holding at least :data:`SECOND_SHARE` of the pixels.
 """
 
 from __future__ import annotations
@@ -24,10 +26,19 @@ MAX_PIXELS = 200
 """Regions larger than this are subsampled evenly (the dominant colour does not change)."""
 
 
-def dominant_hsv(pixels_rgb: np.ndarray, k: int = K_CLUSTERS) -> tuple[float, float, float]:
-    """(h [deg], s, v) of the main hue cluster of ``pixels_rgb`` (N, 3): float RGB in [0, 1]
-    (as :func:`~skills.perception.colour.colour_constancy.corrected` gives; values above 1 are
-    kept) or uint8; N >= 1."""
+SECOND_SHARE = 0.2
+"""A region whose main hue cluster has the colour of the garment above it (the trousers
+named like the shirt) is named by its second cluster when that holds at least this share of
+its pixels and has another basic name: the band caught the shirt (a seated person's lap
+under the hem, an arm across it)."""
+
+
+def hue_clusters(
+    pixels_rgb: np.ndarray, k: int = K_CLUSTERS
+) -> list[tuple[float, tuple[float, float, float]]]:
+    """The hue clusters of ``pixels_rgb`` (N, 3), largest first: (share of the pixels,
+    (circular mean hue [deg], median saturation, median value)). Pixels as for
+    :func:`dominant_hsv`."""
     if pixels_rgb.ndim != 2 or pixels_rgb.shape[1] != 3 or pixels_rgb.shape[0] == 0:
         raise ValueError(f"pixels must be a non-empty (N, 3) array, got {pixels_rgb.shape}")
     px = pixels_rgb
@@ -44,17 +55,41 @@ def dominant_hsv(pixels_rgb: np.ndarray, k: int = K_CLUSTERS) -> tuple[float, fl
         cv2.setRNGSeed(0)  # deterministic clustering
         _, labels, _ = cv2.kmeans(feats, k, None, _CRITERIA, 1, cv2.KMEANS_PP_CENTERS)
         labels = labels.ravel()
-        main = int(np.argmax(np.bincount(labels, minlength=k)))
-        sel = labels == main
     else:
-        sel = np.ones(feats.shape[0], dtype=bool)
-    mean = feats[sel].mean(axis=0)
-    h = math.degrees(math.atan2(float(mean[1]), float(mean[0]))) % 360.0
-    sv = np.median(np.stack([s[sel], v[sel]]), axis=1)
-    return h, float(sv[0]), float(sv[1])
+        labels = np.zeros(feats.shape[0], dtype=np.int32)
+    counts = np.bincount(labels, minlength=k)
+    out = []
+    for lab in np.argsort(-counts, kind="stable"):
+        if counts[lab] == 0:
+            continue
+        sel = labels == lab
+        mean = feats[sel].mean(axis=0)
+        h = math.degrees(math.atan2(float(mean[1]), float(mean[0]))) % 360.0
+        sv = np.median(np.stack([s[sel], v[sel]]), axis=1)
+        out.append((float(counts[lab]) / feats.shape[0], (h, float(sv[0]), float(sv[1]))))
+    return out
 
 
-def region_colour(pixels_rgb: np.ndarray, th: NamingThresholds | None = None) -> ColourName:
-    """The :class:`ColourName` of a region's (colour-corrected) pixels (N, 3) uint8."""
-    h, s, v = dominant_hsv(pixels_rgb)
-    return name_colour(h, s, v, th)
+def dominant_hsv(pixels_rgb: np.ndarray, k: int = K_CLUSTERS) -> tuple[float, float, float]:
+    """(h [deg], s, v) of the main hue cluster of ``pixels_rgb`` (N, 3): float RGB in [0, 1]
+    (as :func:`~skills.perception.colour.colour_constancy.corrected` gives; values above 1 are
+    kept) or uint8; N >= 1."""
+    return hue_clusters(pixels_rgb, k)[0][1]
+
+
+def region_colour(
+    pixels_rgb: np.ndarray,
+    th: NamingThresholds | None = None,
+    unlike: ColourName | None = None,
+) -> ColourName:
+    """The :class:`ColourName` of a region's (colour-corrected) pixels (N, 3). With ``unlike``
+    (the colour of the garment above, for the trousers), a main cluster of that basic colour
+    gives way to a second cluster of another holding :data:`SECOND_SHARE` of the pixels."""
+    clusters = hue_clusters(pixels_rgb)
+    main = name_colour(*clusters[0][1], th)
+    if unlike is not None and main.basic == unlike.basic and len(clusters) > 1:
+        share, hsv = clusters[1]
+        second = name_colour(*hsv, th)
+        if share >= SECOND_SHARE and second.basic != main.basic:
+            return second
+    return main
