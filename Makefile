@@ -36,7 +36,7 @@ lint: $(VENV)/.installed-dev
 	$(BIN)/ruff check .
 	$(BIN)/ruff format --check .
 
-test: lint $(VENV)/.installed-examples
+test: lint $(VENV)/.installed-examples $(VENV)/.installed-pose
 	$(BIN)/python -m pytest
 	$(BIN)/python -m pytest examples/greeter/tests
 
@@ -56,13 +56,17 @@ wheel-check: $(VENV)/.installed-dev
 # Optional: mediapipe's BlazePose for `athome describe` (docs/perception.md). Not an extra:
 # mediapipe 0.10.21's metadata asks for numpy<2 and opencv-contrib-python, which clash with
 # ours, so it goes in with --no-deps beside the four packages it needs at run time; the
-# check fails unless exactly one OpenCV is installed afterwards. Not part of CI.
-pose: $(VENV)/.installed
+# check fails unless exactly one OpenCV is installed afterwards. `make test` runs it too, so CI
+# runs the BlazePose test on the real model.
+pose: $(VENV)/.installed-pose
+
+$(VENV)/.installed-pose: $(VENV)/.installed
 	$(BIN)/python -m pip install -q --no-deps mediapipe==0.10.21 absl-py attrs flatbuffers 'protobuf<5'
 	@n=$$($(BIN)/python -m pip list 2>/dev/null | grep -ci '^opencv'); \
 	  [ "$$n" = 1 ] || { echo "pose: expected exactly one OpenCV package, found $$n"; exit 1; }
 	$(BIN)/python -c "from skills.perception.photo.blazepose import load_blazepose as f; assert f(), 'mediapipe did not import'"
 	@echo "pose: mediapipe BlazePose installed; athome describe reports COCO-18 keypoints"
+	touch $@
 
 bench: $(VENV)/.installed-dev
 	$(BIN)/python -m benchmarks

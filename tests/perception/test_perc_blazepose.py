@@ -93,7 +93,7 @@ def test_pose_keypoints_go_to_the_person_and_give_the_clothing_regions() -> None
 
 @pytest.mark.skipif(
     not HAS_MEDIAPIPE,
-    reason="mediapipe is not installed: it is the optional `make pose` install, not in CI",
+    reason="mediapipe is not installed: it is the optional `make pose` install (make test runs it)",
 )
 def test_blazepose_on_the_portrait() -> None:
     model = blazepose.load_blazepose()
