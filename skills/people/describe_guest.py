@@ -24,7 +24,7 @@ from collections.abc import Callable
 from typing import ClassVar
 
 from executive import events
-from executive.port import ActionHandle, CameraFrame, Capability, GoalStatus
+from executive.port import ActionHandle, CameraFrame, Capability
 from executive.skill import ExecutionResult
 from executive.task import TaskContext
 from skills.navigate import PersonRef, find_person
@@ -161,11 +161,7 @@ class DescribeGuest(PerceivingSkill):
     def step(self) -> ExecutionResult | None:
         if self._missing is not None:
             return ExecutionResult.failure(self._missing)
-        head = self._head
-        if head is not None and head.status is GoalStatus.ACTIVE:
-            self.look()  # frames taken while the head turns are tracked, not counted
-            return None
-        seen = self.look()
+        seen = self.look_when_still(self._head)
         if seen is None:
             return None
         frame, sightings = seen

@@ -23,7 +23,7 @@ from typing import ClassVar
 import numpy as np
 
 from executive import events
-from executive.port import ActionHandle, CameraFrame, Capability, GoalStatus, Point3D
+from executive.port import ActionHandle, CameraFrame, Capability, Point3D
 from executive.skill import ExecutionResult
 from executive.task import TaskContext
 from skills.people.sightings import PerceivingSkill, Sighting
@@ -146,11 +146,7 @@ class FindFreeSeat(PerceivingSkill):
         if not self._order:
             return ExecutionResult.failure(f"no seats in {self.room} on the map")
         if self._queue:
-            head = self._head
-            if head is not None and head.status is GoalStatus.ACTIVE:
-                self.look()  # frames taken while the head turns are tracked, not counted
-                return None
-            seen = self.look()
+            seen = self.look_when_still(self._head)
             if seen is None:
                 return None
             frame, sightings = seen

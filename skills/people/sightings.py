@@ -16,7 +16,7 @@ import weakref
 from dataclasses import dataclass, field
 from typing import ClassVar
 
-from executive.port import CameraFrame, Capability
+from executive.port import ActionHandle, CameraFrame, Capability, GoalStatus
 from executive.skill import SkillBehaviour
 from executive.task import TaskContext
 from skills.perception.camera.hand_posture import HandPosture, WaveDetector
@@ -121,3 +121,13 @@ class PerceivingSkill(SkillBehaviour):
         except ValueError as exc:
             self.feedback(f"bad camera frame: {exc}")
             return frame, []
+
+    def look_when_still(
+        self, head: ActionHandle[None] | None
+    ) -> tuple[CameraFrame, list[Sighting]] | None:
+        """:meth:`look`, but ``None`` while ``head`` is still turning: frames taken meanwhile
+        are tracked (the tracker keeps its tracks) but not counted."""
+        if head is not None and head.status is GoalStatus.ACTIVE:
+            self.look()
+            return None
+        return self.look()
