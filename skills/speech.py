@@ -44,7 +44,61 @@ class Say(HandleSkill):
         return speak(self.ctx, self.text)
 
 
-class WaitForCommand(SkillBehaviour):
+class SpeakThenListen(SkillBehaviour):
+    """Base of the skills that say something, listen for one utterance and judge it.
+
+    :meth:`say_then_listen` starts a sentence and opens a listening window of ``listen_s``
+    once it has been said; :meth:`listen` opens one at once. :meth:`step` waits for both and
+    hands the utterance (``None``: nothing was heard) to :meth:`judge`, which returns the
+    skill's result, or ``None`` to go on after calling one of the two again. A listening
+    window that fails (no recogniser) fails the skill.
+    """
+
+    def __init__(self, name: str, ctx: TaskContext, timeout_s: float, listen_s: float) -> None:
+        super().__init__(name, ctx, timeout_s)
+        self.listen_s = listen_s
+        self._speaking: ActionHandle[None] | None = None
+        self._listening: ActionHandle[Utterance] | None = None
+
+    def say_then_listen(self, text: str) -> None:
+        """Say ``text``, then listen."""
+        self._speaking = self.track(speak(self.ctx, text))
+        self._listening = None
+
+    def listen(self) -> None:
+        """Listen now (for ``listen_s``)."""
+        self._speaking = None
+        self._listening = self.track(self.parts.speech_in.listen(self.listen_s))
+
+    def judge(self, utt: Utterance | None) -> ExecutionResult | None:
+        """What the utterance heard means (override)."""
+        raise NotImplementedError
+
+    def emit_heard(self, utt: Utterance | None, **extra: object) -> None:
+        """Record what was heard (a HEARD event, with ``extra`` fields)."""
+        self.ctx.emit(
+            events.HEARD,
+            {"text": None if utt is None else utt.text,
+             "confidence": None if utt is None else utt.confidence, **extra},
+        )  # fmt: skip
+
+    def step(self) -> ExecutionResult | None:
+        if self._speaking is not None:
+            if not self._speaking.status.done:
+                return None
+            self.listen()
+            return None
+        handle = self._listening
+        assert handle is not None, f"{self.name}: neither speaking nor listening"
+        if not handle.status.done:
+            return None
+        if handle.status is not GoalStatus.SUCCEEDED:
+            return ExecutionResult.failure(f"listening failed: {handle.message}")
+        self._listening = None
+        return self.judge(handle.result)
+
+
+class WaitForCommand(SpeakThenListen):
     """Listen until someone says one of ``keywords``; re-prompt after silence.
 
     Each listening window lasts ``listen_s``; after ``reprompt_after`` windows
@@ -68,16 +122,13 @@ class WaitForCommand(SkillBehaviour):
         name: str = "Wait for command",
         timeout_s: float = 120.0,
     ) -> None:
-        super().__init__(name, ctx, timeout_s)
+        super().__init__(name, ctx, timeout_s, listen_s)
         if not keywords:
             raise ValueError("WaitForCommand needs at least one keyword")
         self.keywords = tuple(k.lower() for k in keywords)
         self.prompt = prompt
-        self.listen_s = listen_s
         self.reprompt_after = reprompt_after
         self.heard: Utterance | None = None
-        self._listening: ActionHandle[Utterance] | None = None
-        self._speaking: ActionHandle[None] | None = None
         self._misses = 0
 
     def on_setup(self) -> None:
@@ -87,39 +138,21 @@ class WaitForCommand(SkillBehaviour):
     def start(self) -> None:
         self.heard = None
         self._misses = 0
-        self._speaking = None
-        self._listen()
+        self.listen()
 
-    def _listen(self) -> None:
-        self._listening = self.track(self.parts.speech_in.listen(self.listen_s))
+    def listen(self) -> None:
+        super().listen()
         self.feedback("listening for: " + ", ".join(self.keywords))
 
-    def step(self) -> ExecutionResult | None:
-        if self._speaking is not None:
-            if not self._speaking.status.done:
-                return None
-            self._speaking = None
-            self._listen()
-            return None
-        handle = self._listening
-        assert handle is not None
-        if not handle.status.done:
-            return None
-        if handle.status is not GoalStatus.SUCCEEDED:
-            return ExecutionResult.failure(f"listening failed: {handle.message}")
-        utt = handle.result
-        self.ctx.emit(
-            events.HEARD,
-            {"text": None if utt is None else utt.text,
-             "confidence": None if utt is None else utt.confidence},
-        )  # fmt: skip
+    def judge(self, utt: Utterance | None) -> ExecutionResult | None:
+        self.emit_heard(utt)
         if utt is not None and contains_any(utt.text, self.keywords):
             self.heard = utt
             return ExecutionResult.success(f'heard "{utt.text}"')
         self._misses += 1
         if self.prompt is not None and self._misses % self.reprompt_after == 0:
-            self._speaking = self.track(speak(self.ctx, self.prompt))
+            self.say_then_listen(self.prompt)
             self.feedback("asking again")
             return None
-        self._listen()
+        self.listen()
         return None

@@ -14,12 +14,11 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import ClassVar, Literal
 
-from executive import events
-from executive.port import ActionHandle, Capability, GoalStatus, Utterance
-from executive.skill import ExecutionResult, SkillBehaviour
+from executive.port import Capability, Utterance
+from executive.skill import ExecutionResult
 from executive.task import TaskContext
 from skills.dialogue.vocabulary_match import VocabularyMatch, best_match
-from skills.speech import speak
+from skills.speech import SpeakThenListen
 
 Topic = Literal["name", "drink", "interest"]
 
@@ -32,7 +31,7 @@ WHAT: dict[str, str] = {"name": "your name", "drink": "your favourite drink",
                         "interest": "your interest"}  # fmt: skip
 
 
-class AskFor(SkillBehaviour):
+class AskFor(SpeakThenListen):
     """Ask the person in front of the robot for ``topic``; the answer ends up in :attr:`value`."""
 
     requires: ClassVar[tuple[Capability, ...]] = (Capability.SPEECH_OUT, Capability.SPEECH_IN)
@@ -52,7 +51,7 @@ class AskFor(SkillBehaviour):
         name: str | None = None,
         timeout_s: float = 90.0,
     ) -> None:
-        super().__init__(name or f"Ask for the {topic}", ctx, timeout_s)
+        super().__init__(name or f"Ask for the {topic}", ctx, timeout_s, listen_s)
         if not vocabulary:
             raise ValueError(f"AskFor {topic}: the vocabulary is empty")
         self.topic = topic
@@ -60,14 +59,11 @@ class AskFor(SkillBehaviour):
         self.confirm = confirm
         self.attempts = attempts
         self.sure_at = sure_at
-        self.listen_s = listen_s
         self.question = question or QUESTIONS[topic]
         self.value: str | None = None
         self.settled: str = ""
         self._asked = 0
         self._heard: list[VocabularyMatch] = []
-        self._speaking: ActionHandle[None] | None = None
-        self._listening: ActionHandle[Utterance] | None = None
 
     def start(self) -> None:
         self.value, self.settled, self._asked, self._heard = None, "", 0, []
@@ -75,8 +71,7 @@ class AskFor(SkillBehaviour):
 
     def _ask(self, text: str) -> None:
         self._asked += 1
-        self._speaking = self.track(speak(self.ctx, text))
-        self._listening = None
+        self.say_then_listen(text)
         self.feedback(f"asked for {self.topic} ({self._asked}/{self.attempts})")
 
     def _again(self) -> str:
@@ -85,27 +80,11 @@ class AskFor(SkillBehaviour):
             return f"Could you tell me {what} again? I understood {self._heard[-1].value}."
         return f"Sorry, I did not understand. Could you tell me {what} again?"
 
-    def step(self) -> ExecutionResult | None:
-        if self._speaking is not None:
-            if not self._speaking.status.done:
-                return None
-            self._speaking = None
-            self._listening = self.track(self.parts.speech_in.listen(self.listen_s))
-            return None
-        handle = self._listening
-        assert handle is not None
-        if not handle.status.done:
-            return None
-        if handle.status is not GoalStatus.SUCCEEDED:
-            return ExecutionResult.failure(f"listening failed: {handle.message}")
-        utt = handle.result
+    def judge(self, utt: Utterance | None) -> ExecutionResult | None:
         match = None if utt is None else best_match(utt.text, self.vocabulary, utt.confidence)
-        self.ctx.emit(
-            events.HEARD,
-            {"text": None if utt is None else utt.text,
-             "confidence": None if utt is None else utt.confidence,
-             "topic": self.topic, "match": None if match is None else match.value,
-             "certainty": None if match is None else round(match.certainty, 3)},
+        self.emit_heard(
+            utt, topic=self.topic, match=None if match is None else match.value,
+            certainty=None if match is None else round(match.certainty, 3),
         )  # fmt: skip
         if match is not None:
             if match.certainty >= self.sure_at and match.runner_up < match.similarity:
