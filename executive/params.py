@@ -65,10 +65,16 @@ def _where(loc: tuple[int | str, ...]) -> str:
     return "".join(f"[{p}]" if isinstance(p, int) else f".{p}" for p in loc).lstrip(".")
 
 
-def validate_params(task: TaskDefinition, *layers: Mapping[str, Any] | None) -> TaskParams | None:
+def validate_params(
+    task: TaskDefinition,
+    *layers: Mapping[str, Any] | None,
+    sources: Sequence[str] = (),
+) -> TaskParams | None:
     """The task's parameters from ``layers`` (later ones override earlier ones by name).
 
     None for a task without a parameter model (then every layer must be empty).
+    ``sources`` names the layers in the same order (e.g. ``"scenario house.yaml"``,
+    ``"--param"``): an error then also says where the refused value came from.
     """
     merged: dict[str, Any] = {}
     for layer in layers:
@@ -96,7 +102,20 @@ def validate_params(task: TaskDefinition, *layers: Mapping[str, Any] | None) -> 
                 msg += f", got {err['input']!r}"
         n = len(exc.errors()) - 1
         more = f" (and {n} more problem{'s' if n > 1 else ''})" if n else ""
-        raise ParamsError(f"task {task.name!r}: parameter {where}: {msg}{more}") from None
+        origin = _origin(err["loc"][0] if err["loc"] else None, layers, sources)
+        raise ParamsError(
+            f"task {task.name!r}: parameter {where}{origin}: {msg}{more}"
+        ) from None
+
+
+def _origin(
+    field: int | str | None, layers: Sequence[Mapping[str, Any] | None], sources: Sequence[str]
+) -> str:
+    """`` (from SOURCE)`` for the last layer that gave ``field``; empty when unknown."""
+    for layer, source in reversed(list(zip(layers, sources, strict=False))):
+        if layer and field in layer:
+            return f" (from {source})"
+    return ""
 
 
 def params_json(params: BaseModel | None) -> dict[str, Any]:

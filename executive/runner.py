@@ -399,7 +399,10 @@ class Runner:
         self.adapter = adapter or f"{type(session).__module__}.{type(session).__qualname__}"
         from_scenario = getattr(session, "task_params", None)
         self.params = validate_params(
-            task, from_scenario() if callable(from_scenario) else None, params
+            task,
+            from_scenario() if callable(from_scenario) else None,
+            params,
+            sources=(f"scenario {scenario}'s trial.params", "the caller's params (--param)"),
         )
         self.ticks = 0
         self.tree: py_trees.trees.BehaviourTree | None = None

@@ -11,7 +11,9 @@ from __future__ import annotations
 import json
 import math
 import shlex
+import shutil
 import tempfile
+import weakref
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -292,19 +294,51 @@ def run_trial(
     trial can be rerun), or None for the task's default. ``params`` override the scenario's
     task parameters. ``record``: the record dir (a new temporary one if None; refused with
     a ValueError, as ``athome run --record``, if it holds a trace or report already). The
-    trial is always recorded: the trace is what a Trial reads.
+    trial is always recorded: the trace is what a Trial reads. A temporary record dir is
+    removed when the returned Trial is garbage-collected (or the trial raises); pass
+    ``record`` to keep the files.
     ``as_written``: run the scenario exactly as written; otherwise a task with randomised
     trials (a vocabulary) draws the trial from ``seed``, as ``athome run --seed`` does.
     ``faults``: names from :data:`executive.adapter.FAULT_NAMES` the adapter injects.
     """
     definition = load_task(task) if isinstance(task, str) else task
-    rules_given = rules is not None
-    rules = rules or definition.default_rules
+    temporary = record is None
     record = (
         Path(tempfile.mkdtemp(prefix=f"athome-{definition.name}-"))
         if record is None
         else prepare_record_dir(record)  # as --record: no old trace or report beside a new one
     )
+    try:
+        trial = _run_recorded(
+            definition, record, scenario, seed=seed, rules=rules, params=params,
+            tick_hz=tick_hz, time_limit_s=time_limit_s, adapter=adapter,
+            as_written=as_written, faults=tuple(faults),
+        )  # fmt: skip
+    except BaseException:
+        if temporary:
+            shutil.rmtree(record, ignore_errors=True)
+        raise
+    if temporary:  # the dir lives as long as the Trial that reads it
+        weakref.finalize(trial, shutil.rmtree, str(record), ignore_errors=True)
+    return trial
+
+
+def _run_recorded(
+    definition: TaskDefinition,
+    record: Path,
+    scenario: str | Path | Scenario | None,
+    *,
+    seed: int,
+    rules: str | None,
+    params: Mapping[str, Any] | None,
+    tick_hz: float,
+    time_limit_s: float | None,
+    adapter: str,
+    as_written: bool,
+    faults: tuple[str, ...],
+) -> Trial:
+    rules_given = rules is not None
+    rules = rules or definition.default_rules
     scenario_arg: Path | None
     if isinstance(scenario, Scenario):
         scenario_arg = write_scenario(scenario, record / SCENARIO_FILE)

@@ -15,6 +15,9 @@ MAX_AT_S = 600.0
 """The latest ``--at`` accepted [s]: the longest @Home task time limit (Stage II, 10 min); about
 a minute of wall time for five people."""
 
+VIEW_FILES = ("rgb_keypoints.png", "rgb.png", "depth.png", "topview.png")
+"""What sim-view writes into ``--out`` (an earlier run's are replaced only with ``--force``)."""
+
 
 def register(subparsers: Any) -> None:
     p = subparsers.add_parser(
@@ -26,6 +29,8 @@ def register(subparsers: Any) -> None:
     p.add_argument("--at", type=float, default=0.0, metavar="SECONDS",
                    help=f"simulated time, 0 to {MAX_AT_S:g} s")  # fmt: skip
     p.add_argument("--out", type=Path, required=True, metavar="DIR")
+    p.add_argument("--force", action="store_true",
+                   help="replace the pictures of an earlier sim-view in --out")  # fmt: skip
     p.set_defaults(handler=_handle)
 
 
@@ -37,7 +42,7 @@ def _handle(args: argparse.Namespace) -> int:
     check_seed(args.seed)
     if not (math.isfinite(args.at) and 0.0 <= args.at <= MAX_AT_S):
         raise CliError(f"--at must be a time from 0 to {MAX_AT_S:g} s, got {args.at}", EXIT_USAGE)
-    problem = _unwritable(args.out)
+    problem = _unwritable(args.out) or (None if args.force else _holds_views(args.out))
     if problem is not None:
         raise CliError(f"--out {args.out}: {problem}", EXIT_USAGE)
     try:
@@ -51,6 +56,14 @@ def _handle(args: argparse.Namespace) -> int:
     for p in paths:
         print(p)
     return 0
+
+
+def _holds_views(out: Path) -> str | None:
+    """Why ``out`` must not be written without ``--force`` (an earlier run's pictures), or None."""
+    held = [name for name in VIEW_FILES if (out / name).exists()]
+    if not held:
+        return None
+    return f"holds the pictures of an earlier sim-view ({', '.join(held)}); --force replaces them"
 
 
 def _unwritable(out: Path) -> str | None:

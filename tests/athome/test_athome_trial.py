@@ -173,3 +173,23 @@ def test_a_record_dir_holding_a_run_is_refused_untouched(tmp_path: Path, held: s
         run_trial("inspection", seed=1, record=tmp_path)
     assert sorted(p.name for p in tmp_path.iterdir()) == [held]
     assert (tmp_path / held).read_text() == "an earlier run\n"
+
+
+def test_a_temporary_record_dir_goes_with_its_trial() -> None:
+    import gc
+
+    trial = at.run_trial("inspection", seed=3)
+    record = trial.record_dir
+    assert (record / "trace.jsonl").is_file() and trial.outcome is not None
+    del trial
+    gc.collect()
+    assert not record.exists(), f"{record} was left behind"
+
+
+def test_a_given_record_dir_is_kept(tmp_path: Path) -> None:
+    import gc
+
+    trial = at.run_trial("inspection", seed=3, record=tmp_path / "kept")
+    del trial
+    gc.collect()
+    assert (tmp_path / "kept" / "trace.jsonl").is_file()

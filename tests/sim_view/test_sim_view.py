@@ -96,3 +96,14 @@ def test_names_the_font_lacks_draw_quietly(tmp_path: Path) -> None:
     assert out.returncode == 0, out.stderr
     assert "Glyph" not in out.stderr and out.stderr == "", out.stderr
     assert (tmp_path / "out" / "topview.png").stat().st_size > 10_000
+
+
+def test_an_earlier_runs_pictures_are_kept_unless_forced(tmp_path: Path) -> None:
+    (tmp_path / "depth.png").write_bytes(b"mine")
+    out = sim_view(str(SCENE), "--seed", "3", "--at", "0", "--out", str(tmp_path))
+    _one_line_exit_2(out, "holds the pictures of an earlier sim-view (depth.png)", "--force")
+    assert (tmp_path / "depth.png").read_bytes() == b"mine"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["depth.png"], "nothing else written"
+    out = sim_view(str(SCENE), "--seed", "3", "--at", "0", "--out", str(tmp_path), "--force")
+    assert out.returncode == 0, out.stderr
+    assert cv2.imread(str(tmp_path / "depth.png")) is not None
