@@ -103,9 +103,7 @@ def validate_params(
         n = len(exc.errors()) - 1
         more = f" (and {n} more problem{'s' if n > 1 else ''})" if n else ""
         origin = _origin(err["loc"][0] if err["loc"] else None, layers, sources)
-        raise ParamsError(
-            f"task {task.name!r}: parameter {where}{origin}: {msg}{more}"
-        ) from None
+        raise ParamsError(f"task {task.name!r}: parameter {where}{origin}: {msg}{more}") from None
 
 
 def _origin(
