@@ -15,7 +15,7 @@ import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
-from sim_adapters.sim.scenario import load_scenario
+from sim_adapters.sim.scenario import SCENARIO_DIR, load_scenario
 from skills.navigation.approach import (
     DEFAULT,
     PRESET_A,
@@ -39,7 +39,7 @@ COLOURS = {"A": "#d62728", "B": "#1f77b4", "C": "#2ca02c", "default": "#9467bd"}
 
 
 def plot_scene(name: str, title: str, out: Path) -> list[str]:
-    sc = load_scenario(ROOT / "scenarios" / f"{name}.yaml")
+    sc = load_scenario(SCENARIO_DIR / f"{name}.yaml")
     places = sc.semantic_map()
     cm = LayeredCostmap.from_map(places)
     people = [PersonState(i + 1, *p.start) for i, p in enumerate(sc.people) if p.start]

@@ -37,6 +37,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from skills.navigation.costmap import (
+    INFLATION_MAX,
     INFLATION_WEIGHT,
     INSCRIBED,
     SOCIAL_WEIGHT,
@@ -50,7 +51,7 @@ from skills.navigation.planner import (
     nearest_traversable,
     window_around,
 )
-from skills.navigation.proxemics import INTIMATE_M, PERSONAL_M, PersonState
+from skills.navigation.proxemics import INTIMATE_M, PERSONAL_M, PersonState, proxemic_layer
 
 MIN_DISTANCE_M = 0.46
 MAX_DISTANCE_M = 1.2
@@ -272,25 +273,24 @@ def choose_goal(
 
     The distance field from the robot (its path costs ``c``) is computed on cells
     ``field_coarsening`` times the costmap's (2: 10 cm, four times fewer cells; see
-    :func:`~skills.navigation.planner.coarsen`), on a window around robot and target that
+    :func:`~skills.navigation.planner.coarsen`; others' proxemic cost taken at the coarse
+    cells' centres, :func:`_coarse_factor`), on a window around robot and target that
     grows until the chosen goal is certain: every candidate whose path is not certified
     exact inside the window has a lower bound of Psi (from the cheapest path that could
     leave the window) above the best certified one. The goal's path runs through the
     coarse cells' centres from the robot to the exact goal.
     """
     spec = costmap.spec
-    proxemic = costmap.proxemic(exclude_ids=(target.id,))
-    master = costmap.master(proxemic=proxemic)
     others = [p for p in costmap.people if p.id != target.id]
+    # Proxemic costs (at most 252) never make a cell untraversable: the master that says what
+    # is free needs no proxemic layer; the planner's factor adds others' (_coarse_factor).
+    master = costmap.master(proxemic=np.zeros(spec.shape, dtype=np.uint8))
     walls = costmap.static.walls if weights.line_of_sight else None
     cand = candidates(spec, master, target, others, walls)
     n = len(cand.rows)
     if n == 0:
         return NoApproach("the person is outside the map", 0), cand
-    fine = traversal_from_layers(
-        master, costmap.inflation, proxemic, social_weight, INFLATION_WEIGHT
-    )
-    factor, fspec = coarsen(fine, spec, field_coarsening)
+    factor, fspec = _coarse_factor(costmap, master, others, social_weight, field_coarsening)
     start = nearest_traversable(factor, fspec, *robot_xy_m)
     if start is None:
         return NoApproach("the robot is inside an obstacle on the costmap", n), cand
@@ -332,6 +332,25 @@ def choose_goal(
     path[-1] = (cand.x_m[i], cand.y_m[i])
     goal = _goal(path, cand, chosen, float(length[i]), float(cost[i]), weights.name)
     return goal, cand
+
+
+def _coarse_factor(
+    costmap: LayeredCostmap, master: np.ndarray, others: list[PersonState],
+    social_weight: float, k: int,
+) -> tuple[np.ndarray, GridSpec]:  # fmt: skip
+    """The planner's factor on cells ``k`` times the costmap's: what the robot may cross and
+    the inflation band coarsened optimistically (:func:`~skills.navigation.planner.coarsen`),
+    plus the proxemic cost of ``others`` at each coarse cell's own centre. The coarse path
+    runs through those centres: the cheapest of four fine cells would let it hug a person's
+    1.2 m edge from just inside, where a fine cell beyond the edge costs nothing."""
+    plain = traversal_from_layers(
+        master, costmap.inflation, np.zeros_like(master), social_weight, INFLATION_WEIGHT
+    )
+    factor, fspec = coarsen(plain, costmap.spec, k)
+    if others:
+        prox = proxemic_layer(fspec, others, costmap.proxemic_params)
+        factor += (social_weight / INFLATION_MAX) * prox
+    return factor, fspec
 
 
 def _goal(

@@ -21,6 +21,7 @@ from skills.navigation.approach import (
     wrap,
 )
 from skills.navigation.costmap import LayeredCostmap
+from skills.navigation.path_checks import planned_space_time
 from skills.navigation.proxemics import PersonState
 
 
@@ -82,6 +83,17 @@ def test_goal_stays_out_of_other_peoples_personal_space() -> None:
         goal = approach([target, *others], (1.0, 1.0), w, split_x_m=None)
         near = min(math.hypot(goal.x_m - o.x_m, goal.y_m - o.y_m) for o in others)
         assert near >= 1.2, (w.name, near)
+
+
+@pytest.mark.parametrize("bystander_y_m", [3.6, 3.9, 4.1])
+def test_path_keeps_out_of_a_bystanders_personal_space_when_it_can(bystander_y_m: float) -> None:
+    # The straight way passes 0.6-1.1 m from the bystander; there is room to pass 1.2 m off.
+    target = PersonState(1, 7.0, 3.0, heading_rad=math.pi)
+    bystander = PersonState(2, 4.0, bystander_y_m, heading_rad=0.0)
+    goal = approach([target, bystander], (1.0, 3.0), split_x_m=None)
+    space = planned_space_time(goal.path_m, [bystander])
+    assert space.personal_s == 0.0 and space.min_distance_m >= 1.2, space
+    assert goal.path_length_m < 7.5  # around them, not far away
 
 
 def test_unreachable_person_gives_a_reason() -> None:
