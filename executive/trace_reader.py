@@ -14,7 +14,7 @@ import json
 import math
 import os
 import stat
-from collections.abc import Callable, Mapping
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -24,7 +24,18 @@ from pydantic import ValidationError
 
 from executive import events as ev
 from executive.scoring import ScoreSheet, first_error
-from executive.trace import OUTCOMES, STATUS_CODES, TRACE_FILE, TRACE_VERSION
+from executive.trace import STATUS_CODES, TRACE_FILE, TRACE_VERSION
+from executive.trace_schema import (
+    ARENA_LISTS,
+    END_FIELDS,
+    END_ITEM_FIELDS,
+    EVENT_FIELDS,
+    Check,
+    is_int,
+    is_num,
+    is_pose,
+    is_str,
+)
 
 SUPPORTED_VERSIONS = (TRACE_VERSION,)
 MAX_NESTING = 64
@@ -323,145 +334,6 @@ def _track(times: list[float], rows: list[Any]) -> Track:
     return Track(t[order], poses[order])
 
 
-# --- validation helpers -------------------------------------------------------------------------
-
-
-_NUMBER_TYPES = (int, float)  # exact types: JSON gives no subclasses, and bool is excluded
-
-
-def _is_num(v: Any) -> bool:
-    return type(v) in _NUMBER_TYPES
-
-
-def _is_int(v: Any) -> bool:
-    return type(v) is int
-
-
-def _is_str(v: Any) -> bool:
-    return isinstance(v, str)
-
-
-def _is_bool(v: Any) -> bool:
-    return isinstance(v, bool)
-
-
-def _is_pose(v: Any) -> bool:
-    """``[x, y, theta]``; theta may be null (the trace writer turns NaN into null)."""
-    return (
-        isinstance(v, list)
-        and len(v) == 3
-        and _is_num(v[0])
-        and _is_num(v[1])
-        and (v[2] is None or _is_num(v[2]))
-    )
-
-
-def _is_point(v: Any) -> bool:
-    return isinstance(v, list) and len(v) == 2 and all(_is_num(x) for x in v)
-
-
-def _is_polygon(v: Any) -> bool:
-    return isinstance(v, list) and len(v) >= 3 and all(_is_point(p) for p in v)
-
-
-def _or_none(check: Callable[[Any], bool]) -> Callable[[Any], bool]:
-    return lambda v: v is None or check(v)
-
-
-_Check = tuple[str, bool, Callable[[Any], bool], str]  # field, required, check, expected
-
-_NUM = (_is_num, "a number")
-_XY = [("x_m", True, *_NUM), ("y_m", True, *_NUM)]
-_XYZ = [*_XY, ("z_m", True, *_NUM)]
-
-_EVENT_FIELDS: dict[str, list[_Check]] = {
-    ev.SAID: [("text", True, _is_str, "a string")],
-    ev.HEARD: [
-        ("text", True, _or_none(_is_str), "a string or null"),
-        ("confidence", False, _or_none(_is_num), "a number or null"),
-    ],
-    ev.NAV_GOAL: [
-        *_XY,
-        ("theta_rad", True, _or_none(_is_num), "a number or null"),
-        ("kind", False, _or_none(_is_str), "a string"),
-    ],
-    ev.NAV_RESULT: [
-        ("status", True, _is_str, "a string"),
-        ("message", False, _or_none(_is_str), "a string or null"),
-    ],
-    ev.LOOK_AT: _XYZ,
-    ev.POINT_AT: _XYZ,
-    ev.STEP: [("step", True, _is_str, "a string")],
-    ev.SCORE: [
-        ("item", True, _is_str, "a string"),
-        ("points", True, _is_int, "an integer"),
-        ("note", False, _or_none(_is_str), "a string or null"),
-    ],
-    ev.COLLISION: [("with", False, _or_none(_is_str), "a string or null"), *_XY],
-    ev.DOOR: [("door", True, _is_str, "a string"), ("open", True, _is_bool, "true or false")],
-    ev.ROBOT_POSE: [*_XY, ("theta_rad", True, _or_none(_is_num), "a number or null")],
-    ev.TRUTH: [
-        ("robot", True, _is_pose, "[x, y, theta]"),
-        ("people", False, lambda v: isinstance(v, dict), "an object"),
-    ],
-}
-
-
-def _is_named(v: Any) -> bool:
-    return isinstance(v, dict) and _is_str(v.get("name"))
-
-
-def _is_wall(v: Any) -> bool:
-    return isinstance(v, list) and len(v) == 4 and all(_is_num(x) for x in v)
-
-
-def _is_area(v: Any) -> bool:
-    return _is_named(v) and _is_polygon(v.get("polygon"))
-
-
-def _is_door(v: Any) -> bool:
-    if not _is_named(v):
-        return False
-    return _is_point(v.get("a")) and _is_point(v.get("b")) and _is_bool(v.get("open"))
-
-
-def _is_location(v: Any) -> bool:
-    return _is_named(v) and _is_num(v.get("x")) and _is_num(v.get("y"))
-
-
-def _is_person(v: Any) -> bool:
-    return isinstance(v, dict) and _is_str(v.get("id"))
-
-
-_ARENA_LISTS: dict[str, tuple[Callable[[Any], bool], str]] = {
-    "walls": (_is_wall, "[x1, y1, x2, y2]"),
-    "rooms": (_is_area, "{name, polygon: [[x, y], ...]}"),
-    "furniture": (_is_area, "{name, kind, polygon: [[x, y], ...]}"),
-    "doors": (_is_door, "{name, a: [x, y], b: [x, y], open: bool}"),
-    "locations": (_is_location, "{name, x, y, theta}"),
-    "people": (_is_person, "{id, name, role}"),
-}
-
-_END_FIELDS: list[_Check] = [
-    ("outcome", True, lambda v: v in OUTCOMES, " or ".join(OUTCOMES)),
-    ("reason", True, _or_none(_is_str), "a string or null"),
-    ("score", True, _is_int, "an integer"),
-    ("max_score", True, _is_int, "an integer"),
-    ("items", True, lambda v: isinstance(v, list), "a list"),
-    ("sim_time_s", True, *_NUM),
-    ("wall_time_s", True, *_NUM),
-    ("ticks", True, _is_int, "an integer"),
-]
-
-_END_ITEM_FIELDS: list[_Check] = [
-    ("id", True, _is_str, "a string"),
-    ("kind", True, _is_str, "a string"),
-    ("count", True, _is_int, "an integer"),
-    ("points", True, _is_int, "an integer"),
-    ("what", True, _is_str, "a string"),
-]
-
-
 class _Builder:
     """Collects records line by line and checks them."""
 
@@ -481,7 +353,7 @@ class _Builder:
     def fail(self, msg: str) -> TraceError:
         return TraceError(f"{self.file}:{self.line}: {msg}")
 
-    def check(self, where: str, obj: Mapping[str, Any], checks: list[_Check]) -> None:
+    def check(self, where: str, obj: Mapping[str, Any], checks: list[Check]) -> None:
         for name, required, ok, expected in checks:
             if name not in obj:
                 if required:
@@ -496,13 +368,13 @@ class _Builder:
             raise self.fail("record is not a JSON object")
         k = rec.get("k")
         t = rec.get("t")
-        if not _is_str(k):
+        if not is_str(k):
             raise self.fail("record has no kind 'k'")
         if self.meta is None and k != "meta":
             raise self.fail(f"first record must be 'meta', got {k!r}")
         if self.end is not None:
             raise self.fail(f"{k!r} record after the end record")
-        if not _is_num(t) or not math.isfinite(t):
+        if not is_num(t) or not math.isfinite(t):
             raise self.fail(f"{k} record: field 't' must be a finite number, got {t!r}")
         if t > self.last_t:
             self.last_t = float(t)
@@ -525,7 +397,7 @@ class _Builder:
         if self.meta is not None:
             raise self.fail("second 'meta' record")
         version = rec.get("version")
-        if not _is_int(version) or version not in SUPPORTED_VERSIONS:  # not true, not 1.0
+        if not is_int(version) or version not in SUPPORTED_VERSIONS:  # not true, not 1.0
             raise self.fail(
                 f"meta: unsupported trace version {version!r} (this reader knows "
                 f"{', '.join(map(str, SUPPORTED_VERSIONS))})"
@@ -533,7 +405,7 @@ class _Builder:
         self.check(
             "meta",
             rec,
-            [("task", True, _is_str, "a string"), ("rules", True, _is_str, "a string")],
+            [("task", True, is_str, "a string"), ("rules", True, is_str, "a string")],
         )
         if "score_sheet" not in rec:
             raise self.fail("meta: missing field 'score_sheet'")
@@ -551,14 +423,14 @@ class _Builder:
         if bounds is not None and not (
             isinstance(bounds, list)
             and len(bounds) == 4
-            and all(map(_is_num, bounds))
+            and all(map(is_num, bounds))
             and bounds[0] < bounds[2]
             and bounds[1] < bounds[3]
         ):
             raise self.fail(
                 f"arena: field 'bounds_m' must be [xmin, ymin, xmax, ymax], got {bounds!r}"
             )
-        for key, (ok, expected) in _ARENA_LISTS.items():
+        for key, (ok, expected) in ARENA_LISTS.items():
             items = rec.get(key)
             if items is None:
                 continue
@@ -572,7 +444,7 @@ class _Builder:
     def _tree(self, rec: dict[str, Any]) -> None:
         tick = rec.get("tick")
         nodes = rec.get("nodes")
-        if not _is_int(tick):
+        if not is_int(tick):
             raise self.fail(f"tree: field 'tick' must be an integer, got {tick!r}")
         if not isinstance(nodes, list) or not nodes:
             raise self.fail("tree: field 'nodes' must be a non-empty list")
@@ -581,10 +453,10 @@ class _Builder:
         for i, n in enumerate(nodes):
             if not (
                 isinstance(n, dict)
-                and _is_int(n.get("id"))
-                and _is_str(n.get("name"))
-                and _is_str(n.get("type"))
-                and (n.get("parent") is None or _is_int(n.get("parent")))
+                and is_int(n.get("id"))
+                and is_str(n.get("name"))
+                and is_str(n.get("type"))
+                and (n.get("parent") is None or is_int(n.get("parent")))
             ):
                 raise self.fail(f"tree: nodes[{i}] must be {{id, name, type, parent}}, got {n!r}")
             if n["id"] in raw:
@@ -613,7 +485,7 @@ class _Builder:
     def _status(self, rec: dict[str, Any]) -> None:
         tick = rec.get("tick")
         c = rec.get("c")
-        if not _is_int(tick):
+        if not is_int(tick):
             raise self.fail(f"status: field 'tick' must be an integer, got {tick!r}")
         if not isinstance(c, list):
             raise self.fail("status: field 'c' must be a list")
@@ -622,10 +494,10 @@ class _Builder:
             if not (
                 isinstance(change, list)
                 and len(change) in (2, 3)
-                and _is_int(change[0])
-                and _is_str(change[1])
+                and is_int(change[0])
+                and is_str(change[1])
                 and change[1] in STATUS_CODES
-                and (len(change) == 2 or change[2] is None or _is_str(change[2]))
+                and (len(change) == 2 or change[2] is None or is_str(change[2]))
             ):
                 raise self.fail(
                     f"status: change {change!r} must be [id, R|S|F|I] or [id, 'F', reason]"
@@ -640,27 +512,27 @@ class _Builder:
     def _event(self, rec: dict[str, Any]) -> None:
         kind = rec.get("e")
         data = rec.get("d", {})
-        if not _is_str(kind):
+        if not is_str(kind):
             raise self.fail("event: field 'e' must be a string")
         if not isinstance(data, dict):
             raise self.fail(f"event {kind!r}: field 'd' must be an object")
-        checks = _EVENT_FIELDS.get(kind)
+        checks = EVENT_FIELDS.get(kind)
         if checks is not None:
             self.check(f"event {kind!r}", data, checks)
             if kind == ev.TRUTH:
                 for pid, pose in data.get("people", {}).items():
-                    if pose is not None and not _is_pose(pose):
+                    if pose is not None and not is_pose(pose):
                         raise self.fail(
                             f"event 'truth': people[{pid!r}] must be [x, y, theta] or null"
                         )
         self.events.append(TraceEvent(float(rec["t"]), kind, data))
 
     def _end(self, rec: dict[str, Any]) -> None:
-        self.check("end", rec, _END_FIELDS)
+        self.check("end", rec, END_FIELDS)
         for i, item in enumerate(rec["items"]):
             if not isinstance(item, dict):
                 raise self.fail(f"end: items[{i}] must be an object")
-            self.check(f"end: items[{i}]", item, _END_ITEM_FIELDS)
+            self.check(f"end: items[{i}]", item, END_ITEM_FIELDS)
         self.end = rec
 
 
