@@ -183,3 +183,16 @@ def test_the_surround_gap_limit_grows_with_the_sensor_noise() -> None:
     flt = FlatFilter()
     assert flt.max_gap_at(0.0) == pytest.approx(0.07)
     assert flt.max_gap_at(4.0) == pytest.approx(0.07 + 3 * 1.5e-3 * 16)
+
+
+def test_finite_median_is_numpys_nanmedian() -> None:
+    from skills.perception.camera.body3d import finite_median
+
+    rng = np.random.default_rng(3)
+    for n in range(1, 20):
+        x = rng.normal(2.0, 1.0, n)
+        x[rng.random(n) < 0.3] = np.nan
+        want = float(np.nanmedian(x)) if np.isfinite(x).any() else math.nan
+        got = finite_median(x)
+        assert got == want or (math.isnan(got) and math.isnan(want))
+    assert math.isnan(finite_median(np.zeros(0)))

@@ -184,3 +184,33 @@ def test_trousers_named_like_the_shirt_give_way_to_their_second_cluster() -> Non
     # A same-colour outfit with a few stray pixels (under SECOND_SHARE) stays as it is.
     same = np.concatenate([hsv_pixels([120] * 90, 1.0, 0.6), hsv_pixels([0] * 10, 1.0, 0.6)])
     assert region_colour(same, unlike=shirt).basic == "green"
+
+
+def test_the_clipped_channel_count_agrees_with_the_percentile() -> None:
+    """unsaturated() counts pixels below CLIPPED_LEVEL before taking the 10th percentile: on
+    regions around the boundary (any size, channels near the level) it keeps what the
+    percentile alone keeps."""
+    from skills.perception.colour.colour_constancy import CLIPPED_LEVEL, unsaturated
+
+    def by_percentile(px: np.ndarray) -> np.ndarray:
+        clipped = np.percentile(px, 10, axis=0) >= CLIPPED_LEVEL
+        if clipped.any() and not clipped.all():
+            rest = px[:, ~clipped].sum(axis=1, dtype=np.int32)
+            dark = px[rest <= np.percentile(rest, 25.0)]
+            if dark.shape[0] >= 10:
+                return dark
+        ok = px.max(axis=1) < 250
+        return px[ok] if ok.sum() >= max(1, 0.25 * px.shape[0]) else px
+
+    rng = np.random.default_rng(5)
+    clipped_seen = 0
+    for n in list(range(10, 40)) + [57, 200, 1001]:
+        for _ in range(8):
+            share = rng.uniform(0.0, 0.25)
+            red = np.where(rng.random(n) < share, rng.integers(200, 230, n), 230)
+            red = np.minimum(red + rng.integers(0, 3, n), 255)
+            px = np.stack([red, rng.integers(0, 256, n), rng.integers(0, 200, n)], axis=1)
+            px = px.astype(np.uint8)
+            clipped_seen += np.percentile(px[:, 0], 10) >= CLIPPED_LEVEL
+            assert np.array_equal(unsaturated(px), by_percentile(px))
+    assert clipped_seen > 20  # both sides of the boundary were tried

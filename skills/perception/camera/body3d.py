@@ -11,7 +11,7 @@ part depth (a keypoint whose window saw only the wall behind is not part of the 
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -42,16 +42,25 @@ class Body3D:
     centre_m: np.ndarray | None
     confidence: np.ndarray
     """The keypoints' confidences (18,)."""
+    range_m: float = field(init=False)
+    """Median optical depth of the inlier parts [m] (``nan`` without any)."""
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "range_m", finite_median(self.optical_m[self.inliers, 2]))
 
     @property
     def n_parts(self) -> int:
         return int(self.inliers.sum())
 
-    @property
-    def range_m(self) -> float:
-        """Median optical depth of the inlier parts [m] (``nan`` without any)."""
-        z = self.optical_m[self.inliers, 2]
-        return float(np.median(z)) if z.size else float("nan")
+
+def finite_median(x: np.ndarray) -> float:
+    """The median of the finite values of a small 1-D array (``nan`` without any): np.median's
+    value, without its overhead (which dominates on the 18 parts of a body)."""
+    s = np.sort(x[np.isfinite(x)])
+    n = s.size
+    if n == 0:
+        return float("nan")
+    return float(s[n // 2]) if n % 2 else float(0.5 * (s[n // 2 - 1] + s[n // 2]))
 
 
 def keypoint_depths(
@@ -65,11 +74,11 @@ def keypoint_depths(
     seen = np.flatnonzero(keypoints[:, 2] > 0)
     if seen.size == 0:
         return out
-    u = np.clip(np.rint(keypoints[seen, 0]).astype(np.int64), 0, w - 1)
-    v = np.clip(np.rint(keypoints[seen, 1]).astype(np.int64), 0, h - 1)
+    uv = np.rint(keypoints[seen, :2]).astype(np.int64)
+    np.clip(uv, 0, (w - 1, h - 1), out=uv)
     offs = np.arange(-half_px, half_px + 1)
-    uu = np.clip(u[:, None, None] + offs[None, None, :], 0, w - 1)
-    vv = np.clip(v[:, None, None] + offs[None, :, None], 0, h - 1)
+    uu = np.clip(uv[:, 0, None, None] + offs[None, None, :], 0, w - 1)
+    vv = np.clip(uv[:, 1, None, None] + offs[None, :, None], 0, h - 1)
     win = depth_m[vv, uu].reshape(seen.size, -1).astype(np.float64)
     # The median of the readings within SURFACE_BAND_M of the nearest one (no reading: nan),
     # by sorting with missing readings pushed to the end (nanmedian is slow on small rows).
@@ -80,9 +89,9 @@ def keypoint_depths(
     rows = np.arange(seen.size)
     lo = win[rows, np.maximum(k - 1, 0) // 2]
     hi = win[rows, np.minimum(k // 2, win.shape[1] - 1)]
-    with np.errstate(invalid="ignore"):
-        med = 0.5 * (lo + hi)
-    out[seen] = np.where(k > 0, med, np.nan)
+    med = 0.5 * (lo + hi)  # inf (no warning) where the window has no reading
+    med[k == 0] = np.nan
+    out[seen] = med
     return out
 
 
@@ -119,7 +128,7 @@ def body_parts_3d(
     finite = np.isfinite(z)
     inliers = finite.copy()
     if finite.any():
-        med = float(np.median(z[finite]))
+        med = finite_median(z)
         inliers &= np.abs(np.where(finite, z, med) - med) <= MAX_PART_OFFSET_M
     centre = parts[inliers].mean(axis=0) if inliers.any() else None
     return Body3D(parts, optical, inliers, centre, keypoints[:, 2].astype(np.float64))

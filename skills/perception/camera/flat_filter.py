@@ -67,15 +67,17 @@ class FlatFilter:
         at least ``min_parts`` parts. A candidate with too few parts is not called flat."""
         n = int(_relief_parts(body).sum())
         relief = depth_relief_m(body) if n >= 3 else float("nan")
+        return self._decide(body.range_m, n, relief, surround_gap_m)
+
+    def _decide(self, range_m: float, n: int, relief: float, surround_gap_m: float) -> bool:
+        """:meth:`is_flat` on a body's range, number of relief parts and relief."""
         if math.isfinite(surround_gap_m):
-            if n < self.min_parts_surround or surround_gap_m >= self.max_gap_at(body.range_m):
+            if n < self.min_parts_surround or surround_gap_m >= self.max_gap_at(range_m):
                 return False
-            return math.isfinite(relief) and (
-                relief < self.relief_factor * self.threshold_m(body.range_m)
-            )
+            return math.isfinite(relief) and relief < self.relief_factor * self.threshold_m(range_m)
         if n < self.min_parts or math.isnan(relief):
             return False
-        return relief < self.threshold_m(body.range_m)
+        return relief < self.threshold_m(range_m)
 
     def is_flat_in(
         self, body: Body3D, keypoints: np.ndarray, depth_m: np.ndarray, fx_px: float
@@ -89,7 +91,8 @@ class FlatFilter:
         relief = depth_relief_m(body)
         if not relief < self.relief_factor * self.threshold_m(body.range_m):
             return False
-        return self.is_flat(body, surround_gap_m(body, keypoints, depth_m, fx_px))
+        gap = surround_gap_m(body, keypoints, depth_m, fx_px)
+        return self._decide(body.range_m, n, relief, gap)
 
 
 def depth_spread_m(body: Body3D) -> float:
@@ -108,9 +111,7 @@ def _relief_parts(body: Body3D) -> np.ndarray:
 def _plane_residuals(pts: np.ndarray, limit: float) -> np.ndarray:
     """Residuals of ``z`` about the least-squares plane ``z = a + b x + c y`` through ``pts``
     (N, 3), its slopes clipped to ``limit`` (2 x 2 normal equations: no lstsq overhead)."""
-    x = pts[:, 0] - pts[:, 0].mean()
-    y = pts[:, 1] - pts[:, 1].mean()
-    zc = pts[:, 2] - pts[:, 2].mean()
+    x, y, zc = (pts - pts.sum(axis=0) / pts.shape[0]).T
     sxx, syy, sxy = float(x @ x), float(y @ y), float(x @ y)
     sxz, syz = float(x @ zc), float(y @ zc)
     det = sxx * syy - sxy * sxy
@@ -138,9 +139,10 @@ def depth_relief_m(body: Body3D, max_tilt_deg: float = MAX_TILT_DEG) -> float:
     limit = math.tan(math.radians(max_tilt_deg))
     resid = _plane_residuals(pts, limit)
     keep = np.abs(resid) <= OUTLIER_M
-    if keep.sum() >= TRIM_FROM and not keep.all():
+    n_keep = int(np.count_nonzero(keep))
+    if TRIM_FROM <= n_keep < keep.size:
         resid = _plane_residuals(pts[keep], limit)
-    return float(np.sqrt(np.mean(resid**2)))
+    return math.sqrt(float(resid @ resid) / resid.size)
 
 
 SURROUND_M = 0.25
@@ -193,7 +195,8 @@ def surround_gap_m(body: Body3D, keypoints: np.ndarray, depth_m: np.ndarray, fx_
     z_probe = srt[np.arange(srt.shape[0]), (k[seen] - 1) // 2]
     # The body's plane z = a + b u + c v through its parts (least squares, 2 x 2 normal
     # equations on centred pixels; a line of parts in the image: its slope only).
-    um, vm, zm = float(uv[:, 0].mean()), float(uv[:, 1].mean()), float(pts[:, 2].mean())
+    um, vm = (float(m) for m in uv.sum(axis=0) / n)
+    zm = float(pts[:, 2].sum() / n)
     x, y, zc = uv[:, 0] - um, uv[:, 1] - vm, pts[:, 2] - zm
     sxx, syy, sxy, sxz, syz = float(x @ x), float(y @ y), float(x @ y), float(x @ zc), float(y @ zc)
     det = sxx * syy - sxy * sxy

@@ -58,15 +58,24 @@ def hue_clusters(
     else:
         labels = np.zeros(feats.shape[0], dtype=np.int32)
     counts = np.bincount(labels, minlength=k)
+    # Per cluster: the circular mean hue (the direction of the summed hue vectors) and the
+    # median saturation and value (the middle of each cluster's run after sorting by label).
+    sum_x = np.bincount(labels, weights=feats[:, 0], minlength=k)
+    sum_y = np.bincount(labels, weights=feats[:, 1], minlength=k)
+    s_sorted = s[np.lexsort((s, labels))]
+    v_sorted = v[np.lexsort((v, labels))]
+    starts = np.concatenate(([0], np.cumsum(counts)[:-1]))
     out = []
-    for lab in np.argsort(-counts, kind="stable"):
-        if counts[lab] == 0:
+    n = feats.shape[0]
+    for lab in np.argsort(-counts, kind="stable").tolist():
+        c = int(counts[lab])
+        if c == 0:
             continue
-        sel = labels == lab
-        mean = feats[sel].mean(axis=0)
-        h = math.degrees(math.atan2(float(mean[1]), float(mean[0]))) % 360.0
-        sv = np.median(np.stack([s[sel], v[sel]]), axis=1)
-        out.append((float(counts[lab]) / feats.shape[0], (h, float(sv[0]), float(sv[1]))))
+        h = math.degrees(math.atan2(float(sum_y[lab]), float(sum_x[lab]))) % 360.0
+        lo, hi = int(starts[lab]) + (c - 1) // 2, int(starts[lab]) + c // 2
+        sat = 0.5 * (s_sorted[lo] + s_sorted[hi])
+        val = 0.5 * (v_sorted[lo] + v_sorted[hi])
+        out.append((c / n, (h, float(sat), float(val))))
     return out
 
 

@@ -19,13 +19,12 @@ sofa behind, and depth-edge pixels, are dropped). Regions are flat pixel index a
 
 from __future__ import annotations
 
-import warnings
 from dataclasses import dataclass
 
 import cv2
 import numpy as np
 
-from skills.perception.camera.body3d import keypoint_depths
+from skills.perception.camera.body3d import finite_median, keypoint_depths
 from skills.perception.camera.coco import (
     L_ANKLE,
     L_ELBOW,
@@ -65,6 +64,9 @@ class RegionParams:
     depth_band_m: float = 0.25
     min_pixels: int = 25
     arm_width: float = 0.7
+
+
+_DEFAULT_PARAMS = RegionParams()
 
 
 def _pt(kp: np.ndarray, i: int, min_confidence: float = 0.2) -> np.ndarray | None:
@@ -148,8 +150,9 @@ def _arm_segments(kp: np.ndarray) -> list[tuple[np.ndarray, np.ndarray]]:
 
 
 def _line(mask: np.ndarray, a: np.ndarray, b: np.ndarray, value: int, thick: int) -> None:
-    pa, pb = np.rint(a).astype(int), np.rint(b).astype(int)
-    cv2.line(mask, (int(pa[0]), int(pa[1])), (int(pb[0]), int(pb[1])), value, thick)
+    # round() rounds half to even, as np.rint does
+    ax, ay, bx, by = (round(c) for c in (*a.tolist(), *b.tolist()))
+    cv2.line(mask, (ax, ay), (bx, by), value, thick)
 
 
 def _depth_filter(
@@ -177,19 +180,21 @@ def clothing_regions(
     one detection ``(18, 3)``; an empty array where a region cannot be placed or keeps fewer
     than ``min_pixels`` pixels. ``part_depths_m`` (18,) are the keypoints' depths if already
     known (:func:`~skills.perception.camera.body3d.keypoint_depths`)."""
-    p = params or RegionParams()
+    p = params or _DEFAULT_PARAMS
     h, w = shape_hw
     empty = np.zeros(0, dtype=np.int64)
     out = []
     ref = {"shirt": np.nan, "trousers": np.nan}
     if depth_m is not None:
         z = part_depths_m if part_depths_m is not None else keypoint_depths(keypoints, depth_m)
-        with warnings.catch_warnings():  # no reading at any of them: nan
-            warnings.simplefilter("ignore", RuntimeWarning)
-            ref["shirt"] = float(np.nanmedian(z[[NECK, R_SHOULDER, L_SHOULDER, R_HIP, L_HIP]]))
-            ref["trousers"] = float(np.nanmedian(z[[R_HIP, L_HIP, R_KNEE, L_KNEE]]))
+        ref["shirt"] = finite_median(z[[NECK, R_SHOULDER, L_SHOULDER, R_HIP, L_HIP]])
+        ref["trousers"] = finite_median(z[[R_HIP, L_HIP, R_KNEE, L_KNEE]])
     poly = _shirt_polygon(keypoints, p.shrink)
     segs = _trouser_segments(keypoints)
+    rh, lh = _pt(keypoints, R_HIP), _pt(keypoints, L_HIP)
+    spread = float(np.linalg.norm(rh - lh)) if rh is not None and lh is not None else 0.0
+    arm_thick = max(2, round(p.arm_width * spread))
+    arms = _arm_segments(keypoints)
     for which in ("shirt", "trousers"):
         pts = poly if which == "shirt" else (np.concatenate(segs) if segs else None)
         if pts is None:
@@ -203,16 +208,13 @@ def clothing_regions(
             continue
         mask = np.zeros((y1 - y0 + 1, x1 - x0 + 1), dtype=np.uint8)
         off = np.array([x0, y0])
-        rh, lh = _pt(keypoints, R_HIP), _pt(keypoints, L_HIP)
-        spread = float(np.linalg.norm(rh - lh)) if rh is not None and lh is not None else 0.0
         if which == "shirt":
             cv2.fillConvexPoly(mask, np.rint(poly - off).astype(np.int32), 1)
         else:
             thick = max(2, round(max(p.thigh_width * spread, MIN_BAND * _torso_px(keypoints))))
             for a, b in segs:
                 _line(mask, a - off, b - off, 1, thick)
-        arm_thick = max(2, round(p.arm_width * spread))
-        for a, b in _arm_segments(keypoints):
+        for a, b in arms:
             _line(mask, a - off, b - off, 0, arm_thick)
         ys, xs = np.nonzero(mask)
         idx = (ys + y0).astype(np.int64) * w + (xs + x0)

@@ -17,6 +17,8 @@ measured on simulator frames of a seed no benchmark uses (a known-bias grey-worl
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 DEFAULT_P = 4.0
@@ -39,7 +41,9 @@ def illuminant(rgb: np.ndarray, p: float = DEFAULT_P) -> np.ndarray:
     if rgb.ndim != 3 or rgb.shape[2] != 3 or rgb.size == 0:
         raise ValueError(f"image must be a non-empty (H, W, 3) array, got shape {rgb.shape}")
     sub = rgb[::_STRIDE, ::_STRIDE].reshape(-1, 3)
-    keep = (sub.max(axis=1) < 254) & (sub.sum(axis=1, dtype=np.int32) > 30)
+    r, g, b = sub[:, 0], sub[:, 1], sub[:, 2]
+    total = r.astype(np.int16) + g + b
+    keep = (_channel_max(sub) < 254) & (total > 30)
     px = sub[keep].astype(np.float32) * np.float32(1.0 / 255.0)
     if px.shape[0] < 16:
         return np.full(3, 0.5, dtype=np.float32)
@@ -82,16 +86,32 @@ def unsaturated(pixels_rgb: np.ndarray, min_share: float = 0.25) -> np.ndarray:
     - Else the pixels none of whose channels reach :data:`SATURATED`, if they are at least
       ``min_share`` of them; else all of them (a white shirt in a bright room is saturated
       everywhere, all three channels alike)."""
-    if pixels_rgb.shape[0] >= 10:
-        clipped = np.percentile(pixels_rgb, 10, axis=0) >= CLIPPED_LEVEL
+    n_px = pixels_rgb.shape[0]
+    if n_px >= 10:
+        # The 10th percentile (linear, between order statistics floor(i) and ceil(i), i =
+        # 0.1 (N - 1)) reaches CLIPPED_LEVEL only in a channel with at most ceil(i) pixels
+        # below it (one more allowed for rounding): counting first spares the percentile on
+        # almost every region.
+        below = np.count_nonzero(pixels_rgb < CLIPPED_LEVEL, axis=0)
+        clipped = below <= math.ceil(0.1 * (n_px - 1)) + 1
+        if clipped.any():
+            clipped = np.percentile(pixels_rgb, 10, axis=0) >= CLIPPED_LEVEL
         if clipped.any() and not clipped.all():
             rest = pixels_rgb[:, ~clipped].sum(axis=1, dtype=np.int32)
             dark = pixels_rgb[rest <= np.percentile(rest, 100.0 * DARK_SHARE)]
             if dark.shape[0] >= 10:
                 return dark
-    ok = pixels_rgb.max(axis=-1) < SATURATED
-    n = int(ok.sum())
-    return pixels_rgb[ok] if n >= max(1, min_share * pixels_rgb.shape[0]) else pixels_rgb
+    ok = _channel_max(pixels_rgb) < SATURATED
+    n = int(np.count_nonzero(ok))
+    if n == n_px:
+        return pixels_rgb
+    return pixels_rgb[ok] if n >= max(1, min_share * n_px) else pixels_rgb
+
+
+def _channel_max(pixels_rgb: np.ndarray) -> np.ndarray:
+    """The brightest channel (N,) of pixels (N, 3): ``max(axis=-1)`` without numpy's slow
+    reduction over a length-3 axis."""
+    return np.maximum(np.maximum(pixels_rgb[:, 0], pixels_rgb[:, 1]), pixels_rgb[:, 2])
 
 
 def corrected(pixels_rgb: np.ndarray, gain: np.ndarray) -> np.ndarray:
