@@ -42,13 +42,13 @@ from skills.navigation.costmap import (
     INSCRIBED,
     SOCIAL_WEIGHT,
     LayeredCostmap,
-    traversal_from_layers,
 )
 from skills.navigation.grid import GridSpec
 from skills.navigation.planner import (
     coarsen,
     field_in_window,
     nearest_traversable,
+    polyline_length_m,
     window_around,
 )
 from skills.navigation.proxemics import INTIMATE_M, PERSONAL_M, PersonState, proxemic_layer
@@ -303,10 +303,9 @@ def choose_goal(
         rows, cols = window_around(fspec, cells, margin)
         field = field_in_window(factor, fspec, start, rows, cols)
         cost = field.cost_at(crow, ccol)
-        length = field.length_at(crow, ccol)
         bound = field.lower_bound_outside_m(crow, ccol)
         certain = field.full | (cost <= bound)
-        term = cost if weights.path_cost else length
+        term = cost if weights.path_cost else field.length_at(crow, ccol)
         chosen = _decide(weights, cand, np.isfinite(cost), term)
         if field.full:
             break
@@ -328,9 +327,10 @@ def choose_goal(
         return NoApproach(chosen, n), cand
     i = chosen.index
     path = field.path_to(int(crow[i]), int(ccol[i]))
+    length_m = polyline_length_m(path)  # through the cells' centres: the field's length
     path[0] = robot_xy_m
     path[-1] = (cand.x_m[i], cand.y_m[i])
-    goal = _goal(path, cand, chosen, float(length[i]), float(cost[i]), weights.name)
+    goal = _goal(path, cand, chosen, length_m, float(cost[i]), weights.name)
     return goal, cand
 
 
@@ -343,10 +343,11 @@ def _coarse_factor(
     plus the proxemic cost of ``others`` at each coarse cell's own centre. The coarse path
     runs through those centres: the cheapest of four fine cells would let it hug a person's
     1.2 m edge from just inside, where a fine cell beyond the edge costs nothing."""
-    plain = traversal_from_layers(
-        master, costmap.inflation, np.zeros_like(master), social_weight, INFLATION_WEIGHT
-    )
-    factor, fspec = coarsen(plain, costmap.spec, k)
+    # The factor grows with the inflation cost of a traversable cell: coarsen that cost (inf
+    # where the robot may not be), then turn the four times fewer cells into factors.
+    band = np.where(master < INSCRIBED, costmap.inflation, np.inf)
+    coarse, fspec = coarsen(band, costmap.spec, k)
+    factor = 1.0 + (INFLATION_WEIGHT / INFLATION_MAX) * coarse
     if others:
         prox = proxemic_layer(fspec, others, costmap.proxemic_params)
         factor += (social_weight / INFLATION_MAX) * prox

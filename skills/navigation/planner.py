@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import heapq
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 from skimage.graph import MCP_Geometric
@@ -64,8 +64,9 @@ class DistanceField:
 
     ``cost_m[r, c]`` is the least path cost (metres of free floor) to the cell at window
     index ``(r, c)``, ``inf`` if unreached; ``length_m`` the geometric length [m] of that
-    least-cost path. ``rows``/``cols`` place the window in the grid; ``full`` says the
-    window is the whole grid (every value exact).
+    least-cost path (computed on first use: a caller that needs only costs skips it).
+    ``rows``/``cols`` place the window in the grid; ``full`` says the window is the whole
+    grid (every value exact).
     """
 
     spec: GridSpec
@@ -73,8 +74,17 @@ class DistanceField:
     cols: slice
     start: tuple[int, int]
     cost_m: np.ndarray
-    length_m: np.ndarray
+    step_m: np.ndarray  # flat: length [m] of each cell's step from its predecessor
     parent: np.ndarray  # flat window index of each cell's predecessor (itself at the start)
+    _length: list[np.ndarray] = field(default_factory=list, repr=False, compare=False)
+
+    @property
+    def length_m(self) -> np.ndarray:
+        if not self._length:
+            length = _accumulate_along_tree(self.step_m, self.parent)
+            ok = np.isfinite(self.cost_m.ravel())
+            self._length.append(np.where(ok, length, np.inf).reshape(self.cost_m.shape))
+        return self._length[0]
 
     @property
     def full(self) -> bool:
@@ -168,10 +178,7 @@ def field_in_window(
     tr = np.where(tr < 0, len(offsets), tr)
     parent = np.arange(h * w) - step_tab[tr]
     parent[local[0] * w + local[1]] = local[0] * w + local[1]
-    length = _accumulate_along_tree(len_tab[tr], parent)
-    cost = cum * spec.resolution_m
-    length = np.where(np.isfinite(cost.ravel()), length, np.inf).reshape(h, w)
-    return DistanceField(spec, rows, cols, start, cost, length, parent)
+    return DistanceField(spec, rows, cols, start, cum * spec.resolution_m, len_tab[tr], parent)
 
 
 def _accumulate_along_tree(step_m: np.ndarray, parent: np.ndarray) -> np.ndarray:
