@@ -9,9 +9,9 @@ the same for the features alone. ``laser_f1_leg_cnn``: the same for the 1-D CNN 
 cut-outs plus context. ``laser_f1_person_tracked``: max F1 per person with the
 tracker (0.5 m; single scans and 0.3 m in the detail). ``laser_walking_aid_accuracy``: the
 GDIF classifier tree on simulated walking-aid scans (confusion matrix in the detail).
-``laser_gdif_ms_per_scan``: wall time
+``laser_gdif_ms_per_scan``: CPU time (one thread)
 of segmentation, features and classification per 768-beam test scan, GDIF against Arras in
-the same run (the machine is shared: a ratio, not an absolute).
+the same run (wall times in the detail; on a shared machine they include waiting).
 """
 
 from __future__ import annotations

@@ -115,18 +115,23 @@ def _figure(value: float, goal: str, ok: bool, unit: str, **detail: Any) -> dict
     return {"value": round(float(value), 4), "goal": goal, "ok": bool(ok), "unit": unit, **detail}
 
 
-def per_scan_ms(scans: list[LabelledScan], kind: str) -> float:
-    """Wall time per scan [ms] of segmentation, ``kind`` features and the shipped model."""
+def per_scan_ms(scans: list[LabelledScan], kind: str) -> tuple[float, float]:
+    """CPU and wall time per scan [ms] of segmentation, ``kind`` features and the shipped
+    model. CPU time (``time.process_time``, one thread) is what one core spends; wall time
+    also counts waiting for a core on a loaded machine."""
     import time
 
     from skills.perception.laser.laser_legs import detect_legs, load_leg_model
 
     model = load_leg_model(kind)
     prepared = [(ls.scan, ls.scan.angles_rad()) for ls in scans]
-    t0 = time.perf_counter()
+    for sc, a in prepared[:10]:  # warm-up
+        detect_legs(sc.ranges_m, a, sc.range_min_m, sc.range_max_m, model, kind)
+    c0, t0 = time.process_time(), time.perf_counter()
     for sc, a in prepared:
         detect_legs(sc.ranges_m, a, sc.range_min_m, sc.range_max_m, model, kind)
-    return 1e3 * (time.perf_counter() - t0) / max(len(prepared), 1)
+    n = max(len(prepared), 1)
+    return 1e3 * (time.process_time() - c0) / n, 1e3 * (time.perf_counter() - t0) / n
 
 
 def evaluate(scans: list[LabelledScan], te: ClusterSamples, *, speed: bool = True,
@@ -207,13 +212,15 @@ def speed_figure(scans: list[LabelledScan]) -> dict[str, Any]:
     """``laser_gdif_ms_per_scan``: GDIF against Arras (and GDIF with context) in one run."""
     step = max(1, len(scans) // TIMED_SCANS)
     timed = scans[::step][:TIMED_SCANS]
-    ms = {k: round(per_scan_ms(timed, k), 4) for k in ("arras", "gdif", "gdif_ctx")}
+    t = {k: per_scan_ms(timed, k) for k in ("arras", "gdif", "gdif_ctx")}
+    ms = {k: round(v[0], 4) for k, v in t.items()}
     return _figure(
-        ms["gdif"], f"<= {GOAL_MS:g}", ms["gdif"] <= GOAL_MS, "ms per scan",
+        ms["gdif"], f"<= {GOAL_MS:g}", ms["gdif"] <= GOAL_MS, "CPU ms per scan",
         arras_ms_per_scan=ms["arras"], gdif_ctx_ms_per_scan=ms["gdif_ctx"],
+        wall_ms_per_scan={k: round(v[1], 4) for k, v in t.items()},
         ratio_vs_arras=round(ms["gdif"] / max(ms["arras"], 1e-9), 2), scans=len(timed),
         beams=int(timed[0].scan.ranges_m.shape[0]) if timed else 0,
-        what="segmentation + features + boosted trees, one core, shared machine",
+        what="segmentation + features + boosted trees, CPU time of one thread",
     )  # fmt: skip
 
 

@@ -47,12 +47,12 @@ def segment_features(
     centroids ``(s, 2)`` [m]. ``*_ctx`` kinds append :func:`.laser_context.context_features`."""
     if kind not in FEATURE_KINDS:
         raise ValueError(f"unknown feature kind {kind!r} (one of {', '.join(FEATURE_KINDS)})")
-    fa, centres = arras_features(seg)
     base = kind.removesuffix("_ctx")
-    if base == "gdif":
+    if base == "gdif":  # the centroids only: the Arras features cost as much as GDIF
         feats, _ = gdif_features(ranges_m, angles_rad, valid, seg.origin_beams)
+        centres = seg.centroids() if seg.count else np.zeros((0, 2))
     else:
-        feats = fa
+        feats, centres = arras_features(seg)
     if kind.endswith("_ctx"):
         feats = np.hstack([feats, context_features(seg, ranges_m)])
     return feats, centres

@@ -63,6 +63,14 @@ class Segments:
         """Segment index of every valid beam ``(m,)``."""
         return np.repeat(np.arange(self.count), self.sizes)
 
+    def centroids(self) -> np.ndarray:
+        """Mean point of each segment ``(s, 2)`` [m]."""
+        m = np.maximum(self.sizes, 1).astype(np.float64)
+        own = self.owner
+        return np.column_stack([np.bincount(own, weights=self.xy[:, 0], minlength=self.count),
+                                np.bincount(own, weights=self.xy[:, 1], minlength=self.count)]
+                               ) / m[:, None]  # fmt: skip
+
     def segment_beams(self, k: int) -> np.ndarray:
         """Scan indices of segment ``k``'s beams."""
         return self.beams[self.start[k] : self.stop[k]]
