@@ -4,7 +4,10 @@ Dataset (seed 8401): rooms (the apartment's five lights and fifteen random ones)
 picture and a TV on the far wall (random place, size, one or two people shown) and one or two
 real people (any heading, standing or sitting, 1-5 m); the robot looks along the room from
 a few places. Every detection that passes seed 001's certainty (Gamma >= 0.5) is a
-candidate; its truth is whether it lies on the far wall. "Positive" is "flat" (rejected).
+candidate; its truth is whether it lies on the far wall (the median of its parts within 0.25 m
+of it: the mean, the body centre, of a picture partly hidden by someone in front is pulled off
+the wall by the parts that read that person; ``truth_by_centre_differs`` counts where the two
+rules disagree). "Positive" is "flat" (rejected).
 Precision: the share of rejected candidates that were pictures; recall: the share of the
 pictures that were rejected. The same-run baseline is seed 001's plain test, the standard
 deviation of the parts' depths, with its threshold set to keep every real person of the
@@ -39,6 +42,7 @@ def run(repeats: int) -> list[Figure]:
     tp = fp = fn = tn = 0
     spreads: dict[bool, list[float]] = {True: [], False: []}
     mistakes: list[dict[str, object]] = []
+    by_centre_differs = 0
     for room in rooms(rng, 15, displays=True):
         walls = [d for d in room_displays(room)]
         for j in range(8):
@@ -66,7 +70,12 @@ def run(repeats: int) -> list[Figure]:
             for p in perceive_frame(frame, cfg):
                 if p.position_xy_m is None or p.body is None:
                     continue
-                picture = abs(p.position_xy_m[0] - (room.width_m - 0.06)) < 0.25
+                # On the wall: by the median of its parts (the mean, the body centre, is
+                # pulled off the wall when someone in front hides some of a picture's parts).
+                wall_x = room.width_m - 0.06
+                x_m = float(np.median(p.body.parts_m[p.body.inliers, 0]))
+                picture = abs(x_m - wall_x) < 0.25
+                by_centre_differs += picture != (abs(p.position_xy_m[0] - wall_x) < 0.25)
                 if p.flat != picture and len(mistakes) < 12:
                     thr = cfg.flat_filter.threshold_m(p.body.range_m)
                     mistakes.append(
@@ -94,6 +103,7 @@ def run(repeats: int) -> list[Figure]:
         "real": fp + tn,
         "rejected_pictures": tp,
         "rejected_real": fp,
+        "truth_by_centre_differs": by_centre_differs,
         "mistakes": mistakes,
         "baseline_seed_001_depth_std": {
             "threshold_m": round(cut, 4),

@@ -13,6 +13,7 @@ from skills.perception.camera.flat_filter import (
     FlatFilter,
     depth_relief_m,
     depth_spread_m,
+    plane_parts,
     surround_gap_m,
 )
 
@@ -196,3 +197,21 @@ def test_finite_median_is_numpys_nanmedian() -> None:
         got = finite_median(x)
         assert got == want or (math.isnan(got) and math.isnan(want))
     assert math.isnan(finite_median(np.zeros(0)))
+
+
+def test_a_picture_partly_hidden_by_someone_in_front_stays_flat() -> None:
+    """Three of its parts read a person a metre nearer (a least-squares plane tilts toward
+    them and hides them among the good parts): the plane most parts agree on leaves them out,
+    and the surround is read beside that plane."""
+    pts_x = np.tile([-0.15, 0.0, 0.15], 6)
+    z = 3.0 + pts_x * math.tan(math.radians(30))
+    z[[6, 11, 12]] = 2.0
+    picture = relief_case(z)
+    relief, parts = plane_parts(picture)
+    assert relief < 0.005 and parts.sum() == 15 and not parts[[6, 11, 12]].any()
+    assert FlatFilter().is_flat(picture)
+    # A body with its arms held forward keeps its relief once they are left out.
+    relief_z = np.tile([0.0, -0.09, 0.0], 6) + np.repeat([0.0, 0.04, 0.0, 0.03, 0.0, -0.03], 3)
+    relief_z[[3, 4, 6, 7]] = -0.5
+    person = relief_case(3.0 + relief_z, noise_m=0.004)
+    assert depth_relief_m(person) > 0.02 and not FlatFilter().is_flat(person)

@@ -15,6 +15,8 @@ per-pixel noise down).
 
 from __future__ import annotations
 
+import functools
+import itertools
 import math
 from dataclasses import dataclass
 
@@ -28,7 +30,8 @@ RELIEF_MIN_CONFIDENCE = 0.3
 """Parts weaker than this are left out of the relief."""
 OUTLIER_M = 0.12
 TRIM_FROM = 6
-"""Parts further than OUTLIER_M from the plane are left out if TRIM_FROM parts remain."""
+"""Parts further than OUTLIER_M from the plane most parts agree on are left out if at least
+TRIM_FROM parts remain (:func:`plane_parts`)."""
 DEPTH_NOISE_PER_M = 1.5e-3
 """Depth noise of a structured-light RGB-D sensor, sigma = k z^2 [m / m^2]."""
 
@@ -88,10 +91,10 @@ class FlatFilter:
         n = int(_relief_parts(body).sum())
         if n < min(self.min_parts, self.min_parts_surround):
             return False
-        relief = depth_relief_m(body)
+        relief, parts = plane_parts(body)
         if not relief < self.relief_factor * self.threshold_m(body.range_m):
             return False
-        gap = surround_gap_m(body, keypoints, depth_m, fx_px)
+        gap = surround_gap_m(body, keypoints, depth_m, fx_px, parts)
         return self._decide(body.range_m, n, relief, gap)
 
 
@@ -126,23 +129,70 @@ def _plane_residuals(pts: np.ndarray, limit: float) -> np.ndarray:
     return resid - resid.mean()
 
 
+@functools.cache
+def _triples(n: int) -> np.ndarray:
+    return np.array(list(itertools.combinations(range(n), 3)), dtype=np.intp).reshape(-1, 3)
+
+
+def _consensus(pts: np.ndarray, limit: float) -> np.ndarray:
+    """The points (N,) of ``pts`` (N, 3) within :data:`OUTLIER_M` of the plane through three
+    of them (slopes within ``limit``) that has the most such points, ties to the smallest
+    median distance: every triple is tried (N <= 18), so up to half the parts may be wrong
+    (a least-squares plane tilts toward a part a metre off, hides it, and puts good parts
+    beyond the limit instead)."""
+    tri = pts[_triples(pts.shape[0])]  # (T, 3, 3)
+    d1, d2 = tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]
+    normal = np.cross(d1, d2)
+    ok = np.abs(normal[:, 2]) > 1e-9
+    nz = np.where(ok, normal[:, 2], 1.0)
+    b, c = -normal[:, 0] / nz, -normal[:, 1] / nz
+    ok &= (np.abs(b) <= limit) & (np.abs(c) <= limit)
+    if not ok.any():
+        return np.ones(pts.shape[0], dtype=bool)
+    tri, b, c = tri[ok], b[ok], c[ok]
+    p0 = tri[:, 0]
+    dist = np.abs(
+        pts[None, :, 2] - p0[:, None, 2]
+        - b[:, None] * (pts[None, :, 0] - p0[:, None, 0])
+        - c[:, None] * (pts[None, :, 1] - p0[:, None, 1])
+    )  # fmt: skip
+    count = (dist <= OUTLIER_M).sum(axis=1)
+    med = np.median(dist, axis=1)
+    best = np.lexsort((med, -count))[0]
+    return dist[best] <= OUTLIER_M
+
+
 def depth_relief_m(body: Body3D, max_tilt_deg: float = MAX_TILT_DEG) -> float:
     """Standard deviation [m] of the parts' depths about their best plane with slopes
-    ``|dz/dx|, |dz/dy| <= tan(max_tilt_deg)`` (``nan`` with fewer than 3 parts). Parts
-    further than :data:`OUTLIER_M` from the first plane are left out and the plane refitted,
-    if at least :data:`TRIM_FROM` parts remain: a picture partly hidden by someone in front
-    of it stays flat (its hidden parts read the nearer person), while a body's own relief is
-    well within that distance of any plane through it."""
-    pts = body.optical_m[_relief_parts(body)]
-    if pts.shape[0] < 3:
-        return float("nan")
+    ``|dz/dx|, |dz/dy| <= tan(max_tilt_deg)`` (``nan`` with fewer than 3 parts), over the
+    parts :func:`plane_parts` keeps."""
+    return plane_parts(body, max_tilt_deg)[0]
+
+
+def plane_parts(body: Body3D, max_tilt_deg: float = MAX_TILT_DEG) -> tuple[float, np.ndarray]:
+    """(relief [m], the parts (18,) it was measured on): the relief parts less the outliers.
+    When a part lies further than :data:`OUTLIER_M` from the least-squares plane, the
+    outliers are left out and the plane refitted: a picture partly
+    hidden by someone in front of it stays flat (its hidden parts, and those whose depth
+    window caught the nearer person's edge, read that person), while a body's own relief is
+    well within that distance of any plane through it. The parts kept are those near the
+    plane most parts agree on (:func:`_consensus`), if at least :data:`TRIM_FROM`."""
+    sel = _relief_parts(body)
+    idx = np.flatnonzero(sel)
+    if idx.size < 3:
+        return float("nan"), sel
     limit = math.tan(math.radians(max_tilt_deg))
+    pts = body.optical_m[idx]
     resid = _plane_residuals(pts, limit)
-    keep = np.abs(resid) <= OUTLIER_M
-    n_keep = int(np.count_nonzero(keep))
-    if TRIM_FROM <= n_keep < keep.size:
-        resid = _plane_residuals(pts[keep], limit)
-    return math.sqrt(float(resid @ resid) / resid.size)
+    if idx.size > TRIM_FROM and float(np.abs(resid).max()) > OUTLIER_M:
+        keep = _consensus(pts, limit)
+        if TRIM_FROM <= int(keep.sum()) < idx.size:
+            idx, pts = idx[keep], pts[keep]
+            resid = _plane_residuals(pts, limit)
+    if idx.size < sel.sum():
+        sel = np.zeros_like(sel)
+        sel[idx] = True
+    return math.sqrt(float(resid @ resid) / resid.size), sel
 
 
 SURROUND_M = 0.25
@@ -154,13 +204,21 @@ of the surround) are left out of the gap."""
 _SURROUND_HALF_PX = 2
 
 
-def surround_gap_m(body: Body3D, keypoints: np.ndarray, depth_m: np.ndarray, fx_px: float) -> float:
+def surround_gap_m(
+    body: Body3D,
+    keypoints: np.ndarray,
+    depth_m: np.ndarray,
+    fx_px: float,
+    parts: np.ndarray | None = None,
+) -> float:
     """Median depth [m] of what lies beside the body beyond the body's own depth there (the
     least-squares plane of the parts' depths over their pixels, extended sideways): about 0 for a
     person on a picture or a TV, whose surround is the picture, the screen or the wall they
     hang on; the gap to the wall or furniture behind for a real person. ``nan`` when fewer
-    than 3 surround points have a depth reading (holes, the image's edge) or lie behind."""
-    sel = _relief_parts(body)
+    than 3 surround points have a depth reading (holes, the image's edge) or lie behind.
+    The body's plane is fitted on ``parts`` (18,) (default: :func:`plane_parts`' outliers
+    left out)."""
+    sel = plane_parts(body)[1] if parts is None else parts
     if int(sel.sum()) < 3:
         return float("nan")
     pts = body.optical_m[sel]
