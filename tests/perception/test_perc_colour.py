@@ -214,3 +214,31 @@ def test_the_clipped_channel_count_agrees_with_the_percentile() -> None:
             clipped_seen += np.percentile(px[:, 0], 10) >= CLIPPED_LEVEL
             assert np.array_equal(unsaturated(px), by_percentile(px))
     assert clipped_seen > 20  # both sides of the boundary were tried
+
+
+def seated_profile() -> np.ndarray:
+    """A seated person seen from the side: hips overlapping, thighs toward the camera's
+    right, the forearm lying along the thigh with the hand on the knee."""
+    det = np.zeros((18, 3))
+    pts = {NECK: (100, 40), R_SHOULDER: (100, 42), L_SHOULDER: (102, 42), R_HIP: (100, 110),
+           L_HIP: (102, 110), R_KNEE: (150, 112), L_KNEE: (152, 112), R_ELBOW: (104, 100),
+           R_WRIST: (130, 108)}  # fmt: skip
+    for i, uv in pts.items():
+        det[i] = (*uv, 0.8)
+    return det
+
+
+def test_a_seated_profiles_hand_on_the_lap_is_not_named_as_the_trousers() -> None:
+    """In profile the hips overlap, so an arm mask as wide as their distance (2 px) left the
+    forearm and hand on the thigh in the trouser band; at least a fifth of the torso wide it
+    takes them out, and a band the arm all but hides is not named at all."""
+    from skills.perception.colour.clothing_regions import MIN_ARM
+
+    _, trousers = clothing_regions(seated_profile(), (240, 320))
+    v, u = np.divmod(trousers, 320)
+    wrist_to_hand = (np.abs(v - 109) <= 0.5 * MIN_ARM * 70 - 1) & (u >= 128) & (u <= 140)
+    assert trousers.size > 0 and not wrist_to_hand.any()
+    # The forearm along the whole thigh: what is left is slivers, under min_share.
+    covered = seated_profile()
+    covered[R_ELBOW, :2], covered[R_WRIST, :2] = (108, 110), (138, 111)
+    assert clothing_regions(covered, (240, 320))[1].size == 0

@@ -10,11 +10,12 @@
   the hips; without knees, the band runs down from the hips by half a torso.
 
 Pixels near the arms (shoulder-elbow-wrist-hand, as wide as ``arm_width`` times the hips'
-distance) are left out of both: a seated person's forearms rest on the thighs, and an arm
-held across the body hides the shirt. With a registered depth image, only pixels whose
-depth lies within ``depth_band_m`` of the depth at the region's own keypoints (neck,
-shoulders and hips for the shirt, hips and knees for the trousers) are kept (the wall or
-sofa behind, and depth-edge pixels, are dropped). Regions are flat pixel index arrays.
+distance, at least :data:`MIN_ARM` torso lengths) are left out of both: a seated person's
+forearms rest on the thighs, and an arm held across the body hides the shirt. With a
+registered depth image, only pixels whose depth lies within ``depth_band_m`` of the depth at
+the region's own keypoints (neck, shoulders and hips for the shirt, hips and knees for the
+trousers) are kept (the wall or sofa behind, and depth-edge pixels, are dropped). Regions
+are flat pixel index arrays.
 """
 
 from __future__ import annotations
@@ -48,6 +49,10 @@ knees (seen from behind, they are behind the seat or the back) would put it on t
 TORSO_SPAN = 0.7
 MIN_BAND = 0.18
 """The trouser band is at least this many torso lengths wide (hips overlap in profile)."""
+MIN_ARM = 0.2
+"""The arm mask is at least this many torso lengths wide (a forearm and hand, about a fifth of
+a torso across, with room for the keypoints' offset): in profile the hips overlap, so a mask
+as wide as the hips' distance left a seated person's hands on their lap in the trousers."""
 THIGH_START = 0.3
 SHIN_END = 0.8
 HAND_REACH = 0.5
@@ -64,6 +69,10 @@ class RegionParams:
     depth_band_m: float = 0.25
     min_pixels: int = 25
     arm_width: float = 0.7
+    min_share: float = 0.1
+    """A region keeping less than this share of its drawn pixels once the arms and the depth
+    test have taken theirs is not seen (what is left of a band the arms or the seat all but
+    hid is slivers at their edges: a seated person's hands on the lap, the shirt's hem)."""
 
 
 _DEFAULT_PARAMS = RegionParams()
@@ -178,8 +187,9 @@ def clothing_regions(
 ) -> tuple[np.ndarray, np.ndarray]:
     """Flat pixel indices (into an image of ``shape_hw``) of the shirt and trouser regions of
     one detection ``(18, 3)``; an empty array where a region cannot be placed or keeps fewer
-    than ``min_pixels`` pixels. ``part_depths_m`` (18,) are the keypoints' depths if already
-    known (:func:`~skills.perception.camera.body3d.keypoint_depths`)."""
+    than ``min_pixels`` pixels or ``min_share`` of those drawn. ``part_depths_m`` (18,) are the
+    keypoints' depths if already known
+    (:func:`~skills.perception.camera.body3d.keypoint_depths`)."""
     p = params or _DEFAULT_PARAMS
     h, w = shape_hw
     empty = np.zeros(0, dtype=np.int64)
@@ -193,7 +203,8 @@ def clothing_regions(
     segs = _trouser_segments(keypoints)
     rh, lh = _pt(keypoints, R_HIP), _pt(keypoints, L_HIP)
     spread = float(np.linalg.norm(rh - lh)) if rh is not None and lh is not None else 0.0
-    arm_thick = max(2, round(p.arm_width * spread))
+    torso_px = _torso_px(keypoints)
+    arm_thick = max(2, round(max(p.arm_width * spread, MIN_ARM * torso_px)))
     arms = _arm_segments(keypoints)
     for which in ("shirt", "trousers"):
         pts = poly if which == "shirt" else (np.concatenate(segs) if segs else None)
@@ -211,13 +222,15 @@ def clothing_regions(
         if which == "shirt":
             cv2.fillConvexPoly(mask, np.rint(poly - off).astype(np.int32), 1)
         else:
-            thick = max(2, round(max(p.thigh_width * spread, MIN_BAND * _torso_px(keypoints))))
+            thick = max(2, round(max(p.thigh_width * spread, MIN_BAND * torso_px)))
             for a, b in segs:
                 _line(mask, a - off, b - off, 1, thick)
+        drawn = cv2.countNonZero(mask)
         for a, b in arms:
             _line(mask, a - off, b - off, 0, arm_thick)
         ys, xs = np.nonzero(mask)
         idx = (ys + y0).astype(np.int64) * w + (xs + x0)
         idx = _depth_filter(idx, depth_m, ref[which], p.depth_band_m)
-        out.append(idx if idx.size >= p.min_pixels else empty)
+        seen = idx.size >= max(p.min_pixels, p.min_share * drawn)
+        out.append(idx if seen else empty)
     return out[0], out[1]
