@@ -4,12 +4,14 @@ free seat.
 Each frame goes through :func:`skills.perception.camera.percept.perceive_frame`; every
 percept with a position is associated with the nearest live track within :data:`ASSOCIATE_M`
 (else it starts a new track). Seat occupancy is observed, never remembered: a seat is taken when
-a person is seen within :data:`SEAT_TAKEN_M` of it in the frames taken while looking at it.
+a person is seen on it (it is the nearest seat to them, within :data:`SEAT_TAKEN_M`) in the
+frames taken while looking at it.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable, Sequence
 from typing import ClassVar
 
 from executive import events
@@ -26,6 +28,33 @@ SEAT_TAKEN_M = 0.55
 """A person seen this close to a seat's centre occupies it [m]."""
 SEAT_LOOK_HEIGHT_M = 0.9
 """Where the head aims on a seat (a seated person's chest) [m]."""
+
+
+def nearest_seat(
+    x_m: float, y_m: float, seats: Sequence[tuple[str, Point3D]]
+) -> tuple[str, Point3D] | None:
+    """The seat a person seen at (x, y) sits on: the nearest of ``seats`` within
+    :data:`SEAT_TAKEN_M`, else ``None``. Only the nearest: a seated person is seen 0.1-0.3 m
+    off their seat's centre (toward the camera), which can bring them within
+    :data:`SEAT_TAKEN_M` of the neighbouring seat 0.65 m away too."""
+    best, best_d = None, SEAT_TAKEN_M
+    for seat in seats:
+        d = math.hypot(seat[1].x_m - x_m, seat[1].y_m - y_m)
+        if d <= best_d:
+            best, best_d = seat, d
+    return best
+
+
+def seats_taken(
+    points: Iterable[tuple[float, float]], seats: Sequence[tuple[str, Point3D]]
+) -> set[str]:
+    """The ids of the seats someone seen at one of ``points`` sits on (:func:`nearest_seat`)."""
+    taken = set()
+    for x, y in points:
+        seat = nearest_seat(x, y, seats)
+        if seat is not None:
+            taken.add(seat[0])
+    return taken
 
 
 def associate(ctx: TaskContext, percepts: list[PersonPercept], t_s: float) -> list[PersonTrack]:
@@ -154,6 +183,7 @@ class FindFreeSeat(_FrameSkill):
         self.seat: str | None = None
         self.seat_point: Point3D | None = None
         self._queue: list[tuple[str, Point3D]] = []
+        self._seats: list[tuple[str, Point3D]] = []
         self._head: ActionHandle[None] | None = None
         self._seen_frames = 0
         self._occupied = False
@@ -169,14 +199,15 @@ class FindFreeSeat(_FrameSkill):
         if pose is not None:
             seats.sort(key=lambda s: math.hypot(s.pose.x_m - pose.x_m, s.pose.y_m - pose.y_m))
         self._queue = [(s.id, Point3D(s.pose.x_m, s.pose.y_m, SEAT_LOOK_HEIGHT_M)) for s in seats]
+        self._seats = list(self._queue)
         self._next()
 
     def _decide_survey(self) -> None:
         """After looking at every seat: a seat is taken if anyone was seen on it at all."""
         self._free = []
+        on = seats_taken(self._seen, self._surveyed)
         for seat, point in self._surveyed:
-            taken = any(math.hypot(x - point.x_m, y - point.y_m) <= SEAT_TAKEN_M
-                        for x, y in self._seen)  # fmt: skip
+            taken = seat in on
             self.occupancy[seat] = taken
             if not taken:
                 self._free.append((seat, point))
@@ -211,8 +242,7 @@ class FindFreeSeat(_FrameSkill):
         if tracks is None:
             return None
         self._seen.extend((round(t.pose.x_m, 2), round(t.pose.y_m, 2)) for t in tracks)
-        if any(math.hypot(t.pose.x_m - point.x_m, t.pose.y_m - point.y_m) <= SEAT_TAKEN_M
-               for t in tracks):  # fmt: skip
+        if seat in seats_taken(((t.pose.x_m, t.pose.y_m) for t in tracks), self._seats):
             self._occupied = True
         self._seen_frames += 1
         if self._seen_frames < self.frames:

@@ -455,16 +455,32 @@ def basic_colour(rgb: tuple[int, int, int]) -> str:
     return next(name for limit, name in _BASIC_HUES if hue < limit)
 
 
+_HAIR_SPELLING = {"gray": "grey", "blonde": "blond"}
+_HAIR_ALSO = {"auburn": ("red", "brown")}
+"""Hair words the referee also takes for a true hair colour (auburn is a reddish brown)."""
+
+
+def hair_right(said: str, true: str) -> bool:
+    """Whether the hair colour word ``said`` names the true hair colour ``true`` (grey or
+    gray, blond or blonde)."""
+    s = _HAIR_SPELLING.get(said.lower(), said.lower())
+    t = _HAIR_SPELLING.get(true.lower(), true.lower())
+    return s == t or s in _HAIR_ALSO.get(t, ())
+
+
 class DescribeTraits(Judge):
     """The robot described the 1st guest to the 2nd (who is present): a sentence with the 1st
-    guest's true name and "<colour> top" or "<colour> trousers" (one trait per sentence). The
-    trait is right when the colour's last word is the referee's basic name of the true
-    clothing colour (or the true name itself); ``wrong=true`` scores the wrong ones."""
+    guest's true name and "<colour> top", "<colour> trousers" or "<colour> hair" (the
+    rulebook's visual attributes: clothing colours and hair colour; one judgement per
+    attribute). A clothing colour is right when its last word is the referee's basic name of
+    the true clothing colour (or the true name itself); a hair colour when it is the true
+    hair colour (grey/gray, blond/blonde; auburn is red or brown). ``wrong=true`` scores the
+    wrong ones."""
 
     class Params(JudgeParams):
         wrong: bool = False
 
-    _PART = re.compile(r"([a-z]+) (top|trousers)\b")
+    _PART = re.compile(r"([a-z]+) (top|trousers|hair)\b")
 
     def __init__(self, params: Params, ctx: JudgeContext) -> None:
         self.wrong = params.wrong
@@ -488,9 +504,13 @@ class DescribeTraits(Judge):
             if part in self._judged:
                 continue
             self._judged.add(part)
-            spec = first.spec.clothing.upper if part == "top" else first.spec.clothing.lower
-            true = str(spec.colour).lower()
-            right = colour == true or colour == basic_colour(COLOURS.get(true, (128, 128, 128)))
+            if part == "hair":
+                true = str(first.spec.hair_colour).lower()
+                right = hair_right(colour, true)
+            else:
+                spec = first.spec.clothing.upper if part == "top" else first.spec.clothing.lower
+                true = str(spec.colour).lower()
+                right = colour == true or colour == basic_colour(COLOURS.get(true, (128, 128, 128)))
             if right != self.wrong:
                 return f"{part} described as {colour} (true: {true})"
         return None

@@ -27,7 +27,8 @@ class Person:
     track_id: int | None = None
     seated: bool = False
     traits: dict[str, str] = field(default_factory=dict)
-    """What the camera saw of them at the door: ``{"top": colour, "trousers": colour}``."""
+    """What the camera saw of them at the door: ``{"top": colour, "trousers": colour,
+    "hair": colour}`` (each when seen)."""
 
 
 @dataclass(slots=True)

@@ -9,13 +9,14 @@ from collections.abc import Callable, Sequence
 import numpy as np
 
 from executive.port import ActionHandle, GoalStatus, Point3D, Pose2D
-from executive.skill import ExecutionResult, SkillBehaviour
+from executive.skill import ExecutionResult
 from executive.task import TaskContext
 from skills.dialogue.ask import AskFor, Topic
 from skills.driving import point_ahead
 from skills.gaze import LookAt, PointAt
 from skills.navigate import NavigateTo
-from skills.people_watch import SEAT_TAKEN_M, FindFreeSeat, WaitForPersonNear
+from skills.people.describe_guest import DescribeGuest
+from skills.people_watch import FindFreeSeat, WaitForPersonNear, seats_taken
 from skills.speech import Say
 from tasks.receptionist.state import Person, Reception, head_of, remember
 from world_model.people import Role
@@ -95,6 +96,26 @@ class WatchDoor(WaitForPersonNear):
             if clothing is not None:
                 seen = {"top": clothing.upper_colour, "trousers": clothing.lower_colour}
                 guest.traits = {part: c for part, c in seen.items() if c}
+        return result
+
+
+class DescribeAtDoor(DescribeGuest):
+    """Look at guest ``index`` at the door over several frames and keep what was seen of
+    them (top, trousers, hair) as their traits: what the robot tells the next guest."""
+
+    def __init__(self, ctx: TaskContext, state: Reception, index: int) -> None:
+        super().__init__(ctx, lambda: state.guest(index).track_id, mention_side=False,
+                         name=f"Look at guest {index + 1}", timeout_s=8.0)  # fmt: skip
+        self.state, self.index = state, index
+
+    def step(self) -> ExecutionResult | None:
+        result = super().step()
+        desc = self.description
+        if result is not None and result.ok and desc is not None:
+            seen = {"top": desc.upper_colour, "trousers": desc.lower_colour,
+                    "hair": desc.hair_colour}  # fmt: skip
+            traits = self.state.guest(self.index).traits
+            traits.update({part: c for part, c in seen.items() if c})
         return result
 
 
@@ -279,15 +300,11 @@ class FindSeatFor(FindFreeSeat):
         has not seen them elsewhere since) is taken after all (the camera can miss a person
         close by); prefer another free one if there is one. Swaps keep both seats taken."""
         seated = [head_of(self.ctx, p) for p in (self.state.host, *self.state.guests) if p.seated]
-        spots = [(h.x_m, h.y_m) for h in seated if h is not None]
-
-        def sat_on(point: Point3D) -> bool:
-            return any(math.hypot(x - point.x_m, y - point.y_m) <= SEAT_TAKEN_M for x, y in spots)
-
-        if self.seat_point is None or not sat_on(self.seat_point):
+        on = seats_taken([(h.x_m, h.y_m) for h in seated if h is not None], self._seats)
+        if self.seat_point is None or self.seat not in on:
             return
         for seat, point in self._free:
-            if not sat_on(point):
+            if seat not in on:
                 self.seat, self.seat_point = seat, point
                 return
 
@@ -319,9 +336,8 @@ class SeatStillFree(FindFreeSeat):
         if tracks is None:
             return None
         self._looked += 1
-        self._hits += any(
-            math.hypot(t.pose.x_m - point.x_m, t.pose.y_m - point.y_m) <= SEAT_TAKEN_M
-            for t in tracks
+        self._hits += self.state.seat_id in seats_taken(
+            ((t.pose.x_m, t.pose.y_m) for t in tracks), self._seats
         )
         if self._looked < STILL_FREE_FRAMES:
             return None
@@ -345,34 +361,19 @@ class WatchSeatTaken(WaitForPersonNear):
         super().start()
 
     def step(self) -> ExecutionResult | None:
-        result = super().step()
-        if result is not None and result.ok and self.person is not None:
-            guest = self.state.guest(self.index)
-            remember(self.ctx, guest, self.person, Role.GUEST)
-            guest.seated = True
-        return result
-
-
-class FindHost(SkillBehaviour):
-    """Name the host, if the robot has not yet: the unnamed person seen in the room who is no
-    guest (the seats were just looked at)."""
-
-    def __init__(self, ctx: TaskContext, state: Reception, room: str) -> None:
-        super().__init__("Recognise the host", ctx, 5.0)
-        self.state, self.room = state, room
-
-    def step(self) -> ExecutionResult | None:
-        host = self.state.host
-        if host.track_id is not None and host.track_id in self.ctx.world.people:
-            return ExecutionResult.success("host already known")
-        exclude = {g.track_id for g in self.state.guests}
-        since = self.ctx.now_s() - 20.0
-        for track in self.ctx.world.people.in_room(self.room, self.ctx.world.places):
-            if track.name is None and track.id not in exclude and track.last_seen_s >= since:
-                remember(self.ctx, host, track, Role.HOST)
-                host.seated = True
-                return ExecutionResult.success(f"host is person {track.id}")
-        return ExecutionResult.failure(f"nobody unnamed seen in {self.room}")
+        others = {p.track_id for p in (self.state.host, *self.state.guests)
+                  if p is not self.state.guest(self.index)}  # fmt: skip
+        for track in self.perceive() or ():
+            if track.id in others:  # the host or a guest seated beside the offered seat
+                continue
+            d = math.hypot(track.pose.x_m - self.point[0], track.pose.y_m - self.point[1])
+            if d <= self.within_m:
+                self.person = track
+                guest = self.state.guest(self.index)
+                remember(self.ctx, guest, track, Role.GUEST)
+                guest.seated = True
+                return ExecutionResult.success(f"person {track.id} sat down {d:.1f} m from it")
+        return None
 
 
 def introduction(who: Person, to: Person) -> str:
@@ -395,9 +396,14 @@ def shared_interest(people: list[Person]) -> str | None:
 
 
 def descriptions(who: Person) -> list[str]:
-    """One sentence per visual trait the robot saw of ``who`` (empty if it saw none)."""
+    """One sentence per visual trait the robot saw of ``who`` (empty if it saw none):
+    clothes first, then hair."""
     article = {"top": "a ", "trousers": ""}
-    return [
+    said = [
         f"{who.name} is wearing {article.get(part, '')}{colour} {part}."
         for part, colour in who.traits.items()
+        if part in article
     ]
+    if who.traits.get("hair"):
+        said.append(f"{who.name} has {who.traits['hair']} hair.")
+    return said

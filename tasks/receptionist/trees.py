@@ -28,14 +28,15 @@ from skills.gaze import LookWhereGoing
 from skills.navigate import NavigateTo
 from skills.rules import AskForExtraTime, AskForHelp, TimeRunningOut
 from skills.speech import Say
+from tasks.receptionist.host import IdentifyHost
 from tasks.receptionist.params import ReceptionistParams
 from tasks.receptionist.state import Person, Reception, head_of
 from tasks.receptionist.steps import (
     ApproachGroup,
     AskGuest,
+    DescribeAtDoor,
     FaceFollower,
     FindFollower,
-    FindHost,
     FindSeatFor,
     GoToGuest,
     LookAtSpot,
@@ -155,11 +156,23 @@ def ask(
     )
 
 
-def greet(ctx: TaskContext, st: Reception, i: int) -> Behaviour:
+def greet(ctx: TaskContext, st: Reception, i: int, rules: str) -> Behaviour:
+    """Look at the guest and welcome them; the 1st guest (in years whose sheets reward
+    describing them to the 2nd) is looked at over several frames meanwhile, for their
+    clothes and hair."""
+    welcome = Say(ctx, "Hello, welcome! I am the receptionist robot.",
+                  name=f"Welcome guest {i + 1}")  # fmt: skip
+    if i == 0 and rules in DESCRIBING_YEARS:
+        both = py_trees.composites.Parallel(
+            name=f"Welcome guest {i + 1}, looking at them",
+            policy=py_trees.common.ParallelPolicy.SuccessOnAll(synchronise=True),
+        )
+        both.add_children([welcome, optional(DescribeAtDoor(ctx, st, i))])
+        welcome = both
     return sequence(
         f"Greet guest {i + 1}",
         optional(LookAtSpot(ctx, lambda: head_of(ctx, st.guest(i)), name="Look at the guest")),
-        Say(ctx, "Hello, welcome! I am the receptionist robot.", name=f"Welcome guest {i + 1}"),
+        welcome,
     )
 
 
@@ -176,8 +189,15 @@ def describe_first(ctx: TaskContext, st: Reception, i: int) -> Behaviour:
     sentence, from what the camera saw at the door."""
     return sequence(
         f"Describe guest 1 to guest {i + 1}",
-        *(SayNow(ctx, lambda k=k: _trait(st, k), name=f"Describe trait {k + 1}") for k in range(2)),
+        *(
+            SayNow(ctx, lambda k=k: _trait(st, k), name=f"Describe trait {k + 1}")
+            for k in range(TRAITS)
+        ),
     )
+
+
+TRAITS = 3
+"""Visual attributes the robot can tell: the top's and the trousers' colours, the hair's."""
 
 
 def _trait(st: Reception, k: int) -> str:
@@ -191,7 +211,7 @@ def learn(ctx: TaskContext, st: Reception, i: int, rules: str, p: ReceptionistPa
     """2019-2024, 2026: name and drink at the door (from 2023: describing guest 1 to guest 2)."""
     confirm = rules in CONFIRMING_YEARS
     steps = [
-        greet(ctx, st, i),
+        greet(ctx, st, i, rules),
         ask(ctx, st, i, "name", p.names or NAMES[rules], confirm),
         ask(ctx, st, i, "drink", p.drinks or DRINKS, confirm),
     ]
@@ -208,7 +228,7 @@ def learn_2025(
     to_table = NavigateTo(ctx, p.beverage_spot, name="Lead to the beverage table")
     return sequence(
         f"Learn about guest {i + 1} (2025)",
-        greet(ctx, st, i),
+        greet(ctx, st, i, rules),
         ask(ctx, st, i, "name", p.names or NAMES[rules], True),
         ask(ctx, st, i, "interest", p.interests or INTERESTS, True),
         *([describe_first(ctx, st, i)] if i > 0 else []),
@@ -271,7 +291,7 @@ def introduce(ctx: TaskContext, st: Reception, i: int, p: ReceptionistParams) ->
     """Introduce guest ``i`` to everyone present, and everyone present to the guest."""
     approach = ApproachGroup(ctx, st, i)
     steps: list[Behaviour] = [
-        optional(FindHost(ctx, st, p.room)),
+        optional(IdentifyHost(ctx, st, p.room, p.names or NAMES[ctx.rules])),
         optional(while_moving(ctx, approach)),
     ]
     for k, other in enumerate(st.present_before(i)):
@@ -373,7 +393,7 @@ def build(ctx: TaskContext) -> Behaviour:
                     RECEIVE[rules](ctx, st, i, p),
                     learn_step(ctx, st, i, rules, p),
                     guide(ctx, st, i, p),
-                    seat(ctx, st, i, p),
+                    optional(seat(ctx, st, i, p)),  # no seat seen free: introduce all the same
                     introduce_step(ctx, st, i, p),
                 )
             )

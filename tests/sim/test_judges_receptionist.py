@@ -6,7 +6,13 @@ from dataclasses import dataclass, field
 from types import SimpleNamespace
 from typing import Any
 
-from sim_adapters.sim.judges_receptionist import WrongInfo, basic_colour, looked_at
+from sim_adapters.sim.judges_receptionist import (
+    DescribeTraits,
+    WrongInfo,
+    basic_colour,
+    hair_right,
+    looked_at,
+)
 
 
 @dataclass
@@ -51,3 +57,31 @@ def test_wrong_name_or_drink_is_penalised_once_questions_are_not() -> None:
     assert judge.on_robot_said(truth, "This is Adel.") is not None
     assert judge.on_robot_said(truth, "This is Adel.") is None  # once per wrong value
     assert judge.on_robot_said(truth, "Angel's favourite drink is milk.") is not None
+
+
+def _guest(pid: str, name: str, top: str, trousers: str, hair: str, x: float) -> Any:
+    g = person(pid, name, "cola", x, 0.0)
+    g.spec.clothing = SimpleNamespace(
+        upper=SimpleNamespace(colour=top), lower=SimpleNamespace(colour=trousers)
+    )
+    g.spec.hair_colour = hair
+    return g
+
+
+def test_hair_colour_is_judged_against_the_first_guests_true_hair() -> None:
+    assert hair_right("grey", "gray") and hair_right("blonde", "blond")
+    assert hair_right("red", "auburn") and not hair_right("black", "brown")
+    right = DescribeTraits(DescribeTraits.Params(), None)
+    wrong = DescribeTraits(DescribeTraits.Params(wrong=True), None)
+    truth = Truth(people=[_guest("g1", "Angel", "red", "navy", "blond", 1.0),
+                          _guest("g2", "Robin", "green", "black", "black", 2.0)])  # fmt: skip
+    for judge in (right, wrong):
+        judge.on_step(truth)
+    assert right.on_robot_said(truth, "Angel has blond hair.") is not None
+    assert wrong.on_robot_said(truth, "Angel has blond hair.") is None
+    assert right.on_robot_said(truth, "Angel has black hair.") is None  # judged once
+    assert right.on_robot_said(truth, "Angel is wearing a red top.") is not None
+    assert wrong.on_robot_said(truth, "Angel is wearing blue trousers.") is None  # navy is blue
+    other = DescribeTraits(DescribeTraits.Params(wrong=True), None)
+    other.on_step(truth)
+    assert other.on_robot_said(truth, "Angel has brown hair.") is not None

@@ -33,7 +33,8 @@ def test_2024_both_guests_seated_where_pointed_and_introduced(trial_2024) -> Non
     t.assert_said("Charlie, this is Robin")
     t.assert_said("Angel, this is Robin")
     t.assert_said("Angel is wearing a")  # guest 1 described to guest 2, one trait a sentence
-    assert t.items["describe_trait_correct"] + t.items["describe_trait_wrong"] == 2
+    t.assert_said("Angel has")  # ... and the hair colour seen at the door
+    assert t.items["describe_trait_correct"] + t.items["describe_trait_wrong"] == 3
 
 
 def test_2024_dialogue_is_in_the_trace(trial_2024) -> None:  # noqa: ANN001
