@@ -42,10 +42,11 @@ def register(subparsers: Any) -> None:
     p.set_defaults(handler=_handle)
 
 
-CNN_EPOCHS = 10
+CNN_EPOCHS = 12
 """Chosen on a validation split of the training files (fit on positive_1, 2 and the first 300
-/left_scan scans, validated on positive_3 and the rest; max F1 0.312 / 0.418 / 0.572 / 0.624
-after 2 / 4 / 6 / 10 epochs), never on the test files."""
+/left_scan scans, validated on positive_3 and the rest: max F1 0.239 / 0.438 / 0.587 / 0.612 /
+0.643 / 0.648 after 2 / 4 / 6 / 8 / 10 / 12 epochs of a 12-epoch schedule), never on the
+test files."""
 
 
 def train_cnn(data_dir: Path, out_dir: Path, seed: int, command: str) -> dict[str, Any]:
@@ -60,20 +61,18 @@ def train_cnn(data_dir: Path, out_dir: Path, seed: int, command: str) -> dict[st
         read_files,
     )  # fmt: skip
     from skills.perception.laser.laser_boost import max_f1
-    from skills.perception.laser.laser_cnn import fit_leg_cnn
+    from skills.perception.laser.laser_cnn import NEGATIVES_PER_LEG, fit_leg_cnn
 
     t0 = time.perf_counter()
     torch.set_num_threads(1)
     tr = cluster_samples(read_files(data_dir, TRAIN_FILES))
-    rng = np.random.default_rng(seed)
-    keep = tr.leg | (rng.random(tr.leg.shape[0]) < NEGATIVE_SHARE)
-    model = fit_leg_cnn(tr.cutout[keep], tr.context[keep], tr.leg[keep], epochs=CNN_EPOCHS,
-                        seed=seed)  # fmt: skip
+    # every training cluster; each epoch draws its own negatives (laser_cnn.fit_leg_cnn)
+    model = fit_leg_cnn(tr.cutout, tr.context, tr.leg, epochs=CNN_EPOCHS, seed=seed)
     s = model.score(tr.cutout, tr.context)
     f1, thr = max_f1(s, detections_hit(tr, s, ASSOCIATION_M), tr.legs_m.shape[0])
     model.threshold_score = thr
     model.meta = {"command": command, "seed": seed, "epochs": CNN_EPOCHS, "kind": "cnn",
-                  "negative_share": NEGATIVE_SHARE, "train_max_f1": round(f1, 4),
+                  "negatives_per_leg": NEGATIVES_PER_LEG, "train_max_f1": round(f1, 4),
                   "train_files": [f"{b}:{t}" for b, t in TRAIN_FILES],
                   "test_files (never trained on)": [f"{b}:{t}" for b, t in TEST_FILES],
                   "seconds": round(time.perf_counter() - t0, 1)}  # fmt: skip

@@ -45,7 +45,7 @@ TEST_FILES: tuple[tuple[str, str], ...] = (
 @dataclass(frozen=True, slots=True)
 class ClusterSamples:
     """One row per cluster: ``gdif`` ``(N, 45)``, ``arras`` ``(N, 13)``, ``context``
-    ``(N, 10)`` (:mod:`skills.perception.laser.laser_context`), ``cutout`` ``(N, 48)``
+    ``(N, 10)`` (:mod:`skills.perception.laser.laser_context`), ``cutout`` ``(N, 2, 48)``
     (:func:`skills.perception.laser.laser_cnn.cutouts`), ``leg`` (matched to a
     labelled leg), ``centre_m`` ``(N, 2)``, ``scan`` (index of its scan); ``legs_m``: every
     labelled leg ``(L, 2)`` with ``leg_scan`` its scan index."""
