@@ -68,7 +68,11 @@ def keypoint_depths(
 ) -> np.ndarray:
     """Depth [m] ``(18,)`` at each visible keypoint of ``keypoints`` ``(18, 3)``: the median of
     the window readings within :data:`SURFACE_BAND_M` of the nearest one; ``nan`` for a
-    missing keypoint or a window without readings."""
+    missing keypoint or a window without readings. ``keypoints`` may be ``(P, 18, 3)`` (all
+    of a frame's detections at once: ``(P, 18)`` depths)."""
+    if keypoints.ndim == 3:
+        flat = keypoint_depths(keypoints.reshape(-1, 3), depth_m, half_px)
+        return flat.reshape(keypoints.shape[:2])
     h, w = depth_m.shape
     out = np.full(keypoints.shape[0], np.nan)
     seen = np.flatnonzero(keypoints[:, 2] > 0)
@@ -115,14 +119,16 @@ def body_parts_3d(
     intrinsics: CameraIntrinsics,
     camera_pose: Pose3D,
     half_px: int = WINDOW_HALF_PX,
+    part_depths_m: np.ndarray | None = None,
 ) -> Body3D:
     """The 3D body parts and centre of one detection ``(18, 3)`` from the registered depth
-    image ``(H, W)`` [m] (``nan`` = no reading)."""
+    image ``(H, W)`` [m] (``nan`` = no reading); ``part_depths_m`` (18,) are its keypoints'
+    depths if already read (:func:`keypoint_depths` of the frame's detections at once)."""
     if keypoints.shape != (N_KEYPOINTS, 3):
         raise ValueError(f"keypoints must have shape ({N_KEYPOINTS}, 3), got {keypoints.shape}")
     if depth_m.ndim != 2 or depth_m.size == 0:
         raise ValueError(f"depth image must be a non-empty (H, W) array, got {depth_m.shape}")
-    z = keypoint_depths(keypoints, depth_m, half_px)
+    z = keypoint_depths(keypoints, depth_m, half_px) if part_depths_m is None else part_depths_m
     optical = back_project(keypoints[:, :2].astype(np.float64), z, intrinsics)
     parts = to_map(optical, camera_pose)
     finite = np.isfinite(z)

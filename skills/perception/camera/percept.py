@@ -20,7 +20,7 @@ import cv2
 import numpy as np
 
 from executive.port import CameraFrame
-from skills.perception.camera.body3d import Body3D, body_parts_3d
+from skills.perception.camera.body3d import Body3D, body_parts_3d, keypoint_depths
 from skills.perception.camera.candidates import MIN_CERTAINTY, certainty, select_candidates
 from skills.perception.camera.flat_filter import FlatFilter
 from skills.perception.camera.hand_posture import HandPosture, hand_posture
@@ -160,10 +160,13 @@ def perceive_frame(
     flat_rgb = frame.rgb.reshape(-1, 3)
     cam_xy = (frame.camera_pose.position_m[0], frame.camera_pose.position_m[1])
     faces = faces_for_detections(frame, kps[keep], cfg.face_encoder)
+    depths = keypoint_depths(kps[keep], frame.depth_m)  # (P, 18): one read for all
     out = []
-    for i, face in zip(keep, faces, strict=True):
+    for j, (i, face) in enumerate(zip(keep, faces, strict=True)):
         kp = kps[i]
-        body = body_parts_3d(kp, frame.depth_m, frame.intrinsics, frame.camera_pose)
+        body = body_parts_3d(
+            kp, frame.depth_m, frame.intrinsics, frame.camera_pose, part_depths_m=depths[j]
+        )
         if body.centre_m is None:
             body_or_none = None
             flat = False

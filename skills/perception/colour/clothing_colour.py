@@ -49,7 +49,9 @@ def hue_clusters(
     hsv = cv2.cvtColor(np.ascontiguousarray(px, dtype=np.float32)[:, None, :], cv2.COLOR_RGB2HSV)
     hue = np.radians(hsv[:, 0, 0])
     s, v = hsv[:, 0, 1], hsv[:, 0, 2]
-    feats = np.stack([s * np.cos(hue), s * np.sin(hue)], axis=1).astype(np.float32)
+    feats = np.empty((hue.shape[0], 2), dtype=np.float32)
+    np.multiply(s, np.cos(hue), out=feats[:, 0])
+    np.multiply(s, np.sin(hue), out=feats[:, 1])
     k = min(k, feats.shape[0])
     if k > 1:
         cv2.setRNGSeed(0)  # deterministic clustering

@@ -20,6 +20,7 @@ are flat pixel index arrays.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import cv2
@@ -78,6 +79,11 @@ class RegionParams:
 _DEFAULT_PARAMS = RegionParams()
 
 
+def _norm(v: np.ndarray) -> float:
+    """Length of a 2-vector (np.linalg.norm costs ten times more on two numbers)."""
+    return math.hypot(float(v[0]), float(v[1]))
+
+
 def _pt(kp: np.ndarray, i: int, min_confidence: float = 0.2) -> np.ndarray | None:
     return kp[i, :2].astype(np.float64) if kp[i, 2] > min_confidence else None
 
@@ -90,7 +96,7 @@ def _shirt_polygon(kp: np.ndarray, shrink: float) -> np.ndarray | None:
     shoulders = [p for p in (rs, ls) if p is not None]
     if rs is not None and ls is not None and rh is not None and lh is not None:
         top, hip = (rs + ls) / 2, (rh + lh) / 2
-        if np.linalg.norm(ls - rs) >= PROFILE_SHOULDERS * np.linalg.norm(hip - top):
+        if _norm(ls - rs) >= PROFILE_SHOULDERS * _norm(hip - top):
             # The lower torso stays out: a seated person's thighs come in front of it.
             poly = np.array([rs, ls, ls + TORSO_SPAN * (lh - ls), rs + TORSO_SPAN * (rh - rs)])
             centre = poly.mean(axis=0)
@@ -100,14 +106,14 @@ def _shirt_polygon(kp: np.ndarray, shrink: float) -> np.ndarray | None:
         return None
     if hips:  # a profile (shoulders overlapping) or a missing shoulder: a band along the spine
         hip = top + TORSO_SPAN * (np.mean(hips, axis=0) - top)
-        half = 0.25 * np.linalg.norm(hip - top)
+        half = 0.25 * _norm(hip - top)
         side = np.array([half, 0.0])
         return np.array([top - side, top + side, hip + side, hip - side])
     # No hips (below the image): a box under the shoulders, as deep as they are wide.
     if rs is not None and ls is not None:
-        width = float(np.linalg.norm(ls - rs))
+        width = float(_norm(ls - rs))
     elif shoulders and neck is not None:
-        width = 2.0 * float(np.linalg.norm(shoulders[0] - neck))
+        width = 2.0 * float(_norm(shoulders[0] - neck))
     else:
         return None
     half = 0.5 * (1.0 - shrink) * width
@@ -143,7 +149,7 @@ def _torso_px(kp: np.ndarray) -> float:
     hips = [p for p in (_pt(kp, R_HIP), _pt(kp, L_HIP)) if p is not None]
     if top is None or not hips:
         return 0.0
-    return float(np.linalg.norm(np.mean(hips, axis=0) - top))
+    return float(_norm(np.mean(hips, axis=0) - top))
 
 
 def _arm_segments(kp: np.ndarray) -> list[tuple[np.ndarray, np.ndarray]]:
@@ -202,7 +208,7 @@ def clothing_regions(
     poly = _shirt_polygon(keypoints, p.shrink)
     segs = _trouser_segments(keypoints)
     rh, lh = _pt(keypoints, R_HIP), _pt(keypoints, L_HIP)
-    spread = float(np.linalg.norm(rh - lh)) if rh is not None and lh is not None else 0.0
+    spread = float(_norm(rh - lh)) if rh is not None and lh is not None else 0.0
     torso_px = _torso_px(keypoints)
     arm_thick = max(2, round(max(p.arm_width * spread, MIN_ARM * torso_px)))
     arms = _arm_segments(keypoints)
