@@ -24,6 +24,10 @@ scan) at time ``t_s`` and writes it into the shared :class:`~world_model.people.
    ``max_ttl_s`` (a person seen once is forgotten after ``base_ttl_s``), and
    :meth:`PeopleModel.forget_expired` drops the unnamed tracks past it.
 
+Laser scans are the second modality (:meth:`PeopleTracker.step_laser`): positions only,
+associated by the pose term alone (:mod:`.laser_association`), correcting and refreshing
+active tracks, never starting one.
+
 With ``TrackerConfig(appearance=False)`` the same code is a pose-only (SORT-like) tracker,
 the baseline of ``benchmarks/people_tracking.py``.
 """
@@ -40,6 +44,7 @@ from scipy.optimize import linear_sum_assignment
 from world_model.appearance import FACE_MATCH_DISTANCE, Lab, RunningLab
 from world_model.geometry import Pose2D
 from world_model.kalman_bank import KalmanBank
+from world_model.laser_association import assign, gated_distances
 from world_model.people import PeopleModel, PersonObservation
 from world_model.person_kalman import PersonKalmanBank
 
@@ -86,6 +91,14 @@ class TrackerConfig:
     max_ttl_s: float = 120.0
     appearance: bool = True
     """False: pose-only association and no re-identification (the SORT-like baseline)."""
+    laser_gate_chi2: float = 9.21
+    """Laser gate: squared Mahalanobis distance to the prediction (chi-square 2 dof, p 0.99)."""
+    laser_gate_m: float = 1.0
+    """Laser gate: plain distance to the prediction [m]."""
+    laser_hold_s: float = 60.0
+    """The laser keeps a track alive at most this long after the camera last saw it [s]:
+    beyond, the track is left to coast and be re-identified by appearance (a laser track
+    that slid onto another person, or onto a chair's legs, does not carry the name for ever)."""
 
 
 @dataclass(slots=True)
@@ -95,6 +108,8 @@ class _TrackState:
     hits: int = 1
     faces: np.ndarray | None = None
     face_key: tuple[int, int, int] | None = None
+    camera_seen_s: float = -math.inf
+    laser_seen_s: float = -math.inf
 
 
 _NAN_LAB = (math.nan, math.nan, math.nan)
@@ -151,6 +166,7 @@ class PeopleTracker:
             if t.id not in self._state:  # a track added to the model directly
                 self._state[t.id] = self._new_state(t.id, t.pose, None, t.last_seen_s)
         self._kf.predict_to(t_s)
+        prev_t_s = self._last_t_s if self._last_t_s is not None else -math.inf
         self._dt_s = max(0.0, t_s - self._last_t_s) if self._last_t_s is not None else 0.0
         self._last_t_s = t_s
         obs_idx = [i for i, o in enumerate(observations) if o.pose is not None]
@@ -175,7 +191,9 @@ class PeopleTracker:
             if t.name is None and self._state[t.id].hits < c.min_hits:
                 self.model.remove(t.id, t_s)
                 self._drop(t.id)
-            else:  # unseen people are more likely to have stopped than to walk on
+            elif self._state[t.id].laser_seen_s <= prev_t_s:
+                # unseen people are more likely to have stopped than to walk on (unless the
+                # laser measured their motion since the last frame)
                 unseen_ids.append(t.id)
         if unseen_ids:
             self._kf.damp_velocity(unseen_ids, math.exp(-self._dt_s / c.velocity_decay_s))
@@ -183,6 +201,69 @@ class PeopleTracker:
             result[i] = self._birth(observations[i], t_s)
         if c.appearance:
             self._merge_young(result, t_s)
+        return result
+
+    # the second modality: laser person positions ---------------------------------------------
+    def step_laser(self, xy_m: np.ndarray, cov_m2: np.ndarray, t_s: float) -> list[int | None]:
+        """Associate one laser scan's person positions ``xy_m`` (k, 2) in the map frame with
+        covariances ``cov_m2`` (k, 2, 2) [m, m^2]; the track id of each (``None``: not
+        associated). See :mod:`.laser_association` for the gate and the assignment.
+
+        Only the pose term is scored (a laser sees no face, colour or posture), against the
+        *active* tracks (seen within ``coast_s``) that the camera saw within
+        ``laser_hold_s``; an associated track's filter is corrected, its ``last_seen_s``
+        refreshed (so it stays active and keeps its id and name while out of the camera's
+        view) and its time to live re-applied (hits, which lengthen it, count camera frames
+        only). A laser position left over starts no track: laser hypotheses include chair
+        and table legs, and a track the camera has not confirmed would be counted, greeted
+        or described by skills that trust the people model. Nothing is removed or damped.
+        With no positions this is a no-op (the camera-only tracker is unchanged)."""
+        c = self.config
+        z = np.asarray(xy_m, dtype=np.float64).reshape(-1, 2)
+        result: list[int | None] = [None] * z.shape[0]
+        if not result:
+            return result
+        r = np.asarray(cov_m2, dtype=np.float64).reshape(-1, 2, 2)
+        if r.shape[0] != z.shape[0]:
+            raise ValueError(f"step_laser: {z.shape[0]} positions but {r.shape[0]} covariances")
+        if not (np.all(np.isfinite(z)) and np.all(np.isfinite(r))):
+            raise ValueError("step_laser: positions and covariances must be finite")
+        ids = [
+            t.id
+            for t in self.model.all()
+            if t.id in self._state
+            and t_s - t.last_seen_s <= c.coast_s
+            and t_s - self._state[t.id].camera_seen_s <= c.laser_hold_s
+        ]
+        if not ids:
+            return result
+        self._kf.predict_to(t_s)
+        dist = gated_distances(
+            z, r, self._kf.xy_m(ids), self._kf.position_cov_m2(ids),
+            c.laser_gate_chi2, c.laser_gate_m,
+        )  # fmt: skip
+        pairs = assign(dist / c.pose_scale_m)
+        if not pairs:
+            return result
+        kept = [ids[k] for _, k in pairs]
+        rows = [i for i, _ in pairs]
+        self._kf.update(kept, z[rows], r[rows])
+        x, p = self._kf.state(kept)
+        for j, (i, tid) in enumerate(zip(rows, kept, strict=True)):
+            track = self.model.get(tid)
+            st = self._state[tid]
+            st.laser_seen_s = t_s
+            pose_cov = np.zeros((3, 3))
+            pose_cov[:2, :2] = p[j, ::2, ::2]
+            pose_cov[2, 2] = track.pose_cov[2, 2]
+            obs = PersonObservation(
+                pose=Pose2D(float(x[j, 0]), float(x[j, 2]), track.pose.theta_rad),
+                pose_cov=pose_cov,
+                velocity_mps=(float(x[j, 1]), float(x[j, 3])),
+                source="laser",
+            )
+            self.model.update(tid, obs, t_s, ttl_s=self._ttl(st.hits))
+            result[i] = tid
         return result
 
     def _merge_young(self, result: list[int | None], t_s: float) -> None:
@@ -212,6 +293,7 @@ class PeopleTracker:
             old_st = self._state[old]
             self._kf.copy(tid, old)
             old_st.hits += st.hits
+            old_st.camera_seen_s = max(old_st.camera_seen_s, st.camera_seen_s)
             if st.upper.mean is not None:
                 old_st.upper.add(st.upper.mean)
             if st.lower.mean is not None:
@@ -343,7 +425,7 @@ class PeopleTracker:
     ) -> _TrackState:
         cov = self._obs_cov if obs is None else self._cov2(obs)
         self._kf.add(track_id, (pose.x_m, pose.y_m), cov, t_s)
-        st = _TrackState(RunningLab(), RunningLab())
+        st = _TrackState(RunningLab(), RunningLab(), camera_seen_s=t_s)
         if obs is not None:
             self._add_colours(st, obs)
         return st
@@ -396,6 +478,7 @@ class PeopleTracker:
             assert obs.pose is not None
             st = self._state[tid]
             st.hits += 1
+            st.camera_seen_s = t_s
             self._add_colours(st, obs)
             pose_cov = covs[j]
             pose_cov[2, 2] = math.pi**2 if obs.pose_cov is None else obs.pose_cov[2, 2]
