@@ -18,7 +18,13 @@ from sim_adapters.sim.body.capsules import (
 )
 from sim_adapters.sim.body.model import Body, BodyState, LaserScene, Posture, _to_map
 from sim_adapters.sim.body.proportions import LONG_SKIRT_EXTRA_M, SHOE_RADIUS, SWING_LIFT_M
-from sim_adapters.sim.body.skeleton import _build, _Local, _upper_body_low_m, body_leg_shape
+from sim_adapters.sim.body.skeleton import (
+    _build,
+    _build_leg_rows,
+    _Local,
+    _upper_body_low_m,
+    body_leg_shape,
+)
 from sim_adapters.sim.leg_shape import LONG_SKIRT_FLATNESS, OUTLINE_VERTICES, ellipse_edges
 
 # --------------------------------------------------------------------------- plane sections
@@ -74,13 +80,25 @@ def _body_sections(
     """:func:`body_sections` and the skeleton it was cut from (its map-frame joints in
     ``sk.j_map``); with ``shaped_legs`` a standing body's thighs and shins are left out (the
     laser cuts them as shaped outlines)."""
-    sk, j = _build(body, legs_only=True)
+    built = _build_leg_rows(body)
+    if built is None:  # lying: the legs need the whole body's transform
+        sk, j = _build(body, legs_only=True)
+    else:
+        sk, rows = built
+        if (
+            shaped_legs
+            and sk.posture is Posture.STANDING
+            and SWING_LIFT_M + 2.0 * SHOE_RADIUS * sk.h < height_m < _upper_body_low_m(sk)
+        ):  # only the shaped legs are cut: no array of the joints needed
+            sk.j_rows = rows
+            return sk, _NO_CIRCLES
+        j = np.array(rows)
     if height_m >= _upper_body_low_m(sk):
         sk, j = _build(body)
         a, b, r = _segment_arrays(sk, j)
-        rows = _NOT_LEG_ROWS if shaped_legs and sk.posture is Posture.STANDING else slice(None)
+        rows_ = _NOT_LEG_ROWS if shaped_legs and sk.posture is Posture.STANDING else slice(None)
         sk.j_map = j
-        return sk, _capsule_circles(a[rows], b[rows], r[rows], height_m)
+        return sk, _capsule_circles(a[rows_], b[rows_], r[rows_], height_m)
     sk.j_map = j
     if shaped_legs and sk.posture is Posture.STANDING:
         if height_m > SWING_LIFT_M + 2.0 * SHOE_RADIUS * sk.h:  # above the shoes
@@ -175,7 +193,11 @@ def laser_scene(bodies: Sequence[Body], height_m: float) -> LaserScene:
     for body in bodies:
         sk, cb = _body_sections(body, height_m, shaped_legs=True)
         if sk.posture is Posture.STANDING:
-            ells = _leg_ellipses(sk, sk.j_map.tolist(), height_m)
+            rows = sk.j_rows
+            if rows is None:
+                assert sk.j_map is not None
+                rows = sk.j_map.tolist()
+            ells = _leg_ellipses(sk, rows, height_m)
             ellipses += ells
             o_owner += [body.id] * (len(ells) * OUTLINE_VERTICES)
             shape = sk.leg_shape if sk.leg_shape is not None else body_leg_shape(body)

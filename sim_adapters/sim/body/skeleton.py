@@ -103,7 +103,8 @@ class _Local:
 
     __slots__ = (
         "body", "j", "posture", "wheelchair", "h", "sw", "hip_half", "thigh", "shin",
-        "upper_arm", "forearm", "head_r", "hand_target", "hip_z", "j_map", "leg_shape",
+        "upper_arm", "forearm", "head_r", "hand_target", "hip_z", "j_map", "j_rows",
+        "leg_shape",
     )  # fmt: skip
 
     def __init__(self, body: Body) -> None:
@@ -125,6 +126,7 @@ class _Local:
         # Hand targets set by a walking aid (None: the arm pose decides).
         self.hand_target: list[Vec | None] = [None, None]  # right, left
         self.j_map: np.ndarray | None = None
+        self.j_rows: list[list[float]] | None = None  # j_map as plain rows, where built so
         self.leg_shape: LegShape | None = None
 
 
@@ -277,7 +279,20 @@ def _build(body: Body, legs_only: bool = False) -> tuple[_Local, np.ndarray]:
     return sk, _to_map(st, j)
 
 
+def _build_leg_rows(body: Body) -> tuple[_Local, list[list[float]]] | None:
+    """:func:`_build` with ``legs_only`` as plain rows (no array), or None for a lying body."""
+    sk = _Local(body)
+    pivot_z = _legs(sk)
+    if sk.posture is Posture.LYING:
+        return None
+    return sk, _legs_to_map_rows(sk, pivot_z)
+
+
 def _legs_to_map(sk: _Local, pivot_z: float) -> np.ndarray:
+    return np.array(_legs_to_map_rows(sk, pivot_z))
+
+
+def _legs_to_map_rows(sk: _Local, pivot_z: float) -> list[list[float]]:
     """:func:`_build`'s sway and map transform of a legs-only skeleton, in plain floats over
     the leg joints (the same arithmetic as the array path; rows left at the body origin are
     the body's floor point)."""
@@ -299,7 +314,7 @@ def _legs_to_map(sk: _Local, pivot_z: float) -> np.ndarray:
             if k > 0.0:
                 x, y = x + sf * k, y + sl * k
         out[i] = [x0 + c * x - s * y, y0 + s * x + c * y, z]
-    return np.array(out)
+    return out
 
 
 def _upper_body_low_m(sk: _Local) -> float:

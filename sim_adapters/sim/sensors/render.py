@@ -48,6 +48,10 @@ _FIXED = 16.0
 """cv2 sub-pixel drawing: coordinates in 1/16 px (shift = 4)."""
 _SHIFT = 4
 _LIM = 1 << 22
+ARENA_SCALE = 2
+"""The arena (walls, floor, furniture) is rendered at 1 / ARENA_SCALE of the image's
+resolution and interpolated up (people are drawn at full resolution on top): it costs a
+quarter, and after the lens blur a flat wall or a table edge looks much the same."""
 _SAMPLE_R0_M = 0.2
 _SAMPLE_STEP = 0.06
 _N_SAMPLES = 90
@@ -222,6 +226,8 @@ class _Buffers:
         self.atten = np.zeros((h, w), dtype=np.uint8)
         self.atten4 = np.zeros((h, w, 4), dtype=np.uint8)
         self.rgb = np.zeros((h, w, 3), dtype=np.uint8)
+        self.static_rgba32 = np.zeros((h, w), dtype=np.uint32)  # the arena, distance-shaded
+        self.static_rgba = self.static_rgba32.view(np.uint8).reshape(h, w, 4)
         self.absorbs = np.zeros((h, w), dtype=np.uint8)
         self.static_absorbs = np.zeros((h, w), dtype=np.uint8)
 
@@ -253,17 +259,25 @@ class Renderer:
         self._closed: tuple[str, ...] | None = None
         self._segs, self._seg_ids = sc.wall_segs, sc.wall_ids
         w, h = intrinsics.width_px, intrinsics.height_px
-        u = (np.arange(w, dtype=np.float64) - intrinsics.cx_px) / intrinsics.fx_px
-        v = (np.arange(h, dtype=np.float64) - intrinsics.cy_px) / intrinsics.fy_px
+        # The arena at a coarser resolution (see ARENA_SCALE); its pixel i covers the full
+        # image's pixels ARENA_SCALE * i ... ARENA_SCALE * i + ARENA_SCALE - 1.
+        f = ARENA_SCALE if w % ARENA_SCALE == 0 and h % ARENA_SCALE == 0 else 1
+        half = 0.5 * (f - 1)
+        self._sk = sk = CameraIntrinsics(
+            w // f, h // f, intrinsics.fx_px / f, intrinsics.fy_px / f,
+            (intrinsics.cx_px - half) / f, (intrinsics.cy_px - half) / f,
+        )  # fmt: skip
+        u = (np.arange(sk.width_px, dtype=np.float64) - sk.cx_px) / sk.fx_px
+        v = (np.arange(sk.height_px, dtype=np.float64) - sk.cy_px) / sk.fy_px
         self._a, self._b = np.meshgrid(u, v)
         self._a32, self._b32 = self._a.astype(np.float32), self._b.astype(np.float32)
         self._rays: PixelRays | None = None
-        self._obj = np.zeros((h, w), dtype=np.uint16)
+        self._obj = np.zeros((sk.height_px, sk.width_px), dtype=np.uint16)
         self._drawer = PeopleDrawer(intrinsics)
         self._absorbs_lut = np.where(self.scene.absorbs, 255, 0).astype(np.uint8)
         self._buf = _Buffers(h, w)
+        self._sbuf = self._buf if f == 1 else _Buffers(sk.height_px, sk.width_px)
         self._static_key: tuple[bytes, bytes, tuple[str, ...]] | None = None
-        self._static_lut = np.zeros(self.scene.n_surfaces, dtype=np.uint32)
 
     # ------------------------------------------------------------------ lights, pictures
     def light_at(self, x_m: float, y_m: float) -> tuple[np.ndarray, float]:
@@ -292,7 +306,7 @@ class Renderer:
         r = self._rays
         if r is None or r.tilt_rad != tilt_rad or r.height_m != height_m:
             sc = self.scene
-            r = PixelRays(self._a, self._b, self.k.fx_px, tilt_rad, height_m, self.ceiling_m,
+            r = PixelRays(self._a, self._b, self._sk.fx_px, tilt_rad, height_m, self.ceiling_m,
                           sc.floor_id0, sc.ceiling_id0)  # fmt: skip
             self._rays = r
         return r
@@ -318,33 +332,60 @@ class Renderer:
             rays = self._pixel_rays(view.tilt_rad, float(view.position_m[2]))
             self._background(view, rays)
             self._objects(view)
-            np.copyto(b.static_depth, b.depth)
-            np.take(self._absorbs_lut, b.ids, out=b.static_absorbs, mode="clip")
-            self._static_lut = self._frame_colours(view)
+            st = self._sbuf
+            np.take(self._absorbs_lut, st.ids, out=st.static_absorbs, mode="clip")
+            # The arena's colours, shaded by distance: kept for the frames from this view.
+            np.take(self._frame_colours(view), st.ids, out=st.static_rgba32, mode="clip")
+            self._shade_by_distance(st.static_rgba, st.depth, st.atten, st.atten4, st.f1)
+            if st is b:
+                np.copyto(b.static_depth, b.depth)
+            else:  # up to the full image: depth and colour interpolated, the rest nearest
+                size = (self.k.width_px, self.k.height_px)
+                cv2.resize(st.depth, size, dst=b.static_depth, interpolation=cv2.INTER_LINEAR)
+                cv2.resize(st.static_rgba, size, dst=b.static_rgba,
+                           interpolation=cv2.INTER_LINEAR)  # fmt: skip
+                cv2.resize(st.static_absorbs, size, dst=b.static_absorbs,
+                           interpolation=cv2.INTER_NEAREST)  # fmt: skip
+                np.copyto(b.depth, b.static_depth)
             self._static_key = key
         else:
             np.copyto(b.depth, b.static_depth)
         px = self._drawer.draw(view.position_m, view.rotation, people, b.depth, b.person)
-        # Colours: packed RGBA, one 4-byte gather per pixel.
-        np.take(self._static_lut, b.ids, out=b.rgba32, mode="clip")
+        np.copyto(b.rgba32, b.static_rgba32)
         np.copyto(b.absorbs, b.static_absorbs)
-        if px is not None:
+        if px is not None and px.flat.shape[0]:
+            # The people's pixels only: packed RGBA shaded by their own depth, as above.
+            n = px.flat.shape[0]
+            rgba = px.colour.view(np.uint8).reshape(n, 1, 4)
+            depth = np.take(b.depth.reshape(-1), px.flat).reshape(n, 1)
+            atten = np.empty((n, 1), dtype=np.uint8)
+            self._shade_by_distance(rgba, depth, atten, np.empty((n, 1, 4), np.uint8), depth)
             b.rgba32.reshape(-1)[px.flat] = px.colour
             if people.absorbs is not None:
                 lut = np.where(people.absorbs, 255, 0).astype(np.uint8)
                 b.absorbs.reshape(-1)[px.flat] = np.take(lut, px.capsule)
-        np.multiply(b.depth, DISTANCE_SHADING_PER_M, out=b.f1)
-        b.f1 += 1.0
-        np.divide(255.0, b.f1, out=b.f1)
-        np.copyto(b.atten, b.f1, casting="unsafe")
-        cv2.cvtColor(b.atten, cv2.COLOR_GRAY2RGBA, dst=b.atten4)
-        cv2.multiply(b.rgba, b.atten4, dst=b.rgba, scale=1.0 / 255.0)
         cv2.cvtColor(b.rgba, cv2.COLOR_RGBA2RGB, dst=b.rgb)
         return Rendered(b.rgb, b.depth, b.person, b.absorbs)
 
+    @staticmethod
+    def _shade_by_distance(
+        rgba: np.ndarray, depth: np.ndarray, atten: np.ndarray, atten4: np.ndarray,
+        work: np.ndarray,
+    ) -> None:  # fmt: skip
+        """``rgba`` (..., 4) uint8 darkened in place as ``1 / (1 + k z)`` of ``depth``
+        (``atten``/``atten4``: uint8 work arrays of depth's shape, ``work``: float32, may be
+        ``depth`` itself)."""
+        np.multiply(depth, DISTANCE_SHADING_PER_M, out=work)
+        work += 1.0
+        np.divide(255.0, work, out=work)
+        np.copyto(atten, work, casting="unsafe")
+        cv2.cvtColor(atten, cv2.COLOR_GRAY2RGBA, dst=atten4)
+        cv2.multiply(rgba, atten4, dst=rgba, scale=1.0 / 255.0)
+
     def _background(self, view: View, rays: PixelRays) -> None:
-        """Surface ids and depth of walls, floor and ceiling into ``ids`` and ``depth``."""
-        b = self._buf
+        """Surface ids and depth of walls, floor and ceiling into ``ids`` and ``depth`` (of
+        the arena's coarser buffers)."""
+        b = self._sbuf
         c = view.position_m
         ang = view.yaw_rad + rays.bin_angle
         dirs = np.column_stack([np.cos(ang), np.sin(ang)])
@@ -380,7 +421,7 @@ class Renderer:
 
     def _objects(self, view: View) -> None:
         """Draw furniture and displays far-to-near into ``ids``/``depth`` where nearer."""
-        sc, k, b = self.scene, self.k, self._buf
+        sc, k, b = self.scene, self._sk, self._sbuf
         if sc.fid.shape[0] == 0:
             return
         c, rot = view.position_m, view.rotation

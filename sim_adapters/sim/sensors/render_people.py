@@ -81,8 +81,6 @@ class PeopleDrawer:
     def __init__(self, intrinsics: CameraIntrinsics) -> None:
         self.k = intrinsics
         w, h = intrinsics.width_px, intrinsics.height_px
-        uu, vv = np.meshgrid(np.arange(w, dtype=np.float32), np.arange(h, dtype=np.float32))
-        self._u32, self._v32 = uu.reshape(-1), vv.reshape(-1)  # pixel coordinates, flat
         self._pid = np.zeros((h, w), dtype=np.uint16)
         self._mask = np.zeros((h, w), dtype=bool)
         self._levels = np.linspace(SHADE_MIN, SHADE_MAX, SHADE_LEVELS, dtype=np.float32)
@@ -169,11 +167,19 @@ class PeopleDrawer:
         flat = np.flatnonzero(self._mask)
         if flat.shape[0] == 0:
             return None
-        ci = np.take(pid.reshape(-1), flat).astype(np.intp) - 1
-        xs, ys = np.take(self._u32, flat), np.take(self._v32, flat)
-        # Surface depth: nearest point of the capsule's axis in the image, minus the bulge.
-        f32 = np.float32
+        # Pixels grouped by capsule (a radix sort of small ints), so that every per-capsule
+        # value reaches its pixels by np.repeat (contiguous, far cheaper than a gather).
+        ids = np.take(pid.reshape(-1), flat)
+        by_capsule = np.argsort(ids, kind="stable")
+        flat = np.take(flat, by_capsule)
         n_caps = caps.radius_m.shape[0]
+        counts = np.bincount(np.take(ids, by_capsule), minlength=n_caps + 1)[1:]
+        ci = np.repeat(np.arange(n_caps, dtype=np.intp), counts)
+        f32 = np.float32
+        flat_f = flat.astype(f32)  # exact: fewer than 2**24 pixels
+        ys = np.floor((flat_f + f32(0.5)) * f32(1.0 / w))
+        xs = flat_f - ys * f32(w)
+        # Surface depth: nearest point of the capsule's axis in the image, minus the bulge.
         fold = caps.fold if caps.fold is not None else np.zeros(n_caps)
         phase = caps.phase if caps.phase is not None else np.zeros(n_caps)
         length_m = np.linalg.norm(caps.b_m - caps.a_m, axis=1)
@@ -181,7 +187,7 @@ class PeopleDrawer:
         geometry = np.stack(
             [uax, uay, ubx - uax, uby - uay, inv_seg * inv_seg, za, zb - za, caps.radius_m]
         ).astype(f32)
-        pax, pay, dx, dy, inv_len2, z0, dz, r_m = np.take(geometry, ci, axis=1)  # one gather
+        pax, pay, dx, dy, inv_len2, z0, dz, r_m = (np.repeat(g, counts) for g in geometry)
         qx, qy = xs - pax, ys - pay
         tt = (qx * dx + qy * dy) * inv_len2
         np.clip(tt, 0.0, 1.0, out=tt)
@@ -208,7 +214,7 @@ class PeopleDrawer:
             [fold, waves, phase, 1.0 / np.maximum(rmax, 0.5), (ubx - uax) * inv_seg,
              (uby - uay) * inv_seg]
         ).astype(f32)  # fmt: skip
-        fold_c, waves_c, ph, inv_r, dxs, dys = np.take(cloth, ci, axis=1)
+        fold_c, waves_c, ph, inv_r, dxs, dys = (np.repeat(g, counts) for g in cloth)
         ex *= inv_r  # -1..1 across the capsule in the image (x part)
         shade = (0.7 + 0.3 * bulge) * (1.0 - SIDE_LIGHT * ex)
         # Two slanted wave trains (different lengths and slants) make irregular creases.

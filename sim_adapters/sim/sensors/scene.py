@@ -17,6 +17,7 @@ import zlib
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+import cv2
 import numpy as np
 
 from sim_adapters.sim.doors import DOOR_LEAF_THICKNESS_M
@@ -152,6 +153,8 @@ class RoomGrid:
         for i in range(len(polygons) - 1, -1, -1):  # first room wins
             grid[point_in_polygon(centres, polygons[i])] = i
         self.grid = grid  # flat, row-major (y, x)
+        img_type = np.uint8 if self.void < 256 else np.uint16
+        self._grid_img = grid.reshape(self.ny, self.nx).astype(img_type)
         self._grid_list = grid.tolist()
 
     def lookup(self, x_m: np.ndarray, y_m: np.ndarray) -> np.ndarray:
@@ -161,15 +164,22 @@ class RoomGrid:
         return np.take(self.grid, iy * self.nx + ix)
 
     def along_rays(self, origin_xy: np.ndarray, dirs: np.ndarray, r_m: np.ndarray) -> np.ndarray:
-        """Room index at ``origin + r dir`` for every ray (N, 2) and distance (S,): (N * S,)."""
+        """Room index at ``origin + r dir`` for every ray (N, 2) and distance (S,): (N * S,).
+
+        One nearest-neighbour remap of the grid (as an image) in single precision; the
+        half-cell shift makes its rounding the cell index's floor, and the border replicates
+        the grid's void rim.
+        """
         inv = self.inv_res
-        gx = (float(origin_xy[0]) - self.x0) * inv + np.multiply.outer(dirs[:, 0] * inv, r_m)
-        gy = (float(origin_xy[1]) - self.y0) * inv + np.multiply.outer(dirs[:, 1] * inv, r_m)
-        ix = np.clip(gx.astype(np.intp), 0, self.nx - 1)
-        iy = np.clip(gy.astype(np.intp), 0, self.ny - 1)
-        iy *= self.nx
-        iy += ix
-        return np.take(self.grid, iy.reshape(-1))
+        ox = np.float32((float(origin_xy[0]) - self.x0) * inv - 0.5)
+        oy = np.float32((float(origin_xy[1]) - self.y0) * inv - 0.5)
+        r32 = r_m.astype(np.float32)
+        gx = np.multiply.outer((dirs[:, 0] * inv).astype(np.float32), r32)
+        gx += ox
+        gy = np.multiply.outer((dirs[:, 1] * inv).astype(np.float32), r32)
+        gy += oy
+        room = cv2.remap(self._grid_img, gx, gy, cv2.INTER_NEAREST, borderMode=cv2.BORDER_REPLICATE)
+        return room.reshape(-1).astype(np.intp)
 
     def at(self, x_m: float, y_m: float) -> int:
         """Room index of one point."""
