@@ -270,6 +270,7 @@ class KeypointDetector:
         self._rng = rng
         self.anchors = anchors or []
         self._anchor_on = np.zeros(len(self.anchors), dtype=bool)
+        self._start_cache: tuple[KeypointConfig, np.ndarray] | None = None
         self._anchor_subjects = [
             Subject(a.keypoints_m, body_normals(a.keypoints_m, a.facing_rad), a.height_m, 1.0)
             for a in self.anchors
@@ -334,9 +335,7 @@ class KeypointDetector:
         if n == 0:
             return np.zeros((0, N_KEYPOINTS, 3))
         rng = self._rng
-        override = dict(self.config.false_positive_rates)
-        rate = np.array([override.get(a.kind, a.rate) for a in self.anchors])
-        start = rate * (1.0 - PERSISTENCE) / np.maximum(1.0 - rate, 1e-9)
+        start = self._anchor_start()
         self._anchor_on = rng.random(n) < np.where(self._anchor_on, PERSISTENCE, start)
         on = np.flatnonzero(self._anchor_on)
         if on.size == 0:
@@ -350,6 +349,18 @@ class KeypointDetector:
             allowed[row, rng.choice(idx, size=size, replace=False)] = True
         det, _, _ = self._subjects(subs, cam, rotation, depth_m, 0.0, exposure, allowed)
         return det
+
+    def _anchor_start(self) -> np.ndarray:
+        """Per anchor, the chance that an idle one fires (cached per configuration)."""
+        cfg = self.config
+        cached = self._start_cache
+        if cached is not None and cached[0] is cfg and cached[1].shape[0] == len(self.anchors):
+            return cached[1]
+        override = dict(cfg.false_positive_rates)
+        rate = np.array([override.get(a.kind, a.rate) for a in self.anchors])
+        start = rate * (1.0 - PERSISTENCE) / np.maximum(1.0 - rate, 1e-9)
+        self._start_cache = (cfg, start)
+        return start
 
     def _subjects(
         self,

@@ -341,7 +341,7 @@ class Renderer:
                 np.copyto(b.static_depth, b.depth)
             else:  # up to the full image: depth and colour interpolated, the rest nearest
                 size = (self.k.width_px, self.k.height_px)
-                cv2.resize(st.depth, size, dst=b.static_depth, interpolation=cv2.INTER_LINEAR)
+                cv2.resize(st.depth, size, dst=b.static_depth, interpolation=cv2.INTER_NEAREST)
                 cv2.resize(st.static_rgba, size, dst=b.static_rgba,
                            interpolation=cv2.INTER_LINEAR)  # fmt: skip
                 cv2.resize(st.static_absorbs, size, dst=b.static_absorbs,
