@@ -36,7 +36,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from scipy.optimize import linear_sum_assignment
@@ -55,9 +55,13 @@ _INFEASIBLE = 1e6
 class TrackerConfig:
     """Weights, gates and times of the association (units in the names)."""
 
-    pose_weight: float = 0.4
-    colour_weight: float = 0.35
-    face_weight: float = 0.4
+    pose_weight: float = 0.275
+    colour_weight: float = 0.603
+    face_weight: float = 0.122
+    """The weights (only their ratios matter): a logistic model of "same person" on the three
+    terms, fitted on labelled pairs of the development sequences
+    (``python -m benchmarks --only people_association_fit``; it beat gradient boosting on the
+    held-out pairs' log loss; was 0.4 / 0.35 / 0.4 set by hand)."""
     gate_sigma: float = 4.0
     """Pose gate: Mahalanobis distance to the prediction (standard deviations)."""
     gate_m: float = 2.0
@@ -266,6 +270,11 @@ class PeopleTracker:
             result[i] = tid
         return result
 
+    def predict_to(self, t_s: float) -> None:
+        """Predict every track's filter to ``t_s`` (what :meth:`step` does first): to score
+        candidates with :meth:`costs` or :meth:`cost_terms` before the step."""
+        self._kf.predict_to(t_s)
+
     def _merge_young(self, result: list[int | None], t_s: float) -> None:
         """Late re-identification: a track born less than ``young_hits`` updates ago whose
         averaged appearance now matches a lost track (more frames average the colour noise,
@@ -330,7 +339,44 @@ class PeopleTracker:
         """(observations x tracks) weighted cost in [0, 1] of seed 000's similarity terms,
         ``1e6`` outside the pose gate (observations must have poses; filters as predicted)."""
         c = self.config
+        pose_cost, gated = self._pose_cost(observations, track_ids)
+        total = c.pose_weight * pose_cost
+        weight = np.full_like(total, c.pose_weight)
+        if c.appearance:
+            states = [self._state[t] for t in track_ids]
+            self._add_appearance(observations, track_ids, states, total, weight)
+        out = total / weight
+        out[gated] = _INFEASIBLE
+        return out
+
+    def cost_terms(
+        self, observations: Sequence[PersonObservation], track_ids: Sequence[int]
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """The similarity terms apart, (observations x tracks) each: pose cost, colour cost
+        and face cost in [0, 1] (``nan`` where that term is missing), and the pose gate
+        (True: outside it). What :meth:`costs` weighs; for fitting the weights."""
+        pose_cost, gated = self._pose_cost(observations, track_ids)
         states = [self._state[t] for t in track_ids]
+        terms = []
+        saved = self.config
+        try:
+            for colour_w, face_w in ((1.0, 0.0), (0.0, 1.0)):
+                self.config = replace(saved, colour_weight=colour_w, face_weight=face_w)
+                total = np.zeros_like(pose_cost)
+                weight = np.zeros_like(pose_cost)
+                self._add_appearance(observations, track_ids, states, total, weight)
+                term = np.full_like(total, np.nan)
+                np.divide(total, weight, out=term, where=weight > 0)
+                terms.append(term)
+        finally:
+            self.config = saved
+        return pose_cost, terms[0], terms[1], gated
+
+    def _pose_cost(
+        self, observations: Sequence[PersonObservation], track_ids: Sequence[int]
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """(observations x tracks) pose cost in [0, 1] and the gate (True: outside it)."""
+        c = self.config
         ids = list(track_ids)
         pred = self._kf.xy_m(ids)  # (T, 2)
         cov = self._kf.position_cov_m2(ids)  # (T, 2, 2)
@@ -344,13 +390,7 @@ class PeopleTracker:
         maha = np.sqrt(np.maximum(quad, 0.0))
         dist = np.hypot(diff[..., 0], diff[..., 1])
         pose_cost = np.minimum(dist / c.pose_scale_m, 1.0)
-        total = c.pose_weight * pose_cost
-        weight = np.full_like(total, c.pose_weight)
-        if c.appearance:
-            self._add_appearance(observations, track_ids, states, total, weight)
-        out = total / weight
-        out[(maha > c.gate_sigma) | (dist > c.gate_m)] = _INFEASIBLE
-        return out
+        return pose_cost, (maha > c.gate_sigma) | (dist > c.gate_m)
 
     def reid_costs(
         self, observations: Sequence[PersonObservation], track_ids: Sequence[int]

@@ -146,3 +146,26 @@ def test_a_track_born_on_a_poor_first_view_is_folded_back_into_the_lost_one() ->
     ids = [tracker.step([obs(4.0, 3.0, RED, GREY)], 30.0 + 0.1 * k)[0] for k in range(1, 6)]
     assert ids[-1] == anna and young not in model
     assert model.get(anna).name == "Anna" and model.get(anna).first_seen_s == 0.0
+
+
+def test_cost_terms_are_what_costs_weighs() -> None:
+    """The terms apart (for fitting the weights) recombine into :meth:`costs`: the weighted
+    mean over the terms present, the gate where the pose is too far."""
+    cfg = TrackerConfig()
+    tracker = PeopleTracker(PeopleModel(), cfg)
+    face = np.full(8, 0.1)
+    for k in range(5):  # two tracks: one with colours and a face, one with colours only
+        tracker.step([obs(0.0, 0.0, RED, GREY, face), obs(1.5, 0.0, BLUE)], 0.1 * k)
+    tids = [t.id for t in tracker.model.all()]
+    probes = [obs(0.1, 0.0, RED, GREY, face + 0.01), obs(1.4, 0.1, upper=RED), obs(9.0, 9.0)]
+    tracker.predict_to(0.5)
+    pose, colour, face_c, gated = tracker.cost_terms(probes, tids)
+    assert gated[2].all() and not gated[:2].all()
+    assert np.isnan(colour[2]).all() and np.isnan(face_c[1:]).all()  # no colour / face seen
+    w = np.array([cfg.pose_weight, cfg.colour_weight, cfg.face_weight])
+    terms = np.stack([pose, colour, face_c])
+    have = ~np.isnan(terms)
+    want = (np.where(have, terms, 0.0) * w[:, None, None]).sum(0) / (have * w[:, None, None]).sum(0)
+    got = tracker.costs(probes, tids)
+    assert np.allclose(got[~gated], want[~gated]) and (got[gated] >= 1e6).all()
+    assert tracker.config is cfg  # the weights it swapped in are put back
