@@ -156,7 +156,9 @@ def evaluate(scans: list[LabelledScan], te: ClusterSamples, *, speed: bool = Tru
     from skills.perception.laser.laser_cnn import LegCnn
     from skills.perception.laser.laser_legs import MODEL_DIR
 
-    cnn = leg_figures(te, LegCnn.load(MODEL_DIR / "laser_leg_cnn.npz").score(te.cutout, te.context))
+    cnn_model = LegCnn.load(MODEL_DIR / "laser_leg_cnn.npz")
+    cnn_scores = cnn_model.score(te.cutout, te.context)
+    cnn = leg_figures(te, cnn_scores)
     f1 = cnn["0.3"]["max_f1"]
     out["laser_f1_leg_cnn"] = _figure(
         f1, f">= {GOAL_LEG_F1:g}", f1 >= GOAL_LEG_F1, "max F1 per leg cluster (0.3 m)",
@@ -168,6 +170,7 @@ def evaluate(scans: list[LabelledScan], te: ClusterSamples, *, speed: bool = Tru
     out["laser_f1_person_tracked"] = _figure(
         f1, f">= {GOAL_PERSON_F1:g}", f1 >= GOAL_PERSON_F1,
         f"max F1 per person with tracking ({PERSON_RADIUS_M:g} m)", leg_model=kind, **people,
+        with_cnn_legs=person_figures(scans, te, cnn_scores, cnn_model.threshold_score),
     )  # fmt: skip
     if speed:
         out["laser_gdif_ms_per_scan"] = speed_figure(scans)
