@@ -7,6 +7,11 @@ the context's people model (one tracker per model, kept across skills so its fil
 re-identification outlive a skill), and each tracked person's keypoints through a
 :class:`~skills.perception.camera.hand_posture.WaveDetector` of their own (waving takes
 several frames). The result is one :class:`Sighting` per positioned person.
+
+With the laser switched on for the model (:func:`skills.people.laser_sightings.fuse_laser`),
+:meth:`PerceivingSkill.look` also feeds the robot's newest laser scan, once, to the same
+tracker (:mod:`.laser_feed`): tracks stay placed and alive while their person is out of the
+camera's view but within the laser's.
 """
 
 from __future__ import annotations
@@ -19,6 +24,7 @@ from typing import ClassVar
 from executive.port import ActionHandle, CameraFrame, Capability, GoalStatus
 from executive.skill import SkillBehaviour
 from executive.task import TaskContext
+from skills.people.laser_feed import LaserFeed
 from skills.perception.camera.hand_posture import HandPosture, WaveDetector
 from skills.perception.camera.percept import PerceptionConfig, PersonPercept, perceive_frame
 from world_model.people import PeopleModel, PersonTrack
@@ -37,8 +43,13 @@ class Sighting:
 
 @dataclass(slots=True)
 class _Eyes:
+    """What perceives into one people model: the tracker, wave detectors per track and,
+    when ``laser`` is on, the laser feed (one per model, so each scan is fed once)."""
+
     tracker: PeopleTracker
     waves: dict[int, WaveDetector] = field(default_factory=dict)
+    laser: bool = False
+    laser_feed: LaserFeed = field(default_factory=LaserFeed)
 
 
 _EYES: weakref.WeakKeyDictionary[PeopleModel, _Eyes] = weakref.WeakKeyDictionary()
@@ -47,6 +58,11 @@ _EYES: weakref.WeakKeyDictionary[PeopleModel, _Eyes] = weakref.WeakKeyDictionary
 def tracker_of(people: PeopleModel) -> PeopleTracker:
     """The tracker that feeds ``people`` (made on first use, one per model)."""
     return _eyes(people).tracker
+
+
+def eyes_of(people: PeopleModel) -> _Eyes:
+    """The perception state of ``people`` (made on first use, one per model)."""
+    return _eyes(people)
 
 
 def _eyes(people: PeopleModel) -> _Eyes:
@@ -113,6 +129,7 @@ class PerceivingSkill(SkillBehaviour):
     def look(self) -> tuple[CameraFrame, list[Sighting]] | None:
         """The sightings of a new frame (``None``: no new frame yet; a bad frame is reported
         in the feedback and gives no sightings)."""
+        self.feed_laser()
         frame = self.new_frame()
         if frame is None:
             return None
@@ -121,6 +138,18 @@ class PerceivingSkill(SkillBehaviour):
         except ValueError as exc:
             self.feedback(f"bad camera frame: {exc}")
             return frame, []
+
+    def feed_laser(self) -> None:
+        """Feed the newest laser scan to the tracker if the laser is on for this model and
+        the robot has one (a bad scan is reported in the feedback)."""
+        eyes = _eyes(self.ctx.world.people)
+        laser = self.ctx.robot.laser if eyes.laser else None
+        if laser is None:
+            return
+        try:
+            eyes.laser_feed.feed(eyes.tracker, laser.latest_scan())
+        except ValueError as exc:
+            self.feedback(f"bad laser scan: {exc}")
 
     def look_when_still(
         self, head: ActionHandle[None] | None
