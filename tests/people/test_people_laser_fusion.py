@@ -6,15 +6,19 @@ another id. Only the robot's camera and laser are perceived; the truth is read b
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 from people_sim import PeopleSim, people_sim
 from py_trees.common import Status
 
 from athome.testing.scenarios import derive, edit_people, load, write_scenario
+from executive.port import Pose3D
 from executive.skill import ExecutionResult
+from skills.people.laser_feed import laser_people_map
 from skills.people.laser_sightings import TrackPeopleByLaser, fuse_laser
 from skills.people.sightings import PerceivingSkill
 
@@ -137,3 +141,31 @@ def test_track_people_by_laser_feeds_scans_into_the_camera_tracks(tmp_path: Path
     truth = s.truth_xy("guest_2")
     near = people.nearest(*truth, max_distance_m=0.5)
     assert near is not None and near.id in tracks
+
+
+def test_laser_people_are_placed_in_the_map_frame_by_the_scan_pose(tmp_path: Path) -> None:
+    """A scan of the walking guests, then the same ranges with the scanner moved and turned
+    by 90 degrees: the people move and turn with it, covariances as R C R^T."""
+    s = people_sim(_scenario(tmp_path), seed=3)
+    found = None
+    for k in range(30):  # the scans of 3-6 s, while they walk: the first placing one of them
+        s.session.robot.clock.sleep_until(3.0 + 0.1 * k)
+        scan = s.session.robot.laser.latest_scan()
+        assert scan is not None
+        xy, cov = laser_people_map(scan)
+        truths = [s.truth_xy("guest_1"), s.truth_xy("guest_2")]
+        if any(math.hypot(x - tx, y - ty) < 0.3 for x, y in xy for tx, ty in truths):
+            found = scan
+            break
+    assert found is not None, "the laser placed neither guest within 0.3 m in 3 s"
+    scan = found
+    turn = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
+    m = scan.sensor_pose.matrix()
+    moved = dataclasses.replace(
+        scan,
+        sensor_pose=Pose3D((1.0, -2.0, 0.3), tuple(map(tuple, (turn @ m[:3, :3]).tolist()))),
+    )
+    xy2, cov2 = laser_people_map(moved)
+    r = turn[:2, :2]
+    np.testing.assert_allclose(xy2, (xy - m[:2, 3]) @ r.T + [1.0, -2.0], atol=1e-9)
+    np.testing.assert_allclose(cov2, r @ cov @ r.T, atol=1e-12)
