@@ -20,7 +20,7 @@ from typing import Any, Literal, Protocol
 from pydantic import Field
 
 from sim_adapters.sim.referee import Judge, JudgeContext, JudgeParams, TruthView, referee_heard
-from sim_adapters.sim.scenario.colours import COLOURS
+from sim_adapters.sim.scenario.colours import COLOURS, HAIR_COLOURS
 
 GAZE_HALF_ANGLE_RAD = math.radians(20.0)
 SEAT_POINT_M = 0.6
@@ -474,7 +474,9 @@ class DescribeTraits(Judge):
     rulebook's visual attributes: clothing colours and hair colour; one judgement per
     attribute). A clothing colour is right when its last word is the referee's basic name of
     the true clothing colour (or the true name itself); a hair colour when it is the true
-    hair colour (grey/gray, blond/blonde; auburn is red or brown). ``wrong=true`` scores the
+    hair colour (grey/gray, blond/blonde; auburn is red or brown) or, as for clothes, the
+    referee's basic name of its colour (the scenarios' "red" hair, sRGB (170, 65, 30), is a
+    dark orange the basic names call brown). ``wrong=true`` scores the
     wrong ones."""
 
     class Params(JudgeParams):
@@ -506,7 +508,9 @@ class DescribeTraits(Judge):
             self._judged.add(part)
             if part == "hair":
                 true = str(first.spec.hair_colour).lower()
-                right = hair_right(colour, true)
+                right = hair_right(colour, true) or colour == basic_colour(
+                    HAIR_COLOURS.get(true, (128, 128, 128))
+                )
             else:
                 spec = first.spec.clothing.upper if part == "top" else first.spec.clothing.lower
                 true = str(spec.colour).lower()

@@ -12,15 +12,14 @@ speaks: the person who answers is taken to be the one nearest the robot within
 them). To ask someone with a nearer person beside them (a guest who just sat down, a
 neighbour on the sofa), the robot looks a little to the far side of them, so that the nearer
 people are out of that cone (:func:`gaze_for`); someone it cannot single out that way from
-where it stands it drives up to (:data:`STAND_M` in front of them, at most :data:`MAX_MOVES`
-times) and asks from there. An answer naming the host (matched against the year's names
-like the guests' answers) makes the answerer's track the host, another name heard clearly
-marks it as not the host, and an answer with a guest's name means the guest answered in
-their place: that candidate is asked again from near. A candidate whose answer was not
-understood is asked once more.
-When everyone else said another name, the one left is the host; when nobody named the
-host, the nearest candidate not known to be someone else is the best guess (as before the
-robot asked).
+where it stands it drives up to (:data:`STAND_M` from them, at most :data:`MAX_MOVES`
+times) and asks from there. An answer naming the host (matched against the
+year's names like the guests' answers) makes the answerer's track the host, another name
+heard clearly marks it as not the host, and an answer with a guest's name means the guest
+answered in their place: that candidate is asked again from near. A candidate whose answer
+was not understood is asked once more. When everyone else said another name, the one left
+is the host; when nobody named the host, the nearest candidate not known to be someone else
+is the best guess (as before the robot asked).
 """
 
 from __future__ import annotations
@@ -30,13 +29,13 @@ from collections.abc import Sequence
 from typing import ClassVar
 
 from executive import events
-from executive.port import ActionHandle, Capability, GoalStatus, Point3D, Pose2D, Utterance
-from executive.skill import ExecutionResult, SkillBehaviour
+from executive.port import ActionHandle, Capability, Point3D, Pose2D, Utterance
+from executive.skill import ExecutionResult
 from executive.task import TaskContext
 from skills.dialogue.vocabulary_match import best_match
 from skills.people_watch import associate, nearest_seat
 from skills.perception.camera.percept import perceive_frame
-from skills.speech import speak
+from skills.speech import SpeakThenListen
 from tasks.receptionist.state import HEAD_SEATED_M, Reception, remember
 from world_model.people import PersonTrack, Role
 
@@ -60,7 +59,8 @@ perceived to 0.1-0.3 m) [rad]."""
 MAX_MOVES = 2
 """At most this many candidates are driven up to, to ask them from near."""
 STAND_M = 1.0
-"""How far in front of a candidate the robot asks them from, when it drove up [m]."""
+"""How far from a candidate (on the way from where it stood) the robot asks them from, when
+it drove up [m]."""
 SAME_PERSON_M = 0.5
 """Two candidate tracks this close are one person seen twice [m] (seats are 0.65 m apart)."""
 AS_NEAR_M = 0.25
@@ -69,6 +69,10 @@ AS_NEAR_M = 0.25
 
 def _bearing(x0: float, y0: float, x1: float, y1: float) -> float:
     return math.atan2(y1 - y0, x1 - x0)
+
+
+def _apart(a: PersonTrack, b: PersonTrack) -> float:
+    return math.hypot(a.pose.x_m - b.pose.x_m, a.pose.y_m - b.pose.y_m)
 
 
 def _off(a: float, b: float) -> float:
@@ -90,7 +94,7 @@ def gaze_for(bearing_rad: float, others_rad: Sequence[float]) -> float | None:
     return None
 
 
-class IdentifyHost(SkillBehaviour):
+class IdentifyHost(SpeakThenListen):
     """Name the host's track (see the module docstring); fails when nobody unnamed who is
     no guest was seen in ``room`` lately."""
 
@@ -100,7 +104,7 @@ class IdentifyHost(SkillBehaviour):
     waits_for_people: ClassVar[bool] = True
 
     def __init__(self, ctx: TaskContext, state: Reception, room: str, names: Sequence[str]) -> None:
-        super().__init__("Recognise the host", ctx, 60.0)
+        super().__init__("Recognise the host", ctx, 60.0, LISTEN_S)
         self.state, self.room = state, room
         host = [state.host.name] if state.host.name else []
         self.names = tuple(dict.fromkeys([*names, *host]))
@@ -109,8 +113,6 @@ class IdentifyHost(SkillBehaviour):
         self._not_host: set[int] = set()
         self._current: int | None = None
         self._head: ActionHandle[None] | None = None
-        self._speaking: ActionHandle[None] | None = None
-        self._listening: ActionHandle[Utterance] | None = None
         self._done: ExecutionResult | None = None
         self._stamp = -math.inf
         self._drive: ActionHandle[None] | None = None
@@ -160,20 +162,17 @@ class IdentifyHost(SkillBehaviour):
 
     # asking -------------------------------------------------------------------------------
     def _live(self) -> list[int]:
-        """The candidates still in question: not known to be someone else, one track per
-        person (a second track within :data:`SAME_PERSON_M` of one kept or ruled out is the
-        same person seen twice)."""
+        """The candidates still in question: not known to be someone else (a second track
+        within :data:`SAME_PERSON_M` of one ruled out is that person seen twice)."""
         people = self.ctx.world.people
-        seen = [people.get(t) for t in self._not_host if t in people]
+        ruled_out = [people.get(t) for t in self._not_host if t in people]
         out: list[int] = []
         for tid in self._queue:
             if tid not in people or tid in self._not_host:
                 continue
             t = people.get(tid)
-            if all(math.hypot(t.pose.x_m - o.pose.x_m, t.pose.y_m - o.pose.y_m) > SAME_PERSON_M
-                   for o in seen):  # fmt: skip
+            if all(_apart(t, o) > SAME_PERSON_M for o in ruled_out):
                 out.append(tid)
-                seen.append(t)
         return out
 
     def _ask_next(self) -> None:
@@ -182,7 +181,11 @@ class IdentifyHost(SkillBehaviour):
         people = self.ctx.world.people
         self._closer -= self._moved_to  # driven up to: asked from there
         live = self._live()
-        if len(live) == 1 and self._not_host:
+        if (
+            live
+            and self._not_host
+            and all(_apart(people.get(t), people.get(live[0])) <= SAME_PERSON_M for t in live)
+        ):  # one person left (maybe seen as two tracks)
             self._done = self._host(people.get(live[0]), "the others said other names")
             return
         fresh = [t for t in live if self._asked.get(t, 0) == 0]
@@ -304,27 +307,16 @@ class IdentifyHost(SkillBehaviour):
             if not self._head.status.done:
                 return None
             self._head = None
-            self._speaking = self.track(speak(self.ctx, ASK_HOST))
+            self.say_then_listen(ASK_HOST)
             return None
-        if self._speaking is not None:
-            if not self._speaking.status.done:
-                return None
-            self._speaking = None
-            self._listening = self.track(self.parts.speech_in.listen(LISTEN_S))
-            return None
-        handle = self._listening
-        if handle is None or not handle.status.done:
-            return None
-        self._listening = None
-        utt = handle.result if handle.status is GoalStatus.SUCCEEDED else None
+        return super().step()
+
+    def judge(self, utt: Utterance | None) -> ExecutionResult | None:
+        """Who answered, and whether the name they said is the host's."""
         match = None
         if utt is not None and self.names:
             match = best_match(utt.text, self.names, utt.confidence)
-        self.ctx.emit(events.HEARD, {
-            "text": None if utt is None else utt.text,
-            "confidence": None if utt is None else utt.confidence,
-            "topic": "host name", "match": None if match is None else match.value,
-        })  # fmt: skip
+        self.emit_heard(utt, topic="host name", match=None if match is None else match.value)
         who = self._answerer()
         self.ctx.emit(events.PERCEPTION, {"what": "host_answer", "asked": self._current,
                                           "answerer": None if who is None else who.id})  # fmt: skip

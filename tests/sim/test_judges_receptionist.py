@@ -85,3 +85,8 @@ def test_hair_colour_is_judged_against_the_first_guests_true_hair() -> None:
     other = DescribeTraits(DescribeTraits.Params(wrong=True), None)
     other.on_step(truth)
     assert other.on_robot_said(truth, "Angel has brown hair.") is not None
+    truth.people[0].spec.hair_colour = "red"  # sRGB (170, 65, 30): brown by the basic names
+    for said, is_right in (("red", True), ("brown", True), ("black", False)):
+        judge = DescribeTraits(DescribeTraits.Params(), None)
+        judge.on_step(truth)
+        assert (judge.on_robot_said(truth, f"Angel has {said} hair.") is not None) == is_right
