@@ -76,7 +76,7 @@ class TrackPeopleByLaser(SkillBehaviour):
         feed = eyes.laser_feed
         before = feed.associated
         try:
-            new = feed.feed(eyes.tracker, self.parts.laser.latest_scan())
+            new = feed.feed(eyes.tracker, self.parts.laser.latest_scan(), self.ctx.world.places)
         except ValueError as exc:
             return ExecutionResult.failure(f"bad laser scan: {exc}")
         if new:

@@ -147,7 +147,7 @@ class PerceivingSkill(SkillBehaviour):
         if laser is None:
             return
         try:
-            eyes.laser_feed.feed(eyes.tracker, laser.latest_scan())
+            eyes.laser_feed.feed(eyes.tracker, laser.latest_scan(), self.ctx.world.places)
         except ValueError as exc:
             self.feedback(f"bad laser scan: {exc}")
 

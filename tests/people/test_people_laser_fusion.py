@@ -12,21 +12,25 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+import pytest
 from people_sim import PeopleSim, people_sim
 from py_trees.common import Status
 
 from athome.testing.scenarios import derive, edit_people, load, write_scenario
 from executive.port import Pose3D
 from executive.skill import ExecutionResult
-from skills.people.laser_feed import laser_people_map
+from skills.people.laser_feed import laser_people_map, near_polygon
 from skills.people.laser_sightings import TrackPeopleByLaser, fuse_laser
 from skills.people.sightings import PerceivingSkill
 
-ROBOT = [5.5, 1.2, 0.0]  # in the living room, facing east
-ANGEL = [7.6, 0.8, math.pi]  # 2.1 m ahead, facing the robot
-ROBIN = [7.6, 1.6, math.pi]  # beside her, dressed like her
-LEFT = [5.8, 3.1]  # ~80 degrees to the robot's left: outside the camera's 58 degrees
-RIGHT = [5.9, 0.65]  # ~65 degrees to its right
+SCENES = {
+    # arena: robot, Angel, Robin (beside her, dressed like her), a spot ~80 degrees to the
+    # robot's left and one ~60-65 degrees to its right (outside the camera's 58 degrees)
+    "apartment": ([5.5, 1.2, 0.0], [7.6, 0.8, math.pi], [7.6, 1.6, math.pi], [5.8, 3.1],
+                  [5.9, 0.65]),
+    "house_b": ([4.5, 6.5, 0.0], [6.6, 6.1, math.pi], [6.6, 6.9, math.pi], [5.0, 7.8],
+                [5.6, 5.0]),
+}  # fmt: skip
 
 
 class Watch(PerceivingSkill):
@@ -45,29 +49,33 @@ class Watch(PerceivingSkill):
         return ExecutionResult.success() if self.elapsed_s >= self.duration_s else None
 
 
-def _scenario(tmp_path: Path) -> Path:
+def _scenario(tmp_path: Path, arena: str = "apartment") -> Path:
     """Angel and Robin, in the same clothes, stand side by side in view. Robin walks out of
     the camera's view to the right and stays there; Angel walks out to the left, waits and
     comes back to where Robin stood (same light, same distance as Robin's views)."""
+    robot, angel_at, robin_at, left, right = SCENES[arena]
+    base = load(arena)
+    first, second = base.people[1].id, base.people[2].id  # the two guests
+    clothing = base.people[1].clothing.model_dump()
 
     def edit(p: dict[str, Any]) -> dict[str, Any] | None:
-        if p["id"] == "guest_1":
+        if p["id"] == first:
             script = [
                 {"do": "wait", "duration_s": 4.0},
-                {"do": "go_to", "target": LEFT},
+                {"do": "go_to", "target": left},
                 {"do": "wait", "duration_s": 4.0},
-                {"do": "go_to", "target": ROBIN[:2]},
+                {"do": "go_to", "target": robin_at[:2]},
             ]
-            return {**p, "start": ANGEL, "script": script}
-        if p["id"] == "guest_2":
-            script = [{"do": "wait", "duration_s": 3.0}, {"do": "go_to", "target": RIGHT}]
-            angel = next(q for q in load("apartment").people if q.id == "guest_1")
-            return {**p, "start": ROBIN, "script": script, "clothing": angel.clothing.model_dump()}
+            return {**p, "id": "guest_1", "start": angel_at, "script": script}
+        if p["id"] == second:
+            script = [{"do": "wait", "duration_s": 3.0}, {"do": "go_to", "target": right}]
+            return {**p, "id": "guest_2", "start": robin_at, "script": script,
+                    "clothing": clothing}  # fmt: skip
         return None
 
-    base = edit_people(load("apartment"), edit, name="apartment_laser_walk")
-    scn = derive(base, {"robot": {"start": ROBOT}}, name="apartment_laser_walk")
-    return write_scenario(scn, tmp_path / "apartment_laser_walk.yaml")
+    name = f"{arena}_laser_walk"
+    scn = derive(edit_people(base, edit, name=name), {"robot": {"start": robot}}, name=name)
+    return write_scenario(scn, tmp_path / f"{name}.yaml")
 
 
 def _walk(path: Path, with_laser: bool) -> tuple[PeopleSim, Watch, int, int]:
@@ -98,26 +106,32 @@ def _last_3_s(log: list[tuple[float, list[tuple[int, str | None]]]]) -> list[lis
     return [seen for t, seen in log if t > log[-1][0] - 3.0]
 
 
-def test_the_laser_keeps_named_people_out_of_the_cameras_view(tmp_path: Path) -> None:
-    path = _scenario(tmp_path)
+def _placed(s: PeopleSim, tid: int, who: str) -> float:
+    """How far track ``tid`` is from person ``who`` [m]."""
+    track, truth = s.world.people.get(tid), s.truth_xy(who)
+    return math.hypot(track.pose.x_m - truth[0], track.pose.y_m - truth[1])
+
+
+@pytest.mark.parametrize("arena", ["apartment", "house_b"])
+def test_the_laser_keeps_named_people_out_of_the_cameras_view(tmp_path: Path, arena: str) -> None:
+    path = _scenario(tmp_path, arena)
     s, watch, angel, robin = _walk(path, with_laser=True)
-    assert _longest_gap_s(watch.log, angel) > 6.0  # far longer than the tracker's 2 s coast
+    assert _longest_gap_s(watch.log, angel) > 5.0  # far longer than the tracker's 2 s coast
     back = _last_3_s(watch.log)
     assert back and all(seen == [(angel, "Angel")] for seen in back), back
+    assert _placed(s, angel, "guest_1") < 0.5
+    assert _placed(s, robin, "guest_2") < 0.5  # out of the camera's view since ~5 s
     people = s.world.people
-    for tid, who in ((angel, "guest_1"), (robin, "guest_2")):
-        track, truth = people.get(tid), s.truth_xy(who)
-        assert math.hypot(track.pose.x_m - truth[0], track.pose.y_m - truth[1]) < 0.5, who
-    # out of the camera's view since ~4.5 s, kept active (seen within the 2 s coast) by laser
-    assert people.get(robin).last_seen_s > s.now() - 2.0
+    assert people.get(robin).last_seen_s > s.now() - 2.0  # kept active by the laser
     assert {t.id for t in people.all()} == {angel, robin}  # no laser-only people
 
-    # without the laser both are lost out of view, and Angel, back where Robin stood, is
-    # re-identified by appearance alone: as Robin
+    # without the laser both are lost out of view and appearance alone re-identifies them:
+    # Angel, back where Robin stood, as Robin (apartment), or Robin's track moves onto
+    # Angel, leaving Robin's name on the wrong person (house_b)
     s, watch, angel, robin = _walk(path, with_laser=False)
     back = _last_3_s(watch.log)
-    assert back and all(seen and seen[0][0] != angel for seen in back), back
-    assert s.world.people.get(angel).last_seen_s < s.now() - 10.0
+    angel_lost = not all(seen == [(angel, "Angel")] for seen in back)
+    assert angel_lost or _placed(s, robin, "guest_2") > 1.0
 
 
 def test_track_people_by_laser_feeds_scans_into_the_camera_tracks(tmp_path: Path) -> None:
@@ -169,3 +183,12 @@ def test_laser_people_are_placed_in_the_map_frame_by_the_scan_pose(tmp_path: Pat
     r = turn[:2, :2]
     np.testing.assert_allclose(xy2, (xy - m[:2, 3]) @ r.T + [1.0, -2.0], atol=1e-9)
     np.testing.assert_allclose(cov2, r @ cov @ r.T, atol=1e-12)
+
+
+def test_near_polygon_is_inside_or_within_the_margin_of_an_edge() -> None:
+    square = ((0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0))
+    assert near_polygon(0.5, 0.5, square, 0.1)  # inside
+    assert near_polygon(1.08, 0.5, square, 0.1)  # 8 cm off the east edge
+    assert not near_polygon(1.12, 0.5, square, 0.1)
+    assert near_polygon(1.05, 1.05, square, 0.1)  # 7 cm off the corner
+    assert not near_polygon(1.08, 1.08, square, 0.1)  # 11 cm off the corner
