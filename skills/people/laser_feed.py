@@ -57,6 +57,31 @@ def near_polygon(x_m: float, y_m: float, polygon: Polygon, margin_m: float) -> b
     return bool(d.min() <= margin_m)
 
 
+def near_polygons(xy_m: np.ndarray, polygons: list[Polygon], margin_m: float) -> np.ndarray:
+    """:func:`near_polygon` of every point ``xy_m`` (k, 2) against any of ``polygons``, as
+    array operations over all points and edges at once: (k,) bool."""
+    pts = np.asarray(xy_m, dtype=np.float64).reshape(-1, 2)
+    if not polygons or pts.shape[0] == 0:
+        return np.zeros(pts.shape[0], dtype=bool)
+    a = np.concatenate([np.asarray(p, dtype=np.float64) for p in polygons])
+    b = np.concatenate([np.roll(np.asarray(p, dtype=np.float64), -1, axis=0) for p in polygons])
+    owner = np.repeat(np.arange(len(polygons)), [len(p) for p in polygons])
+    px, py = pts[:, 0:1], pts[:, 1:2]  # (k, 1) against (E,) edges
+    ab = b - a
+    t = ((px - a[:, 0]) * ab[:, 0] + (py - a[:, 1]) * ab[:, 1]) / np.maximum(
+        (ab * ab).sum(1), 1e-12
+    )
+    t = np.clip(t, 0.0, 1.0)
+    close = np.hypot(a[:, 0] + t * ab[:, 0] - px, a[:, 1] + t * ab[:, 1] - py) <= margin_m
+    spans = (a[:, 1] > py) != (b[:, 1] > py)
+    dy = np.where(ab[:, 1] == 0.0, 1.0, ab[:, 1])
+    crosses = spans & (a[:, 0] + (py - a[:, 1]) * ab[:, 0] / dy > px)  # (k, E)
+    onehot = np.zeros((a.shape[0], len(polygons)))
+    onehot[np.arange(a.shape[0]), owner] = 1.0
+    inside = (crosses.astype(np.float64) @ onehot) % 2 == 1  # even-odd rule per polygon
+    return close.any(axis=1) | inside.any(axis=1)
+
+
 def laser_people_map(
     scan: LaserScan,
     kind: str = LEG_MODEL,
@@ -79,9 +104,7 @@ def laser_people_map(
     sc = scores[legs]
     if places is not None and places.furniture and xy.shape[0]:
         feet = [f.footprint_m for f in places.furniture.values()]
-        keep = np.array(
-            [not any(near_polygon(x, y, poly, FURNITURE_MARGIN_M) for poly in feet) for x, y in xy]
-        )
+        keep = ~near_polygons(xy, feet, FURNITURE_MARGIN_M)
         xy, sc = xy[keep], sc[keep]
     people = pair_legs(xy, sc)
     return people.xy_m, people.cov

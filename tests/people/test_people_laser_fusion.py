@@ -19,7 +19,7 @@ from py_trees.common import Status
 from athome.testing.scenarios import derive, edit_people, load, write_scenario
 from executive.port import Pose3D
 from executive.skill import ExecutionResult
-from skills.people.laser_feed import laser_people_map, near_polygon
+from skills.people.laser_feed import laser_people_map, near_polygon, near_polygons
 from skills.people.laser_sightings import TrackPeopleByLaser, fuse_laser
 from skills.people.sightings import PerceivingSkill
 
@@ -192,3 +192,17 @@ def test_near_polygon_is_inside_or_within_the_margin_of_an_edge() -> None:
     assert not near_polygon(1.12, 0.5, square, 0.1)
     assert near_polygon(1.05, 1.05, square, 0.1)  # 7 cm off the corner
     assert not near_polygon(1.08, 1.08, square, 0.1)  # 11 cm off the corner
+
+
+def test_near_polygons_agrees_with_near_polygon_point_by_point() -> None:
+    rng = np.random.default_rng(4)
+    polys = [
+        ((0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)),
+        ((2.0, 0.0), (3.0, 0.5), (2.0, 1.5)),  # a triangle
+        ((0.5, 2.0), (2.5, 2.0), (2.5, 2.4), (1.0, 2.4), (1.0, 3.0), (0.5, 3.0)),  # an L
+    ]
+    pts = rng.uniform(-0.5, 3.5, (400, 2))
+    want = [any(near_polygon(x, y, p, 0.1) for p in polys) for x, y in pts]
+    assert near_polygons(pts, polys, 0.1).tolist() == want
+    assert 50 < sum(want) < 350  # both answers are exercised
+    assert near_polygons(np.zeros((0, 2)), polys, 0.1).shape == (0,)
