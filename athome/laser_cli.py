@@ -2,12 +2,13 @@
 
 Registered under the ``athome.commands`` entry point group. Reads the labelled recordings
 (``--data``, default ``shared/data/leg_tracker`` beside the repository), builds one sample
-per cluster (:mod:`sim_adapters.sim.realism.leg_samples`, issue 11's training files only),
-trains discrete AdaBoost of depth-:data:`MAX_DEPTH` trees on the GDIF and on the Arras
-features, each alone and with the context features of
-:mod:`skills.perception.laser.laser_context`, sets each threshold at the max F1 on the
-training files (0.3 m association), and
-writes ``laser_leg_{gdif,arras,gdif_ctx,arras_ctx}.npz`` and ``laser_leg_models.json`` (the
+per cluster (:mod:`sim_adapters.sim.realism.leg_samples`, issue 11's training files only,
+plus one background-cleared copy of each labelled scan,
+:mod:`sim_adapters.sim.realism.leg_clearing`), trains discrete AdaBoost of
+depth-:data:`MAX_DEPTH` trees on the GDIF and on the Arras features, each alone and with
+the context features of :mod:`skills.perception.laser.laser_context`, sets each threshold
+at the max F1 on the training files (0.3 m association), and writes
+``laser_leg_{gdif,arras,gdif_ctx,arras_ctx}.npz`` and ``laser_leg_models.json`` (the
 command, data split, seed, sample counts and training F1) to ``--out`` (default: the
 package's ``skills/perception/data``). Exit 2 with one line if the recordings are missing
 or unreadable.
@@ -114,6 +115,7 @@ def train_aids(data_dir: Path, out_dir: Path, seed: int, command: str) -> dict[s
 
 def train(data_dir: Path, out_dir: Path, seed: int, command: str) -> dict[str, Any]:
     """Train and write both models; the metadata written beside them."""
+    from sim_adapters.sim.realism.leg_clearing import cleared_copy
     from sim_adapters.sim.realism.leg_samples import (
         TEST_FILES,
         TRAIN_FILES,
@@ -125,10 +127,15 @@ def train(data_dir: Path, out_dir: Path, seed: int, command: str) -> dict[str, A
     from skills.perception.laser.laser_legs import FEATURE_KINDS, model_path
 
     t0 = time.perf_counter()
-    tr = cluster_samples(read_files(data_dir, TRAIN_FILES))
+    scans = read_files(data_dir, TRAIN_FILES)
+    # one background-cleared copy of every labelled scan (leg_clearing: the recordings differ
+    # in how much of the person's surroundings was cleared)
+    clear_rng = np.random.default_rng([seed, 1])
+    tr = cluster_samples(scans + [cleared_copy(ls, clear_rng) for ls in scans if ls.people])
     rng = np.random.default_rng(seed)
     keep = tr.leg | (rng.random(tr.leg.shape[0]) < NEGATIVE_SHARE)
     meta: dict[str, Any] = {
+        "augmentation": "one background-cleared copy of each labelled scan (leg_clearing.py)",
         "command": command,
         "train_files": [f"{b}:{t}" for b, t in TRAIN_FILES],
         "test_files (never trained on)": [f"{b}:{t}" for b, t in TEST_FILES],
