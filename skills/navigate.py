@@ -25,6 +25,11 @@ ASK_WAY_PERIOD_S = 12.0
 """While its way is blocked the robot asks this often that it be cleared [s] (saying
 something is also progress under the no-progress rule)."""
 
+TRAIL_STEP_M = 0.1
+TRAIL_RESTART_M = 0.5
+"""A start farther than this from the end of :attr:`NavigateTo.trail_m` begins a new
+trail [m]."""
+
 PersonRef = int | str
 """A person: a people-model track id, or a name (case-insensitive)."""
 
@@ -82,12 +87,29 @@ class NavigateTo(SkillBehaviour):
         self._asked_way_s = -math.inf
         self._fell_back = False
         self._planner = planner
+        self.trail_m: list[tuple[float, float]] = []
+        """Where the robot drove (x, y) [m], a point every :data:`TRAIL_STEP_M`: kept across
+        restarts that go on from where it stopped (a retry), unlike the path of the last
+        replan (after an aborted goal that is only what was left)."""
 
     def on_setup(self) -> None:
         if isinstance(self.target, str):
             self.ctx.world.places.pose_of(self.target)  # unknown names fail at setup, clearly
 
+    def _note_trail(self) -> None:
+        if self.ctx.robot.base is None:
+            return
+        pose = self.parts.base.pose()
+        here = (pose.x_m, pose.y_m)
+        if not self.trail_m or math.dist(self.trail_m[-1], here) >= TRAIL_STEP_M:
+            self.trail_m.append(here)
+
     def start(self) -> None:
+        if self.trail_m and self.ctx.robot.base is not None:
+            pose = self.parts.base.pose()
+            if math.dist(self.trail_m[-1], (pose.x_m, pose.y_m)) > TRAIL_RESTART_M:
+                self.trail_m = []  # a new drive, not a retry
+        self._note_trail()
         goal = (
             self.ctx.world.places.pose_of(self.target)
             if isinstance(self.target, str)
@@ -113,6 +135,7 @@ class NavigateTo(SkillBehaviour):
         self._failed = self.driver.drive(goal, "start")
 
     def step(self) -> ExecutionResult | None:
+        self._note_trail()
         if self.planner == "base":
             h = self._handle
             assert h is not None

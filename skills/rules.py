@@ -11,10 +11,10 @@ from __future__ import annotations
 from typing import ClassVar
 
 from executive import events
-from executive.port import ActionHandle, Capability, Parts
+from executive.port import ActionHandle, Capability, GoalStatus
 from executive.skill import ExecutionResult, HandleSkill, SkillBehaviour
 from executive.task import TaskContext
-from skills.speech import speaking_time_s
+from skills.speech import conversing, speak, speaking_time_s
 
 
 class AskForHelp(HandleSkill):
@@ -30,28 +30,48 @@ class AskForHelp(HandleSkill):
 
     def send(self) -> ActionHandle[None]:
         self.ctx.emit(events.DEUS_EX_MACHINA, {"need": self.need, "text": self.text})
-        self.ctx.emit(events.SAID, {"text": self.text, "loud": True})
-        return Parts(self.ctx.robot).speech_out.say(self.text)
+        return speak(self.ctx, self.text, loud=True)
 
 
-class AskForExtraTime(HandleSkill):
-    """Ask once for ``seconds`` of extra time, saying how long; fails if already asked."""
+class AskForExtraTime(SkillBehaviour):
+    """Ask once for ``seconds`` of extra time, saying how long; fails if already asked.
+
+    It waits for a pause in the conversation (no sentence being said, no answer being
+    listened for; at most ``pause_within_s``) so as not to cut off the task's own sentence
+    or talk over a guest's answer."""
 
     requires: ClassVar[tuple[Capability, ...]] = (Capability.SPEECH_OUT,)
 
-    def __init__(self, ctx: TaskContext, seconds: float, name: str = "Ask for extra time") -> None:
-        super().__init__(name, ctx, 20.0)
+    def __init__(
+        self,
+        ctx: TaskContext,
+        seconds: float,
+        name: str = "Ask for extra time",
+        pause_within_s: float = 15.0,
+    ) -> None:
+        super().__init__(name, ctx, pause_within_s + 20.0)
         self.seconds = seconds
+        self.pause_within_s = pause_within_s
+        self._saying: ActionHandle[None] | None = None
 
-    def send(self) -> ActionHandle[None]:
-        minutes = self.seconds / 60.0
-        text = f"I need more time. May I have {minutes:g} more minutes, please?"
-        if not self.ctx.ask_extra_time(self.seconds):
-            h: ActionHandle[None] = ActionHandle("say")
-            h.fail("extra time was already asked for")
-            return h
-        self.ctx.emit(events.SAID, {"text": text})
-        return Parts(self.ctx.robot).speech_out.say(text)
+    def start(self) -> None:
+        self._saying = None
+
+    def step(self) -> ExecutionResult | None:
+        if self._saying is None:
+            if conversing(self.ctx) and self.elapsed_s < self.pause_within_s:
+                return None
+            if not self.ctx.ask_extra_time(self.seconds):
+                return ExecutionResult.failure("extra time was already asked for")
+            minutes = self.seconds / 60.0
+            text = f"I need more time. May I have {minutes:g} more minutes, please?"
+            self._saying = self.track(speak(self.ctx, text))
+            return None
+        if not self._saying.status.done:
+            return None
+        if self._saying.status is not GoalStatus.SUCCEEDED:
+            return ExecutionResult.failure(f"saying failed: {self._saying.message}")
+        return ExecutionResult.success(f"asked for {self.seconds:g} s more")
 
 
 class TimeRunningOut(SkillBehaviour):

@@ -7,7 +7,8 @@ tolerant of the recogniser's typical errors (case, punctuation).
 from __future__ import annotations
 
 from collections.abc import Sequence
-from typing import ClassVar
+from typing import Any, ClassVar
+from weakref import WeakKeyDictionary
 
 from executive import events
 from executive.port import ActionHandle, Capability, GoalStatus, Parts, Utterance
@@ -21,10 +22,27 @@ def speaking_time_s(text: str, words_per_s: float = 2.5) -> float:
     return 2.0 + len(text.split()) / words_per_s
 
 
-def speak(ctx: TaskContext, text: str) -> ActionHandle[None]:
-    """Record a SAID event and start saying ``text`` (the robot must have speech output)."""
-    ctx.emit(events.SAID, {"text": text})
-    return Parts(ctx.robot).speech_out.say(text)
+_IN_PROGRESS: WeakKeyDictionary[TaskContext, list[ActionHandle[Any]]] = WeakKeyDictionary()
+"""Per task context: the sentences being said and the listening windows open."""
+
+
+def _note(ctx: TaskContext, handle: ActionHandle[Any]) -> ActionHandle[Any]:
+    live = [h for h in _IN_PROGRESS.get(ctx, []) if not h.status.done]
+    _IN_PROGRESS[ctx] = [*live, handle]
+    return handle
+
+
+def speak(ctx: TaskContext, text: str, *, loud: bool = False) -> ActionHandle[None]:
+    """Record a SAID event and start saying ``text`` (the robot must have speech output);
+    ``loud``: a help request (marked in the event; a real adapter may raise the volume)."""
+    ctx.emit(events.SAID, {"text": text, "loud": True} if loud else {"text": text})
+    return _note(ctx, Parts(ctx.robot).speech_out.say(text))
+
+
+def conversing(ctx: TaskContext) -> bool:
+    """True while a sentence of :func:`speak` is being said or a :class:`SpeakThenListen`
+    window is open (a new sentence now would cut one off or talk over an answer)."""
+    return any(not h.status.done for h in _IN_PROGRESS.get(ctx, []))
 
 
 class Say(HandleSkill):
@@ -68,7 +86,7 @@ class SpeakThenListen(SkillBehaviour):
     def listen(self) -> None:
         """Listen now (for ``listen_s``)."""
         self._speaking = None
-        self._listening = self.track(self.parts.speech_in.listen(self.listen_s))
+        self._listening = self.track(_note(self.ctx, self.parts.speech_in.listen(self.listen_s)))
 
     def judge(self, utt: Utterance | None) -> ExecutionResult | None:
         """What the utterance heard means (override)."""

@@ -4,9 +4,16 @@ Each answer is matched against the vocabulary (:func:`best_match`). An answer is
 its certainty reaches ``sure_at``; a less certain one is kept as a candidate and the robot asks
 again (``confirm=True``: naming what it understood, "Could you tell me your name again? I
 understood Robin."; ``confirm=False``: only repeating the question, for rulebooks that forbid
-non-essential confirmation questions). Two answers naming the same entry make it sure too. The
-robot never continues with an unsure value while it may still ask: after ``attempts`` questions
-it takes the best candidate if it heard one (``settled="best guess"``) or fails.
+non-essential confirmation questions). Two answers naming the same entry make it sure too; an
+answer about as close to another entry as to its best (:data:`AMBIGUOUS_MARGIN`: "an juice"
+with orange and apple juice in the vocabulary) names none and is asked again. The robot never
+continues with an unsure value while it may still ask: after ``attempts`` questions it takes
+the best candidate if it heard one (``settled="best guess"``) or fails.
+
+A question met by silence (nothing heard: the person did not answer, or was not there) is
+asked again as a question not heard ("Sorry, I did not hear you. ..."), and up to
+``silences`` of them do not count toward ``attempts``: a person who does not answer at first
+is called again before the task gives up and asks someone for help.
 """
 
 from __future__ import annotations
@@ -31,6 +38,11 @@ WHAT: dict[str, str] = {"name": "your name", "drink": "your favourite drink",
                         "interest": "your interest"}  # fmt: skip
 
 
+AMBIGUOUS_MARGIN = 8.0
+"""An answer whose second-best entry is this close in similarity (0-100) to its best names
+neither ("an juice": orange juice 80, apple juice 74)."""
+
+
 class AskFor(SpeakThenListen):
     """Ask the person in front of the robot for ``topic``; the answer ends up in :attr:`value`."""
 
@@ -45,11 +57,12 @@ class AskFor(SpeakThenListen):
         *,
         confirm: bool,
         attempts: int = 4,
+        silences: int = 4,
         sure_at: float = 0.8,
         listen_s: float = 7.0,
         question: str | None = None,
         name: str | None = None,
-        timeout_s: float = 90.0,
+        timeout_s: float = 150.0,
     ) -> None:
         super().__init__(name or f"Ask for the {topic}", ctx, timeout_s, listen_s)
         if not vocabulary:
@@ -58,24 +71,29 @@ class AskFor(SpeakThenListen):
         self.vocabulary = tuple(vocabulary)
         self.confirm = confirm
         self.attempts = attempts
+        self.silences = silences
         self.sure_at = sure_at
         self.question = question or QUESTIONS[topic]
         self.value: str | None = None
         self.settled: str = ""
         self._asked = 0
+        self._silent = 0
         self._heard: list[VocabularyMatch] = []
 
     def start(self) -> None:
         self.value, self.settled, self._asked, self._heard = None, "", 0, []
+        self._silent = 0
         self._ask(self.question)
 
     def _ask(self, text: str) -> None:
         self._asked += 1
         self.say_then_listen(text)
-        self.feedback(f"asked for {self.topic} ({self._asked}/{self.attempts})")
+        self.feedback(f"asked for {self.topic} ({self._asked}, {self._silent} not answered)")
 
-    def _again(self) -> str:
+    def _again(self, silent: bool) -> str:
         what = WHAT[self.topic]
+        if silent and not self._heard:
+            return f"Sorry, I did not hear you. Could you tell me {what} again?"
         if self.confirm and self._heard:
             return f"Could you tell me {what} again? I understood {self._heard[-1].value}."
         return f"Sorry, I did not understand. Could you tell me {what} again?"
@@ -86,14 +104,18 @@ class AskFor(SpeakThenListen):
             utt, topic=self.topic, match=None if match is None else match.value,
             certainty=None if match is None else round(match.certainty, 3),
         )  # fmt: skip
+        if match is not None and match.runner_up > match.similarity - AMBIGUOUS_MARGIN:
+            match = None  # "juice": orange or apple? it names no entry, it is asked again
         if match is not None:
-            if match.certainty >= self.sure_at and match.runner_up < match.similarity:
+            if match.certainty >= self.sure_at:
                 return self._settle(match.value, "sure")
             if any(h.value == match.value for h in self._heard):
                 return self._settle(match.value, "heard twice")
             self._heard.append(match)
-        if self._asked < self.attempts:
-            self._ask(self._again())
+        if utt is None:
+            self._silent += 1
+        if self._asked - min(self._silent, self.silences) < self.attempts:
+            self._ask(self._again(silent=utt is None))
             return None
         if self._heard:
             best = max(self._heard, key=lambda h: h.certainty)

@@ -19,13 +19,16 @@ from skills.people.describe_guest import DescribeGuest
 from skills.people_watch import FindFreeSeat, WaitForPersonNear, seats_taken
 from skills.speech import Say
 from tasks.receptionist.state import Person, Reception, head_of, remember
-from world_model.people import Role
+from world_model.people import Posture, Role
 
 STILL_FREE_FRAMES = 8
 """Frames the robot looks at an offered seat again after pointing at it ..."""
 STILL_FREE_HITS = 2
 """... and in how many of them someone must be seen on it for it to be taken (one frame can
-be a neighbour's arm or a detection flicker)."""
+be a neighbour's arm or a detection flicker) ..."""
+STILL_FREE_MIN_S = 2.0
+"""... looking for at least this long [s] (someone sitting down right after the pointing is
+not in the first frames)."""
 TALK_DISTANCE_M = 1.1
 """How far from a guest the robot stops to talk [m]."""
 
@@ -211,7 +214,7 @@ FOLLOWER_BACK_M = 1.0
 
 class FaceFollower(NavigateTo):
     """Turn on the spot to face where a guest following the robot walks: the point
-    :data:`FOLLOWER_BACK_M` back along the path the robot just drove (``drive``)."""
+    :data:`FOLLOWER_BACK_M` back along the way the robot just drove (``drive.trail_m``)."""
 
     def __init__(self, ctx: TaskContext, drive: NavigateTo, index: int) -> None:
         super().__init__(ctx, Pose2D(0.0, 0.0, 0.0), name=f"Turn to guest {index + 1}",
@@ -221,10 +224,10 @@ class FaceFollower(NavigateTo):
     def start(self) -> None:
         pose = self.parts.base.pose()
         heading = pose.theta_rad + math.pi
-        driver = self.drive.driver
-        if driver is not None and len(driver.path_m) >= 2:
-            here = np.array([pose.x_m, pose.y_m])
-            back = point_ahead(driver.path_m[::-1], here, FOLLOWER_BACK_M)
+        here = np.array([pose.x_m, pose.y_m])
+        trail = np.array([*self.drive.trail_m, (pose.x_m, pose.y_m)], dtype=np.float64)
+        if len(trail) >= 2:  # where the robot drove: its last path may be only a replan's end
+            back = point_ahead(trail[::-1], here, FOLLOWER_BACK_M)
             if back is not None and float(np.hypot(*(back - here))) > 0.2:
                 heading = math.atan2(back[1] - pose.y_m, back[0] - pose.x_m)
         self.target = Pose2D(pose.x_m, pose.y_m, heading)
@@ -232,8 +235,8 @@ class FaceFollower(NavigateTo):
 
 
 class FindFollower(WaitForPersonNear):
-    """Look for guest ``index`` within ``within_m`` of the robot (they followed it); their
-    track becomes the guest's."""
+    """Look for guest ``index`` within ``within_m`` of the robot (they followed it): someone
+    not sitting and not another guest; their track becomes the guest's."""
 
     def __init__(self, ctx: TaskContext, state: Reception, index: int, within_m: float = 2.2):
         super().__init__(ctx, (0.0, 0.0), within_m=within_m, timeout_s=8.0,
@@ -246,11 +249,17 @@ class FindFollower(WaitForPersonNear):
         super().start()
 
     def step(self) -> ExecutionResult | None:
-        result = super().step()
-        if result is not None and result.ok and self.person is not None:
-            guest = self.state.guest(self.index)
-            guest.track_id, guest.seated = self.person.id, False
-        return result
+        others = {g.track_id for k, g in enumerate(self.state.guests) if k != self.index}
+        for track in self.perceive() or ():
+            if track.posture is Posture.SITTING or track.id in others:
+                continue  # the host or a guest on a seat near the table did not follow
+            d = math.hypot(track.pose.x_m - self.point[0], track.pose.y_m - self.point[1])
+            if d <= self.within_m:
+                self.person = track
+                guest = self.state.guest(self.index)
+                guest.track_id, guest.seated = track.id, False
+                return ExecutionResult.success(f"person {track.id} seen {d:.1f} m behind")
+        return None
 
 
 class AskGuest(AskFor):
@@ -310,8 +319,9 @@ class FindSeatFor(FindFreeSeat):
 
 
 class SeatStillFree(FindFreeSeat):
-    """After pointing: look at the offered seat for ``STILL_FREE_FRAMES`` new frames; fails
-    if someone is seen on it in ``STILL_FREE_HITS`` of them (someone sat down meanwhile)."""
+    """After pointing: look at the offered seat for ``STILL_FREE_FRAMES`` new frames and at
+    least ``STILL_FREE_MIN_S``; fails once someone is seen on it in ``STILL_FREE_HITS`` of
+    them (someone sat down meanwhile)."""
 
     def __init__(self, ctx: TaskContext, state: Reception, room: str) -> None:
         super().__init__(ctx, room, name="Is the seat still free?", timeout_s=10.0)
@@ -339,10 +349,10 @@ class SeatStillFree(FindFreeSeat):
         self._hits += self.state.seat_id in seats_taken(
             ((t.pose.x_m, t.pose.y_m) for t in tracks), self._seats
         )
-        if self._looked < STILL_FREE_FRAMES:
-            return None
         if self._hits >= STILL_FREE_HITS:
             return ExecutionResult.failure(f"{self.state.seat_id} is taken now")
+        if self._looked < STILL_FREE_FRAMES or self.elapsed_s < STILL_FREE_MIN_S:
+            return None
         return ExecutionResult.success(f"{self.state.seat_id} is still free")
 
 

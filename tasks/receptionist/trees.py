@@ -360,7 +360,7 @@ LearnStep = Callable[[TaskContext, Reception, int, str, ReceptionistParams], Beh
 LEARN: dict[str, LearnStep] = {"2025": learn_2025}
 INTRODUCE: dict[str, Step] = {"2025": introduce_2025}
 
-EXTRA_TIME_S = 120.0
+EXTRA_TIME_S = 180.0
 ASK_EXTRA_TIME_AT_S = 75.0
 LEAVE_AT_S = 45.0
 """With this much time left the robot asks for extra time (once), then stops and leaves."""

@@ -99,13 +99,44 @@ def test_ask_for_confirms_an_unsure_answer_and_listens_only_after_speaking() -> 
     said = [text for _, kind, text in speech.log if kind == "say"]
     assert said == [
         "What is your name?",
-        "Sorry, I did not understand. Could you tell me your name again?",
+        "Sorry, I did not hear you. Could you tell me your name again?",
         "Could you tell me your name again? I understood Robin.",
     ]
     _listens_after_each_sentence(speech.log)
     heard = [e.data for e in sink.events if e.kind == HEARD]
     assert [h["text"] for h in heard] == [None, "My name is Robyn.", "Robin"]
     assert heard[1]["topic"] == "name" and heard[1]["match"] == "Robin"
+
+
+def test_ask_for_calls_a_silent_person_again_before_giving_up() -> None:
+    # silence 6 times, then an unsure answer confirmed: 8 questions (4 of them silent are free)
+    ctx, robot, speech, _ = _setup([None] * 6 + ["My name is Adel.", "Adel"])
+    ask = AskFor(ctx, "name", ["Robin", "Adel"], confirm=True)
+    assert _run(ask, robot, max_s=200.0) is Status.SUCCESS
+    assert ask.value == "Adel" and ask.settled == "heard twice"
+    said = [text for _, kind, text in speech.log if kind == "say"]
+    assert len(said) == 8 and said[1].startswith("Sorry, I did not hear you.")
+    assert said[-1] == "Could you tell me your name again? I understood Adel."
+    # silence only: at most attempts + silences questions, then it fails
+    ctx, robot, speech, _ = _setup([None] * 20)
+    ask = AskFor(ctx, "name", ["Robin", "Adel"], confirm=True, attempts=3, silences=2)
+    assert _run(ask, robot, max_s=200.0) is Status.FAILURE
+    assert sum(kind == "say" for _, kind, _ in speech.log) == 5
+    # misheard answers count in full
+    ctx, robot, speech, _ = _setup(["I do not want to say."] * 20)
+    ask = AskFor(ctx, "name", ["Robin", "Adel"], confirm=True, attempts=3, silences=2)
+    assert _run(ask, robot, max_s=200.0) is Status.FAILURE
+    assert sum(kind == "say" for _, kind, _ in speech.log) == 3
+
+
+def test_an_answer_naming_two_entries_alike_is_no_candidate() -> None:
+    drinks = ["orange juice", "apple juice", "water"]
+    ctx, robot, speech, _ = _setup(["I wood like an apple juice.", "I would like an juice."] * 2)
+    ask = AskFor(ctx, "drink", drinks, confirm=True, attempts=4)
+    assert _run(ask, robot) is Status.SUCCESS
+    assert ask.value == "apple juice"
+    said = [text for _, kind, text in speech.log if kind == "say"]
+    assert "I understood orange juice" not in " ".join(said)
 
 
 def test_wait_for_command_prompts_after_silence_then_hears_the_keyword() -> None:

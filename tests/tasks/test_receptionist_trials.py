@@ -102,7 +102,7 @@ def test_extra_time_is_asked_once_saying_how_long_then_the_robot_leaves() -> Non
         "receptionist", "apartment", seed=1, rules="2024", params={"guests": 1},
         time_limit_s=90.0,
     )  # fmt: skip
-    t.assert_said("May I have 2 more minutes")
+    t.assert_said("May I have 3 more minutes")
     assert sum("more minutes" in line.text for line in t.said) == 1
     t.assert_scored("offer_seat", times=1)
     t.assert_reached("exit")
