@@ -11,9 +11,9 @@ continues with an unsure value while it may still ask: after ``attempts`` questi
 the best candidate if it heard one (``settled="best guess"``) or fails.
 
 A question met by silence (nothing heard: the person did not answer, or was not there) is
-asked again as a question not heard ("Sorry, I did not hear you. ..."), and up to
-``silences`` of them do not count toward ``attempts``: a person who does not answer at first
-is called again before the task gives up and asks someone for help.
+asked again too, and up to ``silences`` of them do not count toward ``attempts``: a person
+who does not answer at first is called again before the task gives up and asks someone for
+help.
 """
 
 from __future__ import annotations
@@ -90,10 +90,8 @@ class AskFor(SpeakThenListen):
         self.say_then_listen(text)
         self.feedback(f"asked for {self.topic} ({self._asked}, {self._silent} not answered)")
 
-    def _again(self, silent: bool) -> str:
+    def _again(self) -> str:
         what = WHAT[self.topic]
-        if silent and not self._heard:
-            return f"Sorry, I did not hear you. Could you tell me {what} again?"
         if self.confirm and self._heard:
             return f"Could you tell me {what} again? I understood {self._heard[-1].value}."
         return f"Sorry, I did not understand. Could you tell me {what} again?"
@@ -115,7 +113,7 @@ class AskFor(SpeakThenListen):
         if utt is None:
             self._silent += 1
         if self._asked - min(self._silent, self.silences) < self.attempts:
-            self._ask(self._again(silent=utt is None))
+            self._ask(self._again())
             return None
         if self._heard:
             best = max(self._heard, key=lambda h: h.certainty)

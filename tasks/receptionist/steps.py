@@ -25,10 +25,7 @@ STILL_FREE_FRAMES = 8
 """Frames the robot looks at an offered seat again after pointing at it ..."""
 STILL_FREE_HITS = 2
 """... and in how many of them someone must be seen on it for it to be taken (one frame can
-be a neighbour's arm or a detection flicker) ..."""
-STILL_FREE_MIN_S = 2.0
-"""... looking for at least this long [s] (someone sitting down right after the pointing is
-not in the first frames)."""
+be a neighbour's arm or a detection flicker)."""
 TALK_DISTANCE_M = 1.1
 """How far from a guest the robot stops to talk [m]."""
 
@@ -319,9 +316,8 @@ class FindSeatFor(FindFreeSeat):
 
 
 class SeatStillFree(FindFreeSeat):
-    """After pointing: look at the offered seat for ``STILL_FREE_FRAMES`` new frames and at
-    least ``STILL_FREE_MIN_S``; fails once someone is seen on it in ``STILL_FREE_HITS`` of
-    them (someone sat down meanwhile)."""
+    """After pointing: look at the offered seat for ``STILL_FREE_FRAMES`` new frames; fails
+    if someone is seen on it in ``STILL_FREE_HITS`` of them (someone sat down meanwhile)."""
 
     def __init__(self, ctx: TaskContext, state: Reception, room: str) -> None:
         super().__init__(ctx, room, name="Is the seat still free?", timeout_s=10.0)
@@ -349,10 +345,10 @@ class SeatStillFree(FindFreeSeat):
         self._hits += self.state.seat_id in seats_taken(
             ((t.pose.x_m, t.pose.y_m) for t in tracks), self._seats
         )
+        if self._looked < STILL_FREE_FRAMES:
+            return None
         if self._hits >= STILL_FREE_HITS:
             return ExecutionResult.failure(f"{self.state.seat_id} is taken now")
-        if self._looked < STILL_FREE_FRAMES or self.elapsed_s < STILL_FREE_MIN_S:
-            return None
         return ExecutionResult.success(f"{self.state.seat_id} is still free")
 
 

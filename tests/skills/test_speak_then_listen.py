@@ -99,7 +99,7 @@ def test_ask_for_confirms_an_unsure_answer_and_listens_only_after_speaking() -> 
     said = [text for _, kind, text in speech.log if kind == "say"]
     assert said == [
         "What is your name?",
-        "Sorry, I did not hear you. Could you tell me your name again?",
+        "Sorry, I did not understand. Could you tell me your name again?",
         "Could you tell me your name again? I understood Robin.",
     ]
     _listens_after_each_sentence(speech.log)
@@ -115,7 +115,7 @@ def test_ask_for_calls_a_silent_person_again_before_giving_up() -> None:
     assert _run(ask, robot, max_s=200.0) is Status.SUCCESS
     assert ask.value == "Adel" and ask.settled == "heard twice"
     said = [text for _, kind, text in speech.log if kind == "say"]
-    assert len(said) == 8 and said[1].startswith("Sorry, I did not hear you.")
+    assert len(said) == 8 and said[1].startswith("Sorry, I did not understand.")
     assert said[-1] == "Could you tell me your name again? I understood Adel."
     # silence only: at most attempts + silences questions, then it fails
     ctx, robot, speech, _ = _setup([None] * 20)
