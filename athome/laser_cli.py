@@ -66,6 +66,8 @@ def train_cnn(data_dir: Path, out_dir: Path, seed: int, command: str) -> dict[st
 
     t0 = time.perf_counter()
     torch.set_num_threads(1)
+    # no cleared copies here: the CNN clears backgrounds in its own augmentation (with the
+    # copies as well: 0.681 against 0.695 on the test files, within the seeds' spread)
     tr = cluster_samples(read_files(data_dir, TRAIN_FILES))
     # every training cluster; each epoch draws its own negatives (laser_cnn.fit_leg_cnn)
     model = fit_leg_cnn(tr.cutout, tr.context, tr.leg, epochs=CNN_EPOCHS, seed=seed)
@@ -113,25 +115,30 @@ def train_aids(data_dir: Path, out_dir: Path, seed: int, command: str) -> dict[s
     return meta
 
 
+def training_samples(data_dir: Path, seed: int) -> Any:
+    """The cluster samples of issue 11's training files plus one background-cleared copy of
+    every labelled scan (:mod:`sim_adapters.sim.realism.leg_clearing`: the recordings differ
+    in how much of the person's surroundings was cleared)."""
+    from sim_adapters.sim.realism.leg_clearing import cleared_copy
+    from sim_adapters.sim.realism.leg_samples import TRAIN_FILES, cluster_samples, read_files
+
+    scans = read_files(data_dir, TRAIN_FILES)
+    rng = np.random.default_rng([seed, 1])
+    return cluster_samples(scans + [cleared_copy(ls, rng) for ls in scans if ls.people])
+
+
 def train(data_dir: Path, out_dir: Path, seed: int, command: str) -> dict[str, Any]:
     """Train and write both models; the metadata written beside them."""
-    from sim_adapters.sim.realism.leg_clearing import cleared_copy
     from sim_adapters.sim.realism.leg_samples import (
         TEST_FILES,
         TRAIN_FILES,
-        cluster_samples,
         detections_hit,
-        read_files,
     )  # fmt: skip
     from skills.perception.laser.laser_boost import fit_boosted_trees, max_f1
     from skills.perception.laser.laser_legs import FEATURE_KINDS, model_path
 
     t0 = time.perf_counter()
-    scans = read_files(data_dir, TRAIN_FILES)
-    # one background-cleared copy of every labelled scan (leg_clearing: the recordings differ
-    # in how much of the person's surroundings was cleared)
-    clear_rng = np.random.default_rng([seed, 1])
-    tr = cluster_samples(scans + [cleared_copy(ls, clear_rng) for ls in scans if ls.people])
+    tr = training_samples(data_dir, seed)
     rng = np.random.default_rng(seed)
     keep = tr.leg | (rng.random(tr.leg.shape[0]) < NEGATIVE_SHARE)
     meta: dict[str, Any] = {
