@@ -211,7 +211,9 @@ FOLLOWER_BACK_M = 1.0
 
 class FaceFollower(NavigateTo):
     """Turn on the spot to face where a guest following the robot walks: the point
-    :data:`FOLLOWER_BACK_M` back along the way the robot just drove (``drive.trail_m``)."""
+    :data:`FOLLOWER_BACK_M` back along the path the robot just drove (``drive``), or along the
+    way it drove (``drive.trail_m``) when its last plan is shorter than that (a replan's end
+    after an aborted goal)."""
 
     def __init__(self, ctx: TaskContext, drive: NavigateTo, index: int) -> None:
         super().__init__(ctx, Pose2D(0.0, 0.0, 0.0), name=f"Turn to guest {index + 1}",
@@ -222,9 +224,13 @@ class FaceFollower(NavigateTo):
         pose = self.parts.base.pose()
         heading = pose.theta_rad + math.pi
         here = np.array([pose.x_m, pose.y_m])
-        trail = np.array([*self.drive.trail_m, (pose.x_m, pose.y_m)], dtype=np.float64)
-        if len(trail) >= 2:  # where the robot drove: its last path may be only a replan's end
-            back = point_ahead(trail[::-1], here, FOLLOWER_BACK_M)
+        driver = self.drive.driver
+        path = driver.path_m if driver is not None else np.zeros((0, 2))
+        if len(path) < 2 or float(np.hypot(*np.diff(path, axis=0).T).sum()) < FOLLOWER_BACK_M:
+            # the last plan is only a replan's end (after an aborted goal): the way driven
+            path = np.array([*self.drive.trail_m, (pose.x_m, pose.y_m)], dtype=np.float64)
+        if len(path) >= 2:
+            back = point_ahead(path[::-1], here, FOLLOWER_BACK_M)
             if back is not None and float(np.hypot(*(back - here))) > 0.2:
                 heading = math.atan2(back[1] - pose.y_m, back[0] - pose.x_m)
         self.target = Pose2D(pose.x_m, pose.y_m, heading)
