@@ -103,16 +103,16 @@ def validate_params(
         n = len(exc.errors()) - 1
         more = f" (and {n} more problem{'s' if n > 1 else ''})" if n else ""
         origin = _origin(err["loc"][0] if err["loc"] else None, layers, sources)
-        raise ParamsError(f"task {task.name!r}: parameter {where}{origin}: {msg}{more}") from None
+        raise ParamsError(f"task {task.name!r}: parameter {where}: {msg}{more}{origin}") from None
 
 
 def _origin(
     field: int | str | None, layers: Sequence[Mapping[str, Any] | None], sources: Sequence[str]
 ) -> str:
-    """`` (from SOURCE)`` for the last layer that gave ``field``; empty when unknown."""
+    """``; from SOURCE`` for the last layer that gave ``field``; empty when unknown."""
     for layer, source in reversed(list(zip(layers, sources, strict=False))):
         if layer and field in layer:
-            return f" (from {source})"
+            return f"; from {source}"
     return ""
 
 

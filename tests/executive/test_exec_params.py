@@ -90,7 +90,9 @@ def test_runner_merges_scenario_and_caller_params_into_the_trace(tmp_path: Path)
     meta = json.loads((tmp_path / "trace.jsonl").read_text().splitlines()[0])
     assert meta["params"] == {"robot_name": "FromScenario", "drinks": ["tea", "cola"],
                               "patience_s": 10.0}  # fmt: skip
-    with pytest.raises(ParamsError, match=r"patience_s \(from the caller's params"):
+    with pytest.raises(
+        ParamsError, match=r"parameter patience_s: .*; from the caller's params \(--param\)$"
+    ):
         Runner(t, session, rules="2026", seed=0, scenario="s", params={"patience_s": 0})
 
 
@@ -103,9 +105,10 @@ def test_a_bad_scenario_param_names_the_scenario() -> None:
     t, _ = _task()
     with pytest.raises(ParamsError) as caught:
         Runner(t, _BadScenarioSession(FakeRobot()), rules="2026", seed=0, scenario="house.yaml")
-    assert "parameter patience_s (from scenario house.yaml's trial.params)" in str(caught.value)
+    assert str(caught.value).startswith(f"task {t.name!r}: parameter patience_s: ")
+    assert str(caught.value).endswith("; from scenario house.yaml's trial.params")
     # the caller's value wins, and then it is the caller's value that is blamed
-    with pytest.raises(ParamsError, match=r"\(from the caller's params \(--param\)\)"):
+    with pytest.raises(ParamsError, match=r"; from the caller's params \(--param\)$"):
         Runner(
             t, _BadScenarioSession(FakeRobot()), rules="2026", seed=0, scenario="house.yaml",
             params={"patience_s": -1},
@@ -116,8 +119,8 @@ def test_cli_param_errors_exit_2(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["run", "inspection", "--quiet", "--param", "colour=red"]) == 2
     err = capsys.readouterr().err
     assert err.strip() == (
-        "athome: error: task 'inspection': parameter colour (from the caller's params (--param)): "
-        "unknown parameter (known: robot_name)"
+        "athome: error: task 'inspection': parameter colour: unknown parameter (known: robot_name)"
+        "; from the caller's params (--param)"
     )
     assert main(["run", "inspection", "--quiet", "--param", "oops"]) == 2
     assert "expected NAME=VALUE" in capsys.readouterr().err
