@@ -21,7 +21,7 @@ from skills.perception.laser.laser_boost import BoostedTrees
 from skills.perception.laser.laser_legs import detect_legs, load_leg_model
 from skills.perception.laser.laser_people import pair_legs
 from world_model.people_tracker import PeopleTracker
-from world_model.places import Polygon, SemanticMap, point_in_polygon
+from world_model.places import Polygon, SemanticMap
 
 LEG_MODEL = "arras_ctx"
 """The shipped leg model used (the best single-scan detector on the real test files)."""
@@ -44,22 +44,10 @@ FURNITURE_MARGIN_M = 0.1
 """Legs within this of a piece of furniture's footprint are the furniture's own legs."""
 
 
-def near_polygon(x_m: float, y_m: float, polygon: Polygon, margin_m: float) -> bool:
-    """Inside ``polygon`` or within ``margin_m`` of one of its edges."""
-    if point_in_polygon(x_m, y_m, polygon):
-        return True
-    p = np.asarray(polygon, dtype=np.float64)
-    a, b = p, np.roll(p, -1, axis=0)
-    ab = b - a
-    t = np.clip(((x_m - a[:, 0]) * ab[:, 0] + (y_m - a[:, 1]) * ab[:, 1])
-                / np.maximum((ab * ab).sum(1), 1e-12), 0.0, 1.0)  # fmt: skip
-    d = np.hypot(a[:, 0] + t * ab[:, 0] - x_m, a[:, 1] + t * ab[:, 1] - y_m)
-    return bool(d.min() <= margin_m)
-
-
 def near_polygons(xy_m: np.ndarray, polygons: list[Polygon], margin_m: float) -> np.ndarray:
-    """:func:`near_polygon` of every point ``xy_m`` (k, 2) against any of ``polygons``, as
-    array operations over all points and edges at once: (k,) bool."""
+    """Whether each point ``xy_m`` (k, 2) [m] is inside any of ``polygons`` (even-odd rule) or
+    within ``margin_m`` of one of their edges, as array operations over all points and edges
+    at once: (k,) bool."""
     pts = np.asarray(xy_m, dtype=np.float64).reshape(-1, 2)
     if not polygons or pts.shape[0] == 0:
         return np.zeros(pts.shape[0], dtype=bool)

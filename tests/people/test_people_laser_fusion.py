@@ -19,9 +19,10 @@ from py_trees.common import Status
 from athome.testing.scenarios import derive, edit_people, load, write_scenario
 from executive.port import Pose3D
 from executive.skill import ExecutionResult
-from skills.people.laser_feed import laser_people_map, near_polygon, near_polygons
+from skills.people.laser_feed import laser_people_map, near_polygons
 from skills.people.laser_sightings import TrackPeopleByLaser, fuse_laser
 from skills.people.sightings import PerceivingSkill
+from world_model.places import Polygon, point_in_polygon
 
 SCENES = {
     # arena: robot, Angel, Robin (beside her, dressed like her), a spot ~80 degrees to the
@@ -185,6 +186,20 @@ def test_laser_people_are_placed_in_the_map_frame_by_the_scan_pose(tmp_path: Pat
     np.testing.assert_allclose(cov2, r @ cov @ r.T, atol=1e-12)
 
 
+def near_polygon(x_m: float, y_m: float, polygon: Polygon, margin_m: float) -> bool:
+    """The point-by-point reference for :func:`near_polygons`: inside ``polygon`` or within
+    ``margin_m`` of one of its edges."""
+    if point_in_polygon(x_m, y_m, polygon):
+        return True
+    p = np.asarray(polygon, dtype=np.float64)
+    a, b = p, np.roll(p, -1, axis=0)
+    ab = b - a
+    t = np.clip(((x_m - a[:, 0]) * ab[:, 0] + (y_m - a[:, 1]) * ab[:, 1])
+                / np.maximum((ab * ab).sum(1), 1e-12), 0.0, 1.0)  # fmt: skip
+    d = np.hypot(a[:, 0] + t * ab[:, 0] - x_m, a[:, 1] + t * ab[:, 1] - y_m)
+    return bool(d.min() <= margin_m)
+
+
 def test_near_polygon_is_inside_or_within_the_margin_of_an_edge() -> None:
     square = ((0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0))
     assert near_polygon(0.5, 0.5, square, 0.1)  # inside
@@ -192,6 +207,8 @@ def test_near_polygon_is_inside_or_within_the_margin_of_an_edge() -> None:
     assert not near_polygon(1.12, 0.5, square, 0.1)
     assert near_polygon(1.05, 1.05, square, 0.1)  # 7 cm off the corner
     assert not near_polygon(1.08, 1.08, square, 0.1)  # 11 cm off the corner
+    pts = [[0.5, 0.5], [1.08, 0.5], [1.12, 0.5], [1.05, 1.05], [1.08, 1.08]]
+    assert near_polygons(np.array(pts), [square], 0.1).tolist() == [True, True, False, True, False]
 
 
 def test_near_polygons_agrees_with_near_polygon_point_by_point() -> None:
