@@ -12,15 +12,12 @@ A pair is possible when both gates hold:
 
 Among the possible pairs the cost is the plain distance [m] (as the camera's pose term: a
 Mahalanobis cost would favour the track whose uncertainty grew while unseen), and the
-assignment minimising the summed cost is scipy's ``linear_sum_assignment``.
+pairs are made by :func:`world_model.assignment.gated_assignment` (``inf``: outside a gate).
 """
 
 from __future__ import annotations
 
 import numpy as np
-from scipy.optimize import linear_sum_assignment
-
-_BIG = 1e9
 
 
 def gated_distances(
@@ -45,14 +42,3 @@ def gated_distances(
     d2 = (d * dx * dx - (b + c) * dx * dy + a * dy * dy) / (a * d - b * c)
     dist = np.hypot(dx, dy)
     return np.where((d2 <= gate_chi2) & (dist <= gate_m), dist, np.inf)
-
-
-def assign(cost: np.ndarray) -> list[tuple[int, int]]:
-    """(row, column) pairs of the assignment of least summed finite cost; pairs whose cost
-    is ``inf`` (outside a gate) are never made."""
-    cost = np.asarray(cost, dtype=np.float64)
-    if cost.size == 0:
-        return []
-    finite = np.isfinite(cost)
-    rows, cols = linear_sum_assignment(np.where(finite, cost, _BIG))
-    return [(int(i), int(k)) for i, k in zip(rows, cols, strict=True) if finite[i, k]]

@@ -11,9 +11,9 @@ scan) at time ``t_s`` and writes it into the shared :class:`~world_model.people.
    would favour the track whose uncertainty grew while unseen), colour (CIELAB ΔE to the track's
    running average, over ``colour_scale_de``) and face (one minus the share of the track's
    face set the observation's face matches; left out when either has no face). Pairs outside
-   the pose gate (``gate_sigma`` standard deviations or ``gate_m``) are impossible; the
-   optimal assignment (scipy's ``linear_sum_assignment``) keeps pairs with cost <=
-   ``max_cost``;
+   the pose gate (``gate_sigma`` standard deviations or ``gate_m``) are impossible, and so
+   are pairs above ``max_cost``: both gates hold before the optimal assignment
+   (:func:`world_model.assignment.gated_assignment`);
 3. **lost** tracks (unseen longer than ``coast_s``, not yet forgotten; named people are never
    forgotten) are re-identified from the observations left over by appearance alone (colour
    and face, the person may be anywhere by now), with the stricter ``reid_max_cost``; a
@@ -39,12 +39,12 @@ from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
 import numpy as np
-from scipy.optimize import linear_sum_assignment
 
 from world_model.appearance import FACE_MATCH_DISTANCE, Lab, RunningLab
+from world_model.assignment import gated_assignment
 from world_model.geometry import Pose2D
 from world_model.kalman_bank import KalmanBank
-from world_model.laser_association import assign, gated_distances
+from world_model.laser_association import gated_distances
 from world_model.people import PeopleModel, PersonObservation
 from world_model.person_kalman import PersonKalmanBank
 
@@ -246,7 +246,7 @@ class PeopleTracker:
             z, r, self._kf.xy_m(ids), self._kf.position_cov_m2(ids),
             c.laser_gate_chi2, c.laser_gate_m,
         )  # fmt: skip
-        pairs = assign(dist / c.pose_scale_m)
+        pairs = gated_assignment(dist / c.pose_scale_m)
         if not pairs:
             return result
         kept = [ids[k] for _, k in pairs]
@@ -320,15 +320,13 @@ class PeopleTracker:
                 return
 
     def _assign(self, cost, idx, tracks, observations, t_s, max_cost, result) -> list[int]:  # type: ignore[no-untyped-def]
-        rows, cols = linear_sum_assignment(cost)
         taken = set()
         pairs = []
-        for r, k in zip(rows, cols, strict=True):
-            if cost[r, k] <= max_cost:
-                i = idx[r]
-                pairs.append((tracks[k].id, observations[i]))
-                result[i] = tracks[k].id
-                taken.add(r)
+        for r, k in gated_assignment(cost, max_cost):
+            i = idx[r]
+            pairs.append((tracks[k].id, observations[i]))
+            result[i] = tracks[k].id
+            taken.add(r)
         self._update(pairs, t_s)
         return [i for r, i in enumerate(idx) if r not in taken]
 

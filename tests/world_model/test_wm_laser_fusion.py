@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 
 from world_model import PeopleModel, PersonObservation, Pose2D
-from world_model.laser_association import assign, gated_distances
+from world_model.assignment import gated_assignment as assign
+from world_model.laser_association import gated_distances
 from world_model.people_tracker import PeopleTracker, TrackerConfig
 
 RED = (45.0, 60.0, 40.0)

@@ -4,12 +4,12 @@ Mahalanobis gate and optimal (Hungarian) assignment.
 Each track holds the state ``(x, y, vx, vy)`` in the scanner frame [m, m/s] and its
 covariance; all tracks are predicted at once (batched numpy). Per scan the hypotheses
 (positions ``(k, 2)`` [m], scores ``(k,)``) are assigned to the predicted tracks by
-:func:`scipy.optimize.linear_sum_assignment` on the squared Mahalanobis distance of the
-innovation, pairs beyond the gate (:data:`GATE_CHI2`, chi-square with 2 degrees of freedom at
-p = 0.99) are not assigned. An assigned track is corrected and its score follows the
-hypotheses' scores (exponential average, :data:`SCORE_ALPHA`); an unassigned hypothesis
-scoring at least ``birth_score`` starts a track; a track unseen for more than
-:data:`FORGET_S` is dropped. Tracks are reported once seen in :data:`CONFIRM_HITS` scans and
+:func:`world_model.assignment.gated_assignment` on the squared Mahalanobis distance of the
+innovation, gated at :data:`GATE_CHI2` (chi-square with 2 degrees of freedom at p = 0.99).
+An assigned track is corrected and its score follows the hypotheses' scores (exponential
+average, :data:`SCORE_ALPHA`); an unassigned hypothesis scoring at least ``birth_score``
+starts a track; a track unseen for more than :data:`FORGET_S` is dropped. Tracks are
+reported once seen in :data:`CONFIRM_HITS` scans and
 while unseen for at most :data:`REPORT_UNSEEN_S` (a person briefly hidden, or missed by the
 detector, keeps its track).
 
@@ -22,7 +22,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import linear_sum_assignment
+
+from world_model.assignment import gated_assignment
 
 ACCEL_STD_MPS2 = 2.0
 MEAS_STD_M = 0.1
@@ -94,9 +95,7 @@ class LaserTracker:
             s_inv = np.linalg.inv(s)
             nu = z[None, :, :] - self.x[:, None, :2]  # (t, k, 2)
             d2 = np.einsum("tki,tij,tkj->tk", nu, s_inv, nu)
-            cost = np.where(d2 <= self.gate_chi2, d2, 1e6)
-            rows, cols = linear_sum_assignment(cost)
-            pairs = [(i, j) for i, j in zip(rows, cols, strict=True) if d2[i, j] <= self.gate_chi2]
+            pairs = gated_assignment(d2, self.gate_chi2)
         if pairs:
             ti = np.array([p[0] for p in pairs])
             zi = np.array([p[1] for p in pairs])
