@@ -9,8 +9,10 @@ Demo: ``python -m sim_adapters.sim.nav.planner`` plans across a toy two-room map
 
 from __future__ import annotations
 
+import functools
 import heapq
 import math
+from array import array
 from dataclasses import dataclass
 
 import numpy as np
@@ -170,6 +172,27 @@ def _nearest_free(
     return (int(free_rows[i]), int(free_cols[i])), math.sqrt(float(d2[i]))
 
 
+@functools.lru_cache(maxsize=8)
+def _move_table(width: int) -> tuple[tuple[tuple[int, float], ...], ...]:
+    """For each 8-bit mask of possible moves, the (offset, base step cost) of those moves in
+    the fixed order of :data:`_MOVES` (the order A* pushes neighbours in)."""
+    moves = [(dr * width + dc, base) for dr, dc, base in _MOVES]
+    return tuple(tuple(m for k, m in enumerate(moves) if mask >> k & 1) for mask in range(256))
+
+
+_MOVES = (
+    (0, 1, 1.0),
+    (0, -1, 1.0),
+    (1, 0, 1.0),
+    (-1, 0, 1.0),
+    (1, 1, _SQRT2),
+    (1, -1, _SQRT2),
+    (-1, 1, _SQRT2),
+    (-1, -1, _SQRT2),
+)
+"""(row step, column step, base cost) of the 8 moves, in the order A* tries them."""
+
+
 def _astar(
     free: np.ndarray,
     penalty: np.ndarray | None,
@@ -180,60 +203,86 @@ def _astar(
 
     Costs are in cells: 1 per straight step, sqrt(2) per diagonal, each times
     ``1 + penalty`` of the entered cell. Returns the cell sequence start..goal.
+
+    What does not change during the search is computed on arrays first: which of the 8
+    moves each cell allows (a bit mask: the cell entered is free and, for a diagonal, both
+    cells beside it, so corners are never cut) and every cell's heuristic; the loop then
+    only looks up the moves a cell allows. The floating-point operations and the order of
+    the heap's pushes are those of the plain per-neighbour loop it replaced, so the paths
+    are the same bit for bit (tests/sim_nav/test_nav_planner.py checks against it).
     """
     n_rows, n_cols = free.shape
     width = n_cols + 2  # one blocked border cell on every side removes bounds checks
-    passable = bytearray(np.pad(free, 1, constant_values=False).astype(np.uint8).tobytes())
-    if penalty is None:
-        factor = None
-    else:
-        factor = (np.pad(penalty, 1, constant_values=0.0) + 1.0).ravel().tolist()
-    n = len(passable)
+    flat = np.pad(free, 1, constant_values=False).ravel()
+    n = flat.shape[0]
+    # bit k of mask[cell]: move k of _MOVES is possible from cell (only ever read for free
+    # cells, which are inside the border, so np.roll's wrap-around is never looked at)
+    mask = np.zeros(n, dtype=np.uint8)
+    for k, (dr, dc, _) in enumerate(_MOVES):
+        ok = np.roll(flat, -(dr * width + dc))
+        if dr and dc:
+            ok = ok & np.roll(flat, -dr * width) & np.roll(flat, -dc)
+        mask |= ok.astype(np.uint8) << k
+    allowed = mask.tobytes()
+    table = _move_table(width)
     s = (start[0] + 1) * width + start[1] + 1
     g_idx = (goal[0] + 1) * width + goal[1] + 1
     g_row, g_col = divmod(g_idx, width)
-    diag_gain = _SQRT2 - 2.0
-    # (offset, base step cost, orthogonal offsets that must be free)
-    moves = (
-        (1, 1.0, 1, 1),
-        (-1, 1.0, -1, -1),
-        (width, 1.0, width, width),
-        (-width, 1.0, -width, -width),
-        (width + 1, _SQRT2, width, 1),
-        (width - 1, _SQRT2, width, -1),
-        (-width + 1, _SQRT2, -width, 1),
-        (-width - 1, _SQRT2, -width, -1),
-    )
-    inf = math.inf
-    g = [inf] * n
-    parent = [-1] * n
+    # octile distance to the goal, the operations the loop did on Python ints: dr + dc,
+    # plus (sqrt(2) - 2) * min(dr, dc)
+    dr_a = np.abs(np.arange(n_rows + 2) - g_row)[:, None]
+    dc_a = np.abs(np.arange(width) - g_col)[None, :]
+    h_a = (dr_a + dc_a).astype(np.float64) + (_SQRT2 - 2.0) * np.minimum(dr_a, dc_a)
+    heur = array("d", h_a.tobytes())  # array lookups beat a list's on random access
+    g = array("d", [math.inf]) * n
+    parent = array("q", [-1]) * n
     closed = bytearray(n)
     g[s] = 0.0
     heap: list[tuple[float, float, int]] = [(0.0, 0.0, s)]
     push, pop = heapq.heappush, heapq.heappop
     found = False
-    while heap:
-        _, _, cur = pop(heap)
-        if closed[cur]:
-            continue
-        if cur == g_idx:
-            found = True
-            break
-        closed[cur] = 1
-        g_cur = g[cur]
-        for off, base, o1, o2 in moves:
-            nb = cur + off
-            if not passable[nb] or closed[nb] or not passable[cur + o1] or not passable[cur + o2]:
+    if penalty is None:
+        while heap:
+            _, _, cur = pop(heap)
+            if closed[cur]:
                 continue
-            g_new = g_cur + (base if factor is None else base * factor[nb])
-            if g_new < g[nb]:
-                g[nb] = g_new
-                parent[nb] = cur
-                r, c = divmod(nb, width)
-                dr = r - g_row if r > g_row else g_row - r
-                dc = c - g_col if c > g_col else g_col - c
-                h = dr + dc + diag_gain * (dr if dr < dc else dc)
-                push(heap, (g_new + h, h, nb))
+            if cur == g_idx:
+                found = True
+                break
+            closed[cur] = 1
+            g_cur = g[cur]
+            for off, base in table[allowed[cur]]:
+                nb = cur + off
+                if closed[nb]:
+                    continue
+                g_new = g_cur + base
+                if g_new < g[nb]:
+                    g[nb] = g_new
+                    parent[nb] = cur
+                    h = heur[nb]
+                    push(heap, (g_new + h, h, nb))
+    else:
+        pad_f = np.pad(penalty, 1, constant_values=0.0) + 1.0
+        factor = array("d", pad_f.tobytes())
+        while heap:
+            _, _, cur = pop(heap)
+            if closed[cur]:
+                continue
+            if cur == g_idx:
+                found = True
+                break
+            closed[cur] = 1
+            g_cur = g[cur]
+            for off, base in table[allowed[cur]]:
+                nb = cur + off
+                if closed[nb]:
+                    continue
+                g_new = g_cur + base * factor[nb]
+                if g_new < g[nb]:
+                    g[nb] = g_new
+                    parent[nb] = cur
+                    h = heur[nb]
+                    push(heap, (g_new + h, h, nb))
     if not found:
         return None
     out: list[tuple[int, int]] = []
