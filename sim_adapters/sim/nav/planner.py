@@ -209,7 +209,7 @@ def _astar(
     cells beside it, so corners are never cut) and every cell's heuristic; the loop then
     only looks up the moves a cell allows. The floating-point operations and the order of
     the heap's pushes are those of the plain per-neighbour loop it replaced, so the paths
-    are the same bit for bit (tests/sim_nav/test_nav_planner.py checks against it).
+    are the same bit for bit (tests/sim_nav/test_nav_astar.py checks against it).
     """
     n_rows, n_cols = free.shape
     width = n_cols + 2  # one blocked border cell on every side removes bounds checks
