@@ -8,13 +8,14 @@ import numpy as np
 import pytest
 from perception_helpers import IDENTITY, K, depth_of, keypoints_at, level_camera, project
 
-from skills.perception.camera.body3d import body_parts_3d, keypoint_depths
+from skills.perception.camera.body3d import Body3D, body_parts_3d, keypoint_depths
 from skills.perception.camera.flat_filter import (
     FlatFilter,
     depth_relief_m,
     depth_spread_m,
     plane_parts,
     surround_gap_m,
+    surround_gaps_m,
 )
 
 
@@ -215,3 +216,57 @@ def test_a_picture_partly_hidden_by_someone_in_front_stays_flat() -> None:
     relief_z[[3, 4, 6, 7]] = -0.5
     person = relief_case(3.0 + relief_z, noise_m=0.004)
     assert depth_relief_m(person) > 0.02 and not FlatFilter().is_flat(person)
+
+
+def test_one_side_showing_the_room_behind_makes_a_body_real() -> None:
+    """A coplanar body 2.5 m away and 1 m before the wall, with a neighbour at its own depth
+    touching its right side and something at its depth above it: most surround points lie on
+    its plane (the overall gap is 0, which alone would call it a picture), but the left side
+    shows the wall 1 m behind."""
+    flt = FlatFilter()
+    body, kp, depth = surround_case(2.5, 3.5)
+    uv = project(grid_points(np.full(18, 2.5)))
+    depth[:, int(uv[:, 0].max()) + 7 :] = 2.5
+    depth[: int(uv[:, 1].min()) - 6, :] = 2.5
+    gap, side = surround_gaps_m(body, kp, depth, K.fx_px)
+    assert gap == pytest.approx(0.0, abs=0.01) and side == pytest.approx(1.0, abs=0.02)
+    assert flt.is_flat(body, gap) and not flt.is_flat(body, gap, side)
+    assert not flt.is_flat_in(body, kp, depth, K.fx_px)
+    # A picture: every side on its plane.
+    picture, kp, depth = surround_case(3.0, 3.0)
+    gap, side = surround_gaps_m(picture, kp, depth, K.fx_px)
+    assert abs(gap) < 0.01 and abs(side) < 0.01 and flt.is_flat_in(picture, kp, depth, K.fx_px)
+
+
+def test_a_single_surround_point_on_the_plane_is_a_surround() -> None:
+    """Only the point above the body has a depth reading (left and right: holes): its gap is
+    the surround's, so a picture of 4 parts is flat (the relief alone needs 6)."""
+    picture, kp, depth = surround_case(3.0, 3.0)
+    weak = kp.copy()
+    weak[4:, 2] = 0.0
+    body = body_parts_3d(weak, depth, K, IDENTITY)
+    uv = weak[:4, :2]
+    depth[:, : int(uv[:, 0].min()) - 3] = np.nan
+    depth[:, int(uv[:, 0].max()) + 4 :] = np.nan
+    gap, side = surround_gaps_m(body, weak, depth, K.fx_px)
+    assert gap == pytest.approx(0.0, abs=0.01) and side == gap
+    assert FlatFilter().is_flat_in(body, weak, depth, K.fx_px)
+    depth[:] = np.nan  # no surround at all: the relief alone, too few parts
+    assert math.isnan(surround_gaps_m(body, weak, depth, K.fx_px)[0])
+
+
+def test_a_picture_of_six_parts_with_one_hidden_keeps_five() -> None:
+    """Six parts seen, one reading someone 0.9 m nearer: the plane most parts agree on keeps
+    the other five (at least TRIM_FROM = 4 must remain), so the relief is the picture's."""
+    z = np.full(18, 2.0)
+    picture = relief_case(z)
+    conf = picture.confidence.copy()
+    conf[6:] = 0.0  # six parts seen
+    optical = picture.optical_m.copy()
+    optical[1, 2] = 1.1
+    inl = conf > 0
+    body = Body3D(picture.parts_m, optical, inl, picture.centre_m, conf)
+    relief, parts = plane_parts(body)
+    assert relief < 0.002 and int(parts.sum()) == 5 and not parts[1]
+    assert FlatFilter().is_flat(body, 0.0, 0.0)
+    assert not FlatFilter().is_flat(body)  # without a surround: 5 parts are too few

@@ -22,16 +22,17 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from skills.perception.camera.body3d import Body3D
+from skills.perception.camera.body3d import Body3D, finite_median
 
 MAX_TILT_DEG = 60.0
 """Steepest display plane considered (angle from facing the camera) [deg]."""
 RELIEF_MIN_CONFIDENCE = 0.3
 """Parts weaker than this are left out of the relief."""
 OUTLIER_M = 0.12
-TRIM_FROM = 6
+TRIM_FROM = 4
 """Parts further than OUTLIER_M from the plane most parts agree on are left out if at least
 TRIM_FROM parts remain (:func:`plane_parts`)."""
+
 DEPTH_NOISE_PER_M = 1.5e-3
 """Depth noise of a structured-light RGB-D sensor, sigma = k z^2 [m / m^2]."""
 
@@ -50,6 +51,10 @@ class FlatFilter:
     gap_noise_sigmas: float = 3.0
     relief_factor: float = 3.0
     min_parts_surround: int = 4
+    max_side_gap_m: float = 0.3
+    """One side of the surround (left, right or above) this far behind the body's plane is
+    the room behind a real person, whatever the other sides read (a hand or a neighbour at
+    the body's depth on one side; a TV's bezel a few cm before the wall is well within it)."""
 
     def max_gap_at(self, range_m: float) -> float:
         """The surround gap [m] below which the surround lies on the body's plane at range
@@ -59,21 +64,31 @@ class FlatFilter:
     def threshold_m(self, range_m: float) -> float:
         return self.min_relief_m + self.noise_ratio * self.depth_noise_per_m * range_m**2
 
-    def is_flat(self, body: Body3D, surround_gap_m: float = float("nan")) -> bool:
+    def is_flat(
+        self,
+        body: Body3D,
+        surround_gap_m: float = float("nan"),
+        side_gap_m: float = float("nan"),
+    ) -> bool:
         """True if ``body`` looks like a picture.
 
-        With the surround's gap (:func:`surround_gap_m`, finite): flat when the surround lies
+        With the surround's gap (:func:`surround_gaps_m`, finite): flat when the surround lies
         on the body's plane (gap below :meth:`max_gap_at`: a picture's or a screen's surround is the
-        picture, the screen or the wall) and the relief is below ``relief_factor`` times the
-        threshold, on at least ``min_parts_surround`` parts (two cues agreeing need fewer
+        picture, the screen or the wall), no side of it (``side_gap_m``, the largest side's
+        gap) lies ``max_side_gap_m`` behind, and the relief is below ``relief_factor`` times
+        the threshold, on at least ``min_parts_surround`` parts (two cues agreeing need fewer
         parts). Without it (holes, the image's edge): the relief alone, below the threshold on
-        at least ``min_parts`` parts. A candidate with too few parts is not called flat."""
-        n = int(_relief_parts(body).sum())
-        relief = depth_relief_m(body) if n >= 3 else float("nan")
-        return self._decide(body.range_m, n, relief, surround_gap_m)
+        at least ``min_parts`` parts. A candidate with too few parts is not called flat. The
+        parts counted are those the relief was measured on (outliers left out)."""
+        relief, parts = plane_parts(body)
+        return self._decide(body.range_m, int(parts.sum()), relief, surround_gap_m, side_gap_m)
 
-    def _decide(self, range_m: float, n: int, relief: float, surround_gap_m: float) -> bool:
-        """:meth:`is_flat` on a body's range, number of relief parts and relief."""
+    def _decide(
+        self, range_m: float, n: int, relief: float, surround_gap_m: float, side_gap_m: float
+    ) -> bool:
+        """:meth:`is_flat` on a body's range, number of relief parts, relief and gaps."""
+        if side_gap_m >= self.max_side_gap_m:
+            return False
         if math.isfinite(surround_gap_m):
             if n < self.min_parts_surround or surround_gap_m >= self.max_gap_at(range_m):
                 return False
@@ -83,19 +98,22 @@ class FlatFilter:
         return relief < self.threshold_m(range_m)
 
     def is_flat_in(
-        self, body: Body3D, keypoints: np.ndarray, depth_m: np.ndarray, fx_px: float
+        self,
+        body: Body3D,
+        keypoints: np.ndarray,
+        depth_m: np.ndarray,
+        fx_px: float,
     ) -> bool:
         """:meth:`is_flat` with the surround read from the depth image ``(H, W)`` [m] only when
         the relief could make the candidate flat (most real people's relief is far above it,
         and the surround costs about four times the relief)."""
-        n = int(_relief_parts(body).sum())
-        if n < min(self.min_parts, self.min_parts_surround):
+        if int(_relief_parts(body).sum()) < min(self.min_parts, self.min_parts_surround):
             return False
         relief, parts = plane_parts(body)
         if not relief < self.relief_factor * self.threshold_m(body.range_m):
             return False
-        gap = surround_gap_m(body, keypoints, depth_m, fx_px, parts)
-        return self._decide(body.range_m, n, relief, gap)
+        gap, side = surround_gaps_m(body, keypoints, depth_m, fx_px, parts)
+        return self._decide(body.range_m, int(parts.sum()), relief, gap, side)
 
 
 def depth_spread_m(body: Body3D) -> float:
@@ -211,21 +229,37 @@ def surround_gap_m(
     fx_px: float,
     parts: np.ndarray | None = None,
 ) -> float:
-    """Median depth [m] of what lies beside the body beyond the body's own depth there (the
-    least-squares plane of the parts' depths over their pixels, extended sideways): about 0 for a
-    person on a picture or a TV, whose surround is the picture, the screen or the wall they
-    hang on; the gap to the wall or furniture behind for a real person. ``nan`` when fewer
-    than 3 surround points have a depth reading (holes, the image's edge) or lie behind.
-    The body's plane is fitted on ``parts`` (18,) (default: :func:`plane_parts`' outliers
-    left out)."""
+    """The overall gap of :func:`surround_gaps_m` [m]."""
+    return surround_gaps_m(body, keypoints, depth_m, fx_px, parts)[0]
+
+
+def surround_gaps_m(
+    body: Body3D,
+    keypoints: np.ndarray,
+    depth_m: np.ndarray,
+    fx_px: float,
+    parts: np.ndarray | None = None,
+) -> tuple[float, float]:
+    """(gap, largest side's gap) [m]. The gap is the median depth of what lies beside the
+    body beyond the body's own depth there (the least-squares plane of the parts' depths over
+    their pixels, extended sideways): about 0 for a person on a picture or a TV, whose
+    surround is the picture, the screen or the wall they hang on; the gap to the wall or
+    furniture behind for a real person. The side's gap is the same median over the points of
+    one side (left, right, above), the largest of those: a real person whose probes on one
+    side hit their own hand or a neighbour still shows the room behind on another. Points
+    more than :data:`NEARER_M` nearer than the plane (someone in front) are left out; ``nan``
+    when no surround point has a depth reading (holes, the image's edge) or lies behind. The
+    body's plane is fitted on ``parts`` (18,) (default: :func:`plane_parts`' outliers left
+    out)."""
+    nan2 = (float("nan"), float("nan"))
     sel = plane_parts(body)[1] if parts is None else parts
     if int(sel.sum()) < 3:
-        return float("nan")
+        return nan2
     pts = body.optical_m[sel]
     uv = keypoints[sel, :2]
     z_body = body.range_m
     if not (math.isfinite(z_body) and z_body > 0):
-        return float("nan")
+        return nan2
     margin_px = fx_px * SURROUND_M / z_body
     h, w = depth_m.shape
     n = uv.shape[0]
@@ -233,22 +267,23 @@ def surround_gap_m(
     pv = np.empty(2 * n + 1)
     pu[:n], pu[n : 2 * n] = uv[:, 0].min() - margin_px, uv[:, 0].max() + margin_px
     pv[:n], pv[n : 2 * n] = uv[:, 1], uv[:, 1]
+    side = np.repeat(np.array([0, 1, 2]), (n, n, 1))
     top = int(np.argmin(uv[:, 1]))
     pu[-1], pv[-1] = uv[top, 0], uv[top, 1] - margin_px
     r = _SURROUND_HALF_PX
     ui, vi = np.rint(pu).astype(np.intp), np.rint(pv).astype(np.intp)
     inside = (ui >= r) & (ui < w - r) & (vi >= r) & (vi < h - r)
-    if int(inside.sum()) < 3:
-        return float("nan")
-    ui, vi, pu, pv = ui[inside], vi[inside], pu[inside], pv[inside]
+    if not inside.any():
+        return nan2
+    ui, vi, pu, pv, side = ui[inside], vi[inside], pu[inside], pv[inside], side[inside]
     off = np.arange(-r, r + 1)
     win = depth_m[
         vi[:, None, None] + off[None, :, None], ui[:, None, None] + off[None, None, :]
     ].reshape(ui.size, -1)
     k = np.isfinite(win).sum(axis=1)
     seen = k > 0
-    if int(seen.sum()) < 3:
-        return float("nan")
+    if not seen.any():
+        return nan2
     srt = np.sort(win[seen], axis=1)  # nan last: the median of each window's readings
     z_probe = srt[np.arange(srt.shape[0]), (k[seen] - 1) // 2]
     # The body's plane z = a + b u + c v through its parts (least squares, 2 x 2 normal
@@ -263,8 +298,10 @@ def surround_gap_m(
     else:
         b, c = (sxz / sxx if sxx > 1e-12 else 0.0), 0.0
     gaps = z_probe - (zm + b * (pu[seen] - um) + c * (pv[seen] - vm))
-    behind = np.sort(gaps[gaps > -NEARER_M])  # what is nearer (someone beside) tells nothing
-    if behind.size < 3:
-        return float("nan")
-    mid = behind.size // 2
-    return float(behind[mid] if behind.size % 2 else 0.5 * (behind[mid - 1] + behind[mid]))
+    back = gaps > -NEARER_M  # what is nearer (someone beside) tells nothing
+    if not back.any():
+        return nan2
+    side = side[seen][back]
+    gaps = gaps[back]
+    sides = [finite_median(gaps[side == k]) for k in range(3) if (side == k).any()]
+    return finite_median(gaps), max(sides)
