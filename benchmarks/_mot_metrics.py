@@ -1,7 +1,8 @@
 """CLEAR-MOT MOTA / ID switches and IDF1 on the ground plane, computed with scipy.
 
-py-motmetrics 1.4 calls ``np.asfarray``, which numpy 2 removed; rather than patching numpy
-we compute the standard definitions directly:
+Two implementations of the standard definitions: :func:`score_motmetrics` by py-motmetrics
+(the evaluator the benchmark reports) and :func:`score`, written here with scipy, which the
+benchmark and tests/test_mot_metrics.py check it against:
 
 - per frame, ground truth and hypotheses closer than ``threshold_m`` may match; last frame's
   matches are kept while still within the threshold, the rest are matched by the optimal
@@ -91,4 +92,30 @@ def score(
         idf1=2 * idtp / total if total else 1.0,
         mota=1 - (misses + fps + switches) / n_gt if n_gt else 1.0,
         id_switches=switches, misses=misses, false_positives=fps, gt_detections=n_gt,
+    )  # fmt: skip
+
+
+def score_motmetrics(
+    truth: Sequence[Detections], hyp: Sequence[Detections], threshold_m: float = 0.5
+) -> MotScores:
+    """The same scores computed by py-motmetrics (the standard evaluator the issue names).
+
+    Distances are given to its accumulator directly (pairs over ``threshold_m`` as NaN), so
+    its ``distances`` helpers, which call numpy's removed ``asfarray``, are never used.
+    """
+    import motmetrics as mm
+
+    acc = mm.MOTAccumulator(auto_id=True)
+    for gt, hy in zip(truth, hyp, strict=True):
+        g = np.array([(x, y) for _, x, y in gt], dtype=float).reshape(-1, 2)
+        h = np.array([(x, y) for _, x, y in hy], dtype=float).reshape(-1, 2)
+        d = np.linalg.norm(g[:, None] - h[None], axis=2)
+        d[d > threshold_m] = np.nan
+        acc.update([p for p, _, _ in gt], [t for t, _, _ in hy], d)
+    names = ["idf1", "mota", "num_switches", "num_misses", "num_false_positives", "num_objects"]
+    row = mm.metrics.create().compute(acc, metrics=names, return_dataframe=False)
+    return MotScores(
+        idf1=float(row["idf1"]), mota=float(row["mota"]), id_switches=int(row["num_switches"]),
+        misses=int(row["num_misses"]), false_positives=int(row["num_false_positives"]),
+        gt_detections=int(row["num_objects"]),
     )  # fmt: skip

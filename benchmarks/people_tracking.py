@@ -3,9 +3,10 @@ people_tracker_update_ms: the people tracker of ``world_model.people_tracker``.
 
 Sequences: :mod:`benchmarks._people_sequences` (seeded synthetic observations with the
 per-frame pipeline's noise; occlusions, crossings, two people in near-identical clothes, two
-people leaving for 30-34 s and coming back). Scores: :mod:`benchmarks._mot_metrics` (CLEAR MOT
-and IDF1 computed with scipy, 0.5 m match threshold on the floor; py-motmetrics 1.4 needs
-numpy's removed ``asfarray``). Baseline on the same sequences: the same tracker with
+people leaving for 30-34 s and coming back). Scores: py-motmetrics (CLEAR MOT and IDF1, 0.5 m match
+threshold on the floor, distances handed to its accumulator), checked per sequence against
+:func:`benchmarks._mot_metrics.score`, an independent scipy implementation of the same
+definitions. Baseline on the same sequences: the same tracker with
 ``appearance=False``, a pose-only (SORT-like) association without re-identification.
 
 Rank-1: at the first observation of a returning person, the lost tracks (the gallery) are
@@ -23,7 +24,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from benchmarks._mot_metrics import MotScores, score
+from benchmarks._mot_metrics import MotScores, score, score_motmetrics
 from benchmarks._people_sequences import FACE_DIM, Sequence, make_sequence
 from benchmarks.common import Figure, median_of
 from world_model import PeopleModel, PersonObservation, Pose2D
@@ -78,7 +79,11 @@ def _run(seq: Sequence, config: TrackerConfig) -> tuple[MotScores, list[bool], l
             frame_hyp.append((tid, pose.x_m, pose.y_m))
             history.append((f.t_s, p, tid))
         hyp.append(frame_hyp)
-    return score(truth, hyp), rank1, assigned
+    scores = score_motmetrics(truth, hyp)
+    own = score(truth, hyp)  # an independent implementation of the same definitions
+    if not (abs(own.idf1 - scores.idf1) < 1e-9 and own.id_switches == scores.id_switches):
+        raise AssertionError(f"py-motmetrics {scores} and benchmarks._mot_metrics {own} differ")
+    return scores, rank1, assigned
 
 
 def _owner(history: list[tuple[float, int, int]], track: int | None) -> int:
@@ -146,6 +151,12 @@ def _face_rates(faces: str = "camera") -> dict[str, float]:
     }
 
 
+def _motmetrics_version() -> str:
+    import motmetrics
+
+    return str(motmetrics.__version__)
+
+
 def run_idf1(repeats: int) -> Figure:
     ours, _, _ = _evaluate(True)
     base, _, _ = _evaluate(False)
@@ -170,7 +181,8 @@ def run_idf1(repeats: int) -> Figure:
             "per_sequence_idf1": [round(s.idf1, 3) for s in ours],
             "per_sequence_idf1_baseline": [round(s.idf1, 3) for s in base],
             "sequences": f"synthetic observations, seeds {list(SEEDS)}, 90 s at 10 Hz, 5 people",
-            "scorer": "CLEAR MOT + IDF1 computed with scipy, 0.5 m threshold",
+            "scorer": f"py-motmetrics {_motmetrics_version()} (CLEAR MOT + IDF1, 0.5 m on the "
+            "floor), checked equal per sequence to benchmarks._mot_metrics.score",
             "faces": "the simulated camera's face node (face_codes, dlib's LFW error rates)",
             "face_rates": _face_rates(),
             "without_face_term": _pooled(no_faces),
