@@ -71,3 +71,61 @@ def test_tiny_walking_aid_tree_trains_saves_and_detects(tmp_path: Path) -> None:
     assert 0.0 <= fig["value"] <= 1.0 and fig["test_scans"] == 36
     rows = fig["confusion_rows_true_cols_predicted"]
     assert sum(sum(v.values()) for k, v in rows.items() if k != "no person") == 36
+    bins = fig["per_range_m"]
+    assert list(bins) == ["0.5-2", "2-4", "4-8"]
+    assert sum(b["test_scans"] for b in bins.values()) == 36
+
+
+def test_walking_aid_footprints_hold_every_cut_part() -> None:
+    """The boxes that keep simulated people clear of the robot hold their legs and aids."""
+    from sim_adapters.sim.body import (
+        ArmPose,
+        Body,
+        BodyState,
+        Posture,
+        aid_sections,
+        leg_sections,
+    )  # fmt: skip
+    from sim_adapters.sim.gait import Gait, advance
+    from sim_adapters.sim.realism.aid_set import AIDS, FOOTPRINT_M
+    from sim_adapters.sim.realism.sim_set import _person
+
+    rng = np.random.default_rng(3)
+    for aid in AIDS:
+        rear, front, half = FOOTPRINT_M[aid]
+        for _ in range(40):
+            p = _person(rng)
+            p = type(p)(**{**{f: getattr(p, f) for f in p.__dataclass_fields__}, "aid": aid})
+            g = Gait(phase_rad=float(rng.uniform(0, 2 * np.pi)))
+            steps = int(rng.integers(1, 60))
+            for i in range(steps):  # walking along +x
+                advance(g, 0.03 * i, 0.0, 0.0, 0.033, p.height_m, aid)
+            x0 = 0.03 * (steps - 1)
+            st = BodyState(x0, 0.0, 0.0, Posture.STANDING, ArmPose.DOWN, g.phase_rad,
+                           g.stride_m, (0.0, 0.0), 0.0, g.dir_rad)  # fmt: skip
+            body = Body("s", p, st)
+            circles, segs = aid_sections(body, 0.3)
+            legs = leg_sections(body, 0.3)
+            c = np.concatenate([legs, circles])
+            lo = np.concatenate([c[:, :2] - c[:, 2:3], segs[:, :2], segs[:, 2:]])
+            hi = np.concatenate([c[:, :2] + c[:, 2:3], segs[:, :2], segs[:, 2:]])
+            assert lo.shape[0] > 0
+            assert lo[:, 0].min() - x0 >= rear and hi[:, 0].max() - x0 <= front, aid
+            assert lo[:, 1].min() >= -half and hi[:, 1].max() <= half, aid
+
+
+def test_simulated_walking_aid_users_keep_clear_of_the_robot() -> None:
+    from sim_adapters.sim.realism.aid_set import CLEARANCE_M, ROBOT_RADIUS_M, aid_set
+    from sim_adapters.sim.scenario.schema import LaserSpec
+    from skills.perception.laser.laser_segments import valid_beams
+
+    sim = aid_set(80, 2, seed=21)  # before the clearance, 2 of these scans saw into the robot
+    assert {s.label for s in sim} == {"legs", "walker", "wheelchair"}
+    for s in sim:
+        sc = s.scan
+        ok = valid_beams(sc.ranges_m, sc.range_min_m, sc.range_max_m)
+        a = sc.angles_rad()[ok]
+        xy = sc.ranges_m[ok, None] * np.column_stack([np.cos(a), np.sin(a)])
+        robot = np.array([-LaserSpec().mount_x_m, 0.0])  # the robot centre, scanner frame
+        gap = np.hypot(*(xy - robot).T).min() - ROBOT_RADIUS_M
+        assert gap >= CLEARANCE_M - 0.03, (s.label, gap)  # range noise of a few cm
