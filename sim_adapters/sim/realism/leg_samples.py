@@ -61,8 +61,10 @@ class ClusterSamples:
     leg_scan: np.ndarray
 
     def features(self, kind: str) -> np.ndarray:
-        """The feature rows of ``kind`` (``gdif``, ``arras``, ``gdif_ctx`` or ``arras_ctx``)."""
-        base = getattr(self, kind.removesuffix("_ctx"))
+        """The feature rows of ``kind`` (``gdif``, ``arras``, ``gdif_ctx``, ``arras_ctx``, or
+        ``arras_gdif_ctx``: Arras, GDIF and context columns, for cross-validation only)."""
+        name = kind.removesuffix("_ctx")
+        base = np.hstack([self.arras, self.gdif]) if name == "arras_gdif" else getattr(self, name)
         return np.hstack([base, self.context]) if kind.endswith("_ctx") else base
 
 
