@@ -17,6 +17,7 @@ the nearest free seat is the result.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, replace
 from typing import ClassVar
 
@@ -74,13 +75,34 @@ class SeatOccupancy:
         return self.track_id is not None
 
 
-def seat_occupancy(seat: Seat, sightings: list[Sighting]) -> SeatOccupancy:
+def nearest_seat(x_m: float, y_m: float, seats: Sequence[Seat]) -> Seat | None:
+    """The seat a person seen at (x, y) is on: the nearest of ``seats`` within
+    :data:`SEAT_TAKEN_M`, else ``None``. Only the nearest: a seated person is seen 0.1-0.3 m
+    off their seat's centre (toward the camera), which can bring them within
+    :data:`SEAT_TAKEN_M` of the neighbouring seat 0.65 m away too."""
+    best, best_d = None, SEAT_TAKEN_M
+    for seat in seats:
+        d = math.hypot(seat.pose.x_m - x_m, seat.pose.y_m - y_m)
+        if d <= best_d:
+            best, best_d = seat, d
+    return best
+
+
+def seat_occupancy(
+    seat: Seat, sightings: list[Sighting], seats: Sequence[Seat] = ()
+) -> SeatOccupancy:
     """The seat's occupant among ``sightings`` (the nearest within :data:`SEAT_TAKEN_M`; on a
-    tie the later sighting)."""
+    tie the later sighting). With the room's ``seats``, a sighting counts only on the seat
+    nearest to it (:func:`nearest_seat`): one person does not take two neighbouring seats."""
     best: Sighting | None = None
     best_d = SEAT_TAKEN_M
     for s in reversed(sightings):
-        d = math.hypot(s.track.pose.x_m - seat.pose.x_m, s.track.pose.y_m - seat.pose.y_m)
+        x, y = s.track.pose.x_m, s.track.pose.y_m
+        if seats:
+            on = nearest_seat(x, y, seats)
+            if on is None or on.id != seat.id:
+                continue
+        d = math.hypot(x - seat.pose.x_m, y - seat.pose.y_m)
         if d <= best_d:
             best, best_d = s, d
     if best is None:
@@ -167,8 +189,9 @@ class FindFreeSeat(PerceivingSkill):
         places = self.ctx.world.places
         people = self.ctx.world.people
         live = [s for s in self._looks if s.track.id in people]
-        for seat in places.seats(self.room):
-            occ = seat_occupancy(seat, live)
+        seats = places.seats(self.room)
+        for seat in seats:
+            occ = seat_occupancy(seat, live, seats)
             # an occupant seen from another seat's look counts; a seat with nobody seen is
             # free only if it was in view in its own look
             if not occ.taken:

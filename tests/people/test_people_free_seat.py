@@ -17,7 +17,12 @@ from skills.navigate import NavigateTo
 from skills.people.criteria import PersonCriteria
 from skills.people.describe_guest import DescribeGuest
 from skills.people.find_person import FindPerson
-from skills.people.free_seat import FindFreeSeat
+from skills.people.free_seat import FindFreeSeat, nearest_seat, seat_occupancy
+from skills.people.sightings import Sighting
+from skills.perception.camera.hand_posture import HandPosture
+from world_model.geometry import Pose2D
+from world_model.people import PeopleModel, PersonObservation
+from world_model.places import Seat
 
 SEATS = {"sofa_left": [5.85, 3.35], "sofa_right": [7.15, 3.35], "armchair_west": [5.55, 2.3],
          "armchair_east": [7.45, 2.3]}  # fmt: skip
@@ -129,3 +134,18 @@ def test_house_b_from_the_hallway_seats_are_not_seen_and_the_host_too_far_to_des
     assert s.run(fs, 60) is Status.FAILURE
     assert fs.feedback_message.startswith("no free seat seen in living_room: ")
     assert fs.feedback_message.count("not seen (out of view or past 4.5 m)") == 4
+
+
+def test_a_person_between_two_sofa_seats_takes_only_the_nearer_one() -> None:
+    left = Seat("sofa_left", "sofa", Pose2D(0.0, 0.0, 0.0))
+    middle = Seat("sofa_middle", "sofa", Pose2D(0.65, 0.0, 0.0))
+    people = PeopleModel()
+    # seen 0.2 m off the left seat's centre: within 0.55 m of the middle one too
+    track = people.add(PersonObservation(pose=Pose2D(0.2, -0.1, 0.0)), 0.0)
+    seen = [Sighting(percept=None, track=track, hand=HandPosture.NONE)]  # type: ignore[arg-type]
+    on = nearest_seat(0.2, -0.1, [left, middle])
+    assert on is not None and on.id == "sofa_left"
+    assert seat_occupancy(left, seen, [left, middle]).track_id == track.id
+    assert not seat_occupancy(middle, seen, [left, middle]).taken
+    assert seat_occupancy(middle, seen).taken  # without the room's seats: by distance alone
+    assert nearest_seat(2.0, 2.0, [left, middle]) is None
