@@ -228,13 +228,14 @@ def test_one_side_showing_the_room_behind_makes_a_body_real() -> None:
     uv = project(grid_points(np.full(18, 2.5)))
     depth[:, int(uv[:, 0].max()) + 7 :] = 2.5
     depth[: int(uv[:, 1].min()) - 6, :] = 2.5
-    gap, side = surround_gaps_m(body, kp, depth, K.fx_px)
+    gap, side, points = surround_gaps_m(body, kp, depth, K.fx_px)
     assert gap == pytest.approx(0.0, abs=0.01) and side == pytest.approx(1.0, abs=0.02)
+    assert points == 37  # 18 parts' rows each side and one above
     assert flt.is_flat(body, gap) and not flt.is_flat(body, gap, side)
     assert not flt.is_flat_in(body, kp, depth, K.fx_px)
     # A picture: every side on its plane.
     picture, kp, depth = surround_case(3.0, 3.0)
-    gap, side = surround_gaps_m(picture, kp, depth, K.fx_px)
+    gap, side, _ = surround_gaps_m(picture, kp, depth, K.fx_px)
     assert abs(gap) < 0.01 and abs(side) < 0.01 and flt.is_flat_in(picture, kp, depth, K.fx_px)
 
 
@@ -248,9 +249,17 @@ def test_a_single_surround_point_on_the_plane_is_a_surround() -> None:
     uv = weak[:4, :2]
     depth[:, : int(uv[:, 0].min()) - 3] = np.nan
     depth[:, int(uv[:, 0].max()) + 4 :] = np.nan
-    gap, side = surround_gaps_m(body, weak, depth, K.fx_px)
-    assert gap == pytest.approx(0.0, abs=0.01) and side == gap
+    gap, side, points = surround_gaps_m(body, weak, depth, K.fx_px)
+    assert gap == pytest.approx(0.0, abs=0.01) and side == gap and points == 1
     assert FlatFilter().is_flat_in(body, weak, depth, K.fx_px)
+    # One point is weak evidence: a relief between 1 and 3 thresholds is flat with 3 surround
+    # points, not with 1.
+    noisy = relief_case(np.full(18, 3.0), noise_m=0.004)
+    r = depth_relief_m(noisy)
+    assert 0.0 < r < 0.003
+    mid = FlatFilter(min_relief_m=r / 2.0, noise_ratio=0.0)
+    assert mid.is_flat(noisy, 0.0, 0.0, surround_points=3)
+    assert not mid.is_flat(noisy, 0.0, 0.0, surround_points=1)
     depth[:] = np.nan  # no surround at all: the relief alone, too few parts
     assert math.isnan(surround_gaps_m(body, weak, depth, K.fx_px)[0])
 

@@ -51,6 +51,11 @@ class FlatFilter:
     gap_noise_sigmas: float = 3.0
     relief_factor: float = 3.0
     min_parts_surround: int = 4
+    min_surround_points: int = 3
+    """With fewer surround points than this (one or two with a reading) the relief must be
+    below the threshold itself, not ``relief_factor`` times it: one point is weak evidence (a
+    real person 4.4 m away, relief 2.7 times the threshold, whose one surround side read a
+    neighbour, was called flat)."""
     max_side_gap_m: float = 0.3
     """One side of the surround (left, right or above) this far behind the body's plane is
     the room behind a real person, whatever the other sides read (a hand or a neighbour at
@@ -69,6 +74,7 @@ class FlatFilter:
         body: Body3D,
         surround_gap_m: float = float("nan"),
         side_gap_m: float = float("nan"),
+        surround_points: int = 3,
     ) -> bool:
         """True if ``body`` looks like a picture.
 
@@ -77,14 +83,24 @@ class FlatFilter:
         picture, the screen or the wall), no side of it (``side_gap_m``, the largest side's
         gap) lies ``max_side_gap_m`` behind, and the relief is below ``relief_factor`` times
         the threshold, on at least ``min_parts_surround`` parts (two cues agreeing need fewer
-        parts). Without it (holes, the image's edge): the relief alone, below the threshold on
-        at least ``min_parts`` parts. A candidate with too few parts is not called flat. The
-        parts counted are those the relief was measured on (outliers left out)."""
+        parts; with fewer than ``min_surround_points`` surround points, below the threshold).
+        Without it (holes, the image's edge): the relief alone, below the threshold on at
+        least ``min_parts`` parts. A candidate with too few parts is not called flat. The parts
+        counted are those the relief was measured on (outliers left out)."""
         relief, parts = plane_parts(body)
-        return self._decide(body.range_m, int(parts.sum()), relief, surround_gap_m, side_gap_m)
+        n = int(parts.sum())
+        return self._decide(
+            body.range_m, n, relief, surround_gap_m, side_gap_m, surround_points
+        )  # fmt: skip
 
     def _decide(
-        self, range_m: float, n: int, relief: float, surround_gap_m: float, side_gap_m: float
+        self,
+        range_m: float,
+        n: int,
+        relief: float,
+        surround_gap_m: float,
+        side_gap_m: float,
+        surround_points: int,
     ) -> bool:
         """:meth:`is_flat` on a body's range, number of relief parts, relief and gaps."""
         if side_gap_m >= self.max_side_gap_m:
@@ -92,7 +108,8 @@ class FlatFilter:
         if math.isfinite(surround_gap_m):
             if n < self.min_parts_surround or surround_gap_m >= self.max_gap_at(range_m):
                 return False
-            return math.isfinite(relief) and relief < self.relief_factor * self.threshold_m(range_m)
+            factor = self.relief_factor if surround_points >= self.min_surround_points else 1.0
+            return math.isfinite(relief) and relief < factor * self.threshold_m(range_m)
         if n < self.min_parts or math.isnan(relief):
             return False
         return relief < self.threshold_m(range_m)
@@ -112,8 +129,8 @@ class FlatFilter:
         relief, parts = plane_parts(body)
         if not relief < self.relief_factor * self.threshold_m(body.range_m):
             return False
-        gap, side = surround_gaps_m(body, keypoints, depth_m, fx_px, parts)
-        return self._decide(body.range_m, int(parts.sum()), relief, gap, side)
+        gap, side, points = surround_gaps_m(body, keypoints, depth_m, fx_px, parts)
+        return self._decide(body.range_m, int(parts.sum()), relief, gap, side, points)
 
 
 def depth_spread_m(body: Body3D) -> float:
@@ -239,19 +256,20 @@ def surround_gaps_m(
     depth_m: np.ndarray,
     fx_px: float,
     parts: np.ndarray | None = None,
-) -> tuple[float, float]:
-    """(gap, largest side's gap) [m]. The gap is the median depth of what lies beside the
-    body beyond the body's own depth there (the least-squares plane of the parts' depths over
-    their pixels, extended sideways): about 0 for a person on a picture or a TV, whose
-    surround is the picture, the screen or the wall they hang on; the gap to the wall or
-    furniture behind for a real person. The side's gap is the same median over the points of
-    one side (left, right, above), the largest of those: a real person whose probes on one
-    side hit their own hand or a neighbour still shows the room behind on another. Points
-    more than :data:`NEARER_M` nearer than the plane (someone in front) are left out; ``nan``
-    when no surround point has a depth reading (holes, the image's edge) or lies behind. The
-    body's plane is fitted on ``parts`` (18,) (default: :func:`plane_parts`' outliers left
-    out)."""
-    nan2 = (float("nan"), float("nan"))
+) -> tuple[float, float, int]:
+    """(gap, largest side's gap [m], number of surround points they were read on).
+
+    The gap is the median depth of what lies beside the body beyond the body's own depth
+    there (the least-squares plane of the parts' depths over their pixels, extended
+    sideways): about 0 for a person on a picture or a TV, whose surround is the picture, the
+    screen or the wall they hang on; the gap to the wall or furniture behind for a real
+    person. The side's gap is the same median over the points of one side (left, right,
+    above), the largest of those: a real person whose probes on one side hit their own hand
+    or a neighbour still shows the room behind on another. Points more than
+    :data:`NEARER_M` nearer than the plane (someone in front) are left out; ``nan`` when no
+    surround point has a depth reading (holes, the image's edge) or lies behind. The body's
+    plane is fitted on ``parts`` (18,) (default: :func:`plane_parts`' outliers left out)."""
+    nan2 = (float("nan"), float("nan"), 0)
     sel = plane_parts(body)[1] if parts is None else parts
     if int(sel.sum()) < 3:
         return nan2
@@ -304,4 +322,4 @@ def surround_gaps_m(
     side = side[seen][back]
     gaps = gaps[back]
     sides = [finite_median(gaps[side == k]) for k in range(3) if (side == k).any()]
-    return finite_median(gaps), max(sides)
+    return finite_median(gaps), max(sides), int(gaps.size)
