@@ -38,6 +38,9 @@ class ScoreItem(BaseModel):
     needs: tuple[str, ...] = ()
     """Robot parts the item takes (e.g. ``arm``): a robot that does not declare them all in
     its capabilities cannot earn it (see :func:`attainable_points`)."""
+    unjudgeable: str | None = None
+    """Why no simulator can judge this item, by its nature (a referees' qualitative survey):
+    the only reason besides ``needs`` that leaves an item out of :func:`attainable_points`."""
 
     @property
     def sign(self) -> int:
@@ -152,11 +155,13 @@ def summarise(sheet: ScoreSheet, counts: dict[str, int]) -> ScoreSummary:
 
 
 def attainable_points(
-    sheet: ScoreSheet, capabilities: Collection[str], *, judged_only: bool = True
+    sheet: ScoreSheet, capabilities: Collection[str]
 ) -> tuple[int, dict[str, str]]:
-    """What a robot with ``capabilities`` can earn on ``sheet``: the positive items' points
-    whose ``needs`` it declares (and, with ``judged_only``, that carry a judge: an automatic
-    referee awards no other), and why each other positive item is out of reach."""
+    """What a robot with ``capabilities`` can earn on ``sheet``: the points of every positive
+    item whose ``needs`` it declares, unless the item is ``unjudgeable`` by its nature (a
+    referees' survey), and why each other positive item is out of reach. An item that merely
+    has no judge yet stays attainable: the robot could earn it, the simulator does not award
+    it yet, and the shares say so."""
     have = {str(c) for c in capabilities}
     total, missing = 0, {}
     for it in sheet.items:
@@ -165,8 +170,8 @@ def attainable_points(
         lacking = [n for n in it.needs if n not in have]
         if lacking:
             missing[it.id] = f"needs {', '.join(lacking)}"
-        elif judged_only and it.judge is None:
-            missing[it.id] = "not judged automatically"
+        elif it.unjudgeable:
+            missing[it.id] = f"no simulator can judge it: {it.unjudgeable}"
         else:
             total += it.max_points
     return total, missing

@@ -50,7 +50,7 @@ def items_png(items: Mapping[str, Mapping[str, Any]]) -> bytes:
     FigureCanvasAgg(fig)
     ax = fig.add_subplot()
     names = [f"{k} ({v['kind']})" for k, v in rows]
-    rates = [v.get("success_rate", v.get("incurred_rate", 0.0)) for _, v in rows]
+    rates = [v.get("incurred_rate", v.get("success_rate", 0.0)) for _, v in rows]
     colours = [
         "#c44e52"
         if v["kind"] in ("penalty", "deus")
@@ -100,7 +100,7 @@ def write_campaign_report(
 def _item_rows(summary: Mapping[str, Any]) -> list[list[str]]:
     out = []
     for k, v in summary["items"].items():
-        rate = v.get("success_rate", v.get("incurred_rate"))
+        rate = v.get("incurred_rate", v.get("success_rate"))
         out.append(
             [k, v["kind"], str(v["points"]), str(v["attempts"]), str(v["count"]), f"{rate:.2f}",
              "yes" if v["attainable"] else summary["unattainable"].get(k, "-")]

@@ -1,16 +1,19 @@
 """A campaign's figures from its trial records (the ``--json`` object of ``athome eval``).
 
 - ``max_points``: the sheet's maximum; ``attainable_points``: what the simulated robot can earn
-  (:func:`executive.scoring.attainable_points`: items whose ``needs`` its capabilities cover,
-  and that an automatic referee judges); ``unattainable`` says why each other item is not.
+  (:func:`executive.scoring.attainable_points`: every positive item whose ``needs`` its
+  capabilities cover, judged yet or not, except one no simulator can judge by its nature, a
+  referees' survey); ``unattainable`` says why each other positive item is not.
 - ``share`` of a trial: its score / ``attainable_points`` (penalties can make it negative; a
   crashed trial counts 0); ``mean_share``, ``p5_share`` (5th percentile, linear) and
   ``min_share`` over all trials.
 - ``success_rate``: trials that ended ``SUCCESS``; ``crashes`` (raised), ``timeouts`` (hit the
   time limit), ``no_progress_stops`` (stopped by the 30 s no-progress rule).
-- ``items``: per sheet item ``attempts`` (trials x ``times``; trials for an unlimited item),
-  ``count`` (times awarded over all trials) and ``success_rate`` = count / attempts for main
-  and bonus items, ``incurred_rate`` for penalties and deus-ex-machina items.
+- ``items``: per sheet item ``attempts`` (trials x ``times``; trials for an unlimited item:
+  the chances to earn or incur it), ``count`` (times awarded or incurred over all trials) and
+  ``success_rate``: for main and bonus items count / attempts (chances earned), for penalties
+  and deus-ex-machina items 1 - count / attempts (chances on which the robot avoided it);
+  penalties and deus items also carry ``incurred_rate`` = count / attempts.
 """
 
 from __future__ import annotations
@@ -48,7 +51,7 @@ def summarise(
     for it in sheet.items:
         count = sum(int(r["items"].get(it.id, 0)) for r in done)
         attempts = n * (it.times if it.times > 0 else 1)
-        rate_key = "success_rate" if it.sign > 0 else "incurred_rate"
+        rate = round(count / attempts, 4) if attempts else 0.0
         items[it.id] = {
             "kind": it.kind,
             "points": it.points,
@@ -56,8 +59,10 @@ def summarise(
             "attainable": it.id not in unattainable and it.sign > 0,
             "attempts": attempts,
             "count": count,
-            rate_key: round(count / attempts, 4) if attempts else 0.0,
+            "success_rate": rate if it.sign > 0 else round(1.0 - rate, 4),
         }
+        if it.sign < 0:
+            items[it.id]["incurred_rate"] = rate
     worst = sorted(records, key=lambda r: (trial_share(r, attainable), r["seed"]))
     return {
         **meta,

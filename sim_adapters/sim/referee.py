@@ -311,8 +311,9 @@ def default_registry() -> JudgeRegistry:
     reg.register("collision", CollisionJudge)
     reg.register("said_contains", SaidContains)
     from sim_adapters.sim.judges_receptionist import JUDGES  # imports this module
+    from sim_adapters.sim.judges_social import JUDGES as SOCIAL
 
-    for name, judge_type in JUDGES.items():
+    for name, judge_type in {**JUDGES, **SOCIAL}.items():
         reg.register(name, judge_type)
     return reg
 

@@ -302,7 +302,8 @@ def introduce(ctx: TaskContext, st: Reception, i: int, p: ReceptionistParams) ->
 
 def introduce_2025(ctx: TaskContext, st: Reception, i: int, p: ReceptionistParams) -> Behaviour:
     """2025: as every year (the interest is part of each introduction), then a remark on an
-    interest shared by the people present, if there is one."""
+    interest shared by the people present, if there is one; after the last guest, if nobody
+    shares one, the robot says so (the referee's ``shared_interest`` judge takes either)."""
     remark = py_trees.composites.Selector(
         name="Shared interest",
         memory=True,
@@ -316,7 +317,11 @@ def introduce_2025(ctx: TaskContext, st: Reception, i: int, p: ReceptionistParam
                     name="Say the shared interest",
                 ),
             ),
-            py_trees.behaviours.Success(name="No shared interest"),
+            SayNow(
+                ctx, lambda: "As far as I know, you share no interest.", name="No shared interest"
+            )
+            if i == p.guests - 1
+            else py_trees.behaviours.Success(name="No shared interest"),
         ],
     )
     return sequence(f"Introduce guest {i + 1} (2025)", introduce(ctx, st, i, p), remark)

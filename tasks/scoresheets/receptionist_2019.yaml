@@ -48,3 +48,4 @@ items:
     points: 100
     times: 1
     what: "seat the oldest person on the sofa"
+    judge: {type: oldest_on_sofa}

@@ -41,6 +41,7 @@ items:
     points: 50
     times: 2
     what: "persistent gaze away from the conversational partner"
+    judge: {type: gaze_away_from_partner}
   - id: gaze_not_nav
     kind: penalty
     points: 50

@@ -47,6 +47,7 @@ items:
     points: 50
     times: 1
     what: "referees' qualitative survey of social performance, scored 1-5"
+    unjudgeable: "a referees' qualitative survey (1-5)"
   - id: open_door
     kind: bonus
     points: 100
@@ -76,6 +77,7 @@ items:
     points: 50
     times: 1
     what: "persistent gaze away from the conversational partner"
+    judge: {type: gaze_away_from_partner}
   - id: gaze_not_nav
     kind: penalty
     points: 10

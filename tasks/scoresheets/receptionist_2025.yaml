@@ -53,6 +53,7 @@ items:
     points: 50
     times: 1
     what: "state an interest shared by two or more persons"
+    judge: {type: shared_interest}
   - id: describe_trait_correct
     kind: bonus
     points: 30
@@ -76,6 +77,7 @@ items:
     points: 120
     times: 1
     what: "introduce the wrong persons"
+    judge: {type: introduced_wrong}
   - id: alternative_hri
     kind: deus
     points: 75

@@ -95,3 +95,4 @@ items:
     points: 200
     times: 2
     what: "not acknowledging people"
+    judge: {type: not_acknowledging}

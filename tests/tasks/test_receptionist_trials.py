@@ -28,7 +28,7 @@ def test_2024_both_guests_seated_where_pointed_and_introduced(trial_2024) -> Non
     t.assert_scored("introduce", times=2)
     t.assert_scored("guide_to_group", times=2)
     t.assert_scored("look_nav_direction", times=2)  # the head follows the planned path
-    assert t.items["gaze_not_nav"] == 0
+    assert t.items["gaze_not_nav"] == 0 and t.items["inappropriate_gaze"] == 0
     t.assert_said("Charlie, this is Angel")
     t.assert_said("Charlie, this is Robin")
     t.assert_said("Angel, this is Robin")
@@ -61,6 +61,7 @@ def test_2026_reacts_at_once_and_asks_no_confirmation_question() -> None:
     t.assert_scored("look_nav_direction", times=2)
     t.assert_never_said("I understood")
     assert t.items["bag_handover"] == 0  # no arm: not attainable in the simulator
+    assert t.items["not_acknowledging_people"] == 0  # each guest is spoken to, looked at
 
 
 def test_2023_introduces_and_seats_both_guests() -> None:
@@ -68,7 +69,7 @@ def test_2023_introduces_and_seats_both_guests() -> None:
     t.assert_succeeded()
     t.assert_scored("introduce_and_seat", times=2)
     t.assert_scored("look_nav_direction", times=1)
-    assert t.items["gaze_not_nav"] == 0
+    assert t.items["gaze_not_nav"] == 0 and t.items["inappropriate_gaze"] == 0
     t.assert_reached("exit")  # leaves the arena when done
 
 
@@ -86,6 +87,9 @@ def test_2025_drinks_at_the_beverage_table_interests_and_both_introduced() -> No
     t.assert_said("Angel likes robotics")
     t.assert_in_order(said("Here are the drinks"), said("What is your favourite drink"))
     t.assert_never_said("you all like")  # nobody in the apartment shares an interest
+    t.assert_said("you share no interest")  # ... which the robot says after the last guest
+    t.assert_scored("shared_interest", times=1)
+    assert t.items["introduce_wrong_persons"] == 0  # "Nice to meet you, Angel" is no intro
 
 
 def test_a_guest_who_never_answers_gets_a_loud_help_request_counted_as_deus_ex_machina() -> None:
