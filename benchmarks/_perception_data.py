@@ -37,6 +37,13 @@ BASIC = (
     "brown",
 )
 """The basic colour set, with the simulator's (CSS) definitions of those names."""
+SLEEVES = ("long", "short")
+BOTTOMS = ("trousers", "shorts", "skirt")
+BOTTOM_ODDS = (0.5, 0.25, 0.25)
+"""How often each bottom is drawn when samples have garment kinds (as the trial randomiser)."""
+GARMENT_STREAM = 7
+"""Garment kinds are drawn from ``default_rng([seed, GARMENT_STREAM])``, so a dataset with
+them has exactly the people, rooms and poses of the same seed without them."""
 TILT_BELOW_M = 2.5
 ROBOT_AT = (0.6, 0.0)  # x, and y relative to the room's middle
 
@@ -138,10 +145,11 @@ def random_person(
     colours: tuple[str, str] | None = None,
     facing_rad: float | None = None,
     name: str | None = None,
+    garments: tuple[str, str] = ("long", "trousers"),
 ) -> Body:
     """A person ``distance_m`` from the robot, within 20 deg of the room's axis. Each gets a
     new identity unless ``name`` is given: the camera blurs a subject that moved since its
-    last frame, and these people are placed, not walked."""
+    last frame, and these people are placed, not walked. ``garments``: (sleeves, cut)."""
     rx, ry = room.robot_xy
     bearing = float(rng.uniform(-0.35, 0.35))
     x, y = rx + distance_m * math.cos(bearing), ry + distance_m * math.sin(bearing)
@@ -162,6 +170,8 @@ def random_person(
         skin=str(rng.choice(["light", "medium", "olive", "brown", "dark"])),
         hair=str(rng.choice(["black", "brown", "blond", "grey"])),
         name=name or f"p{rng.integers(1 << 40)}",
+        sleeves=garments[0],
+        cut=garments[1],
     )
 
 
@@ -174,15 +184,23 @@ def person_samples(
     max_m: float,
     postures: tuple[Posture, ...] = (Posture.STANDING,),
     level: bool = False,
+    garments: bool = False,
 ) -> list[Sample]:
     """``per_room`` one-person frames in each room (the apartment's five lights and
-    ``n_random_rooms`` random ones), distances uniform in ``[min_m, max_m]``."""
+    ``n_random_rooms`` random ones), distances uniform in ``[min_m, max_m]``. With
+    ``garments`` each person's sleeves (even odds) and bottom (:data:`BOTTOM_ODDS`) are drawn
+    on their own stream (:data:`GARMENT_STREAM`); without, long sleeves and trousers."""
     rng = np.random.default_rng(seed)
+    kinds = np.random.default_rng([seed, GARMENT_STREAM])
     out = []
     for room in rooms(rng, n_random_rooms):
         for i in range(per_room):
             d = float(rng.uniform(min_m, max_m))
-            body = random_person(rng, room, d, posture=postures[i % len(postures)])
+            worn = ("long", "trousers")
+            if garments:
+                worn = (str(kinds.choice(SLEEVES)), str(kinds.choice(BOTTOMS, p=BOTTOM_ODDS)))
+            body = random_person(rng, room, d, posture=postures[i % len(postures)],
+                                 garments=worn)  # fmt: skip
             frame = look_and_shoot(room, [body], body, 0.1 * (i + 1), level)
             out.append(Sample(frame, body, room, d))
     return out

@@ -468,12 +468,27 @@ def hair_right(said: str, true: str) -> bool:
     return s == t or s in _HAIR_ALSO.get(t, ())
 
 
+def _kind_right(spec: Any, sleeves: str, word: str) -> bool:
+    """Whether the garment kind the robot named (``sleeves`` "short" / "long" or "", the
+    garment ``word``) is the true one; neutral words name none."""
+    if sleeves and getattr(spec, "sleeve_length", sleeves) != sleeves:
+        return False
+    if word == "shorts":
+        return getattr(spec, "drawn_cut", "shorts") == "shorts"
+    if word == "skirt":
+        return getattr(spec, "drawn_cut", "skirt") in ("skirt", "long_skirt")
+    return True
+
+
 class DescribeTraits(Judge):
     """The robot described the 1st guest to the 2nd (who is present): a sentence with the 1st
-    guest's true name and "<colour> top", "<colour> trousers" or "<colour> hair" (the
-    rulebook's visual attributes: clothing colours and hair colour; one judgement per
-    attribute). A clothing colour is right when its last word is the referee's basic name of
-    the true clothing colour (or the true name itself); a hair colour when it is the true
+    guest's true name and "<colour> top" (or "shirt"), "<colour> trousers" (or "shorts",
+    "skirt") or "<colour> hair" (the rulebook's visual attributes: clothing colours and hair
+    colour; one judgement per attribute). A clothing colour is right when its last word is
+    the referee's basic name of the true clothing colour (or the true name itself) and the
+    garment's kind, when the robot named one, is the true one ("short-sleeved" /
+    "long-sleeved" before the colour, "shorts" or "skirt"; "top", "shirt" and "trousers" name
+    no kind, the robot's neutral words); a hair colour when it is the true
     hair colour (grey/gray, blond/blonde; auburn is red or brown) or, as for clothes, the
     referee's basic name of its colour (the scenarios' "red" hair, sRGB (170, 65, 30), is a
     dark orange the basic names call brown). ``wrong=true`` scores the
@@ -482,7 +497,12 @@ class DescribeTraits(Judge):
     class Params(JudgeParams):
         wrong: bool = False
 
-    _PART = re.compile(r"([a-z]+) (top|trousers|hair)\b")
+    _PART = re.compile(
+        r"(?:\b(short|long)-sleeved )?(?:(?:dark|light) )?([a-z]+) "
+        r"(top|shirt|trousers|shorts|skirt|hair)\b"
+    )
+    _PART_OF = {"top": "top", "shirt": "top", "trousers": "trousers", "shorts": "trousers",
+                "skirt": "trousers", "hair": "hair"}  # fmt: skip
 
     def __init__(self, params: Params, ctx: JudgeContext) -> None:
         self.wrong = params.wrong
@@ -502,7 +522,8 @@ class DescribeTraits(Judge):
             return None
         if not referee_heard(text, str(first.spec.name)):
             return None
-        for colour, part in self._PART.findall(text.lower()):
+        for sleeves, colour, word in self._PART.findall(text.lower()):
+            part = self._PART_OF[word]
             if part in self._judged:
                 continue
             self._judged.add(part)
@@ -515,6 +536,7 @@ class DescribeTraits(Judge):
                 spec = first.spec.clothing.upper if part == "top" else first.spec.clothing.lower
                 true = str(spec.colour).lower()
                 right = colour == true or colour == basic_colour(COLOURS.get(true, (128, 128, 128)))
+                right = right and _kind_right(spec, sleeves, word)
             if right != self.wrong:
                 return f"{part} described as {colour} (true: {true})"
         return None

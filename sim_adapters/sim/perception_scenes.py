@@ -14,6 +14,7 @@ from typing import Any
 from executive.port import CameraFrame
 from sim_adapters.sim.body import Aid, ArmPose, Body, BodyParams, BodyState, Posture
 from sim_adapters.sim.scenario.colours import COLOURS, HAIR_COLOURS, SKIN_COLOURS
+from sim_adapters.sim.scenario.garments import CUT_WORDS
 from sim_adapters.sim.scenario.schema import Scenario
 from sim_adapters.sim.sensors.camera import CameraSensor, camera_view
 from sim_adapters.sim.world import SimWorld
@@ -63,8 +64,11 @@ def still_body(
     skin: str = "medium",
     hair: str = "brown",
     name: str = "p",
+    sleeves: str = "long",
+    cut: str = "trousers",
 ) -> Body:
-    """A body at rest (no gait, no sway); ``t_s`` drives a waving arm."""
+    """A body at rest (no gait, no sway); ``t_s`` drives a waving arm. ``sleeves`` and ``cut``
+    as in a scenario (:mod:`sim_adapters.sim.scenario.garments`)."""
     params = BodyParams(
         height_m=height_m,
         shoulder_width_m=0.25 * height_m,
@@ -76,6 +80,9 @@ def still_body(
         lower_rgb=COLOURS[lower],
         shoes_rgb=COLOURS["black"],
         glasses=False,
+        lower_type=CUT_WORDS[cut],
+        sleeves=sleeves,
+        cut=cut,
     )
     state = BodyState(x_m, y_m, facing_rad, posture, arm, 0.0, 0.0, (0.0, 0.0), t_s, 0.0,
                       support_m)  # fmt: skip

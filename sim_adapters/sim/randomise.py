@@ -9,7 +9,9 @@ ranges):
   and interests (independent, so two people may share one) from the task's lists; every
   ``answers`` text, ``say`` text and ``wait_for_robot_to_say`` phrase naming the old value
   names the new one;
-- clothing colours (guests' tops all different), heights;
+- clothing colours (guests' tops all different), heights; each person's top (long or short
+  sleeves) and bottom (trousers, shorts or a skirt) with a matching garment name, on a stream
+  of their own (``SeedSequence(seed)``'s child (6, 1)), so adding them moved no other draw;
 - the guests' arrival times (each ``arrive`` ``t_s`` scaled by 0.75..1.25, order kept, at
   least 10 s apart);
 - which seat the host (and anyone else not a guest) sits on, among the seats of the room of
@@ -49,6 +51,10 @@ CLOTHING_COLOURS = (
 )  # fmt: skip
 SHOE_COLOURS = ("black", "white", "brown", "grey")
 HAIR = ("black", "brown", "blond", "red", "grey")
+TOPS = {"long": ("sweater", "shirt", "hoodie", "jacket"), "short": ("t-shirt", "polo shirt")}
+BOTTOMS = {"trousers": ("trousers", "jeans"), "shorts": ("shorts",), "skirt": ("skirt",)}
+GARMENT_STREAM = (STREAM, 1)
+"""The garment kinds' own child of the trial's ``SeedSequence``."""
 PASSIVE_NAMES = ("Dana", "Kai", "Noa", "Rene", "Toni", "Yuri")
 """Passive people's names (any in the task's list are left out, so none can be introduced)."""
 SEAT_FRONT_M = 0.5
@@ -66,6 +72,8 @@ class Ranges:
     colour_temperature_k: float = 600.0
     speech_error_rate: tuple[float, float] = (0.1, 0.3)
     passive_people: tuple[float, float, float] = (0.5, 0.3, 0.2)  # P(0), P(1), P(2)
+    short_sleeves: float = 0.5
+    bottoms: tuple[float, float, float] = (0.5, 0.25, 0.25)  # trousers, shorts, skirt
 
 
 RANGES = Ranges()
@@ -90,10 +98,16 @@ def randomise_scenario(
     :data:`ATTEMPTS` gives a valid scenario (the last problem named).
     """
     rng = np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(STREAM,)))
+    garments = np.random.default_rng(np.random.SeedSequence(seed, spawn_key=GARMENT_STREAM))
     base = scenario.model_dump(by_alias=True)
     problem = ""
     for attempt in range(ATTEMPTS):
         data, summary = _draw(base, scenario, rng, vocabulary, ranges, passive=attempt < 8)
+        for p in data["people"]:
+            _garment_kinds(p, garments, ranges)
+        summary["garments"] = {p["id"]: [p["clothing"]["upper"]["sleeves"],
+                                         p["clothing"]["lower"]["cut"]]
+                               for p in data["people"]}  # fmt: skip
         try:
             return Scenario.model_validate(data), summary
         except (ValidationError, ScenarioError) as exc:
@@ -201,6 +215,15 @@ def _dress(p: dict[str, Any], rng: np.random.Generator, r: Ranges) -> None:
     mean, sd, _ = r.height_m
     if p.get("walking_aid", "none") != "wheelchair":
         p["height_m"] = _round(min(1.95, max(1.5, rng.normal(mean, sd))))
+
+
+def _garment_kinds(p: dict[str, Any], rng: np.random.Generator, r: Ranges) -> None:
+    """The person's top sleeves and bottom cut, written out, with a garment name to match."""
+    upper, lower = p["clothing"]["upper"], p["clothing"]["lower"]
+    sleeves = "short" if rng.random() < r.short_sleeves else "long"
+    cut = str(rng.choice(list(BOTTOMS), p=list(r.bottoms)))
+    upper["sleeves"], upper["type"] = sleeves, str(rng.choice(TOPS[sleeves]))
+    lower["cut"], lower["type"] = cut, str(rng.choice(BOTTOMS[cut]))
 
 
 def _distinct_tops(guests: list[dict[str, Any]], rng: np.random.Generator) -> None:

@@ -90,3 +90,24 @@ def test_hair_colour_is_judged_against_the_first_guests_true_hair() -> None:
         judge = DescribeTraits(DescribeTraits.Params(), None)
         judge.on_step(truth)
         assert (judge.on_robot_said(truth, f"Angel has {said} hair.") is not None) == is_right
+
+
+def test_garment_kinds_the_robot_names_are_judged_too() -> None:
+    def judged(said: str) -> bool:
+        g1 = _guest("g1", "Angel", "red", "navy", "blond", 1.0)
+        g1.spec.clothing = SimpleNamespace(
+            upper=SimpleNamespace(colour="red", sleeve_length="short"),
+            lower=SimpleNamespace(colour="navy", drawn_cut="shorts"),
+        )
+        truth = Truth(people=[g1, _guest("g2", "Robin", "green", "black", "black", 2.0)])
+        judge = DescribeTraits(DescribeTraits.Params(), None)
+        judge.on_step(truth)
+        return judge.on_robot_said(truth, said) is not None
+
+    assert judged("Angel is wearing a short-sleeved red shirt.")
+    assert judged("Angel is wearing a red top.")  # no kind named
+    assert not judged("Angel is wearing a long-sleeved red shirt.")
+    assert not judged("Angel is wearing a short-sleeved blue shirt.")
+    assert judged("Angel is wearing dark blue shorts.")
+    assert judged("Angel is wearing blue trousers.")  # the neutral word for the legs
+    assert not judged("Angel is wearing a blue skirt.")

@@ -184,3 +184,28 @@ def test_a_task_without_vocabulary_runs_as_written() -> None:
     assert task.vocabulary is None
     session = create_session(adapter_options(task, "2025", None, seed=5))
     assert session.draw is None
+
+
+def test_garment_kinds_are_drawn_per_person_on_their_own_stream(small) -> None:  # noqa: ANN001
+    from collections import Counter
+
+    from sim_adapters.sim import randomise
+    from sim_adapters.sim.randomise import BOTTOMS, TOPS
+
+    kinds: Counter[tuple[str, str]] = Counter()
+    for seed in range(40):
+        s, draw = randomise_scenario(small, seed, VOCAB)
+        for p in s.people:
+            up, lo = p.clothing.upper, p.clothing.lower
+            assert up.type in TOPS[up.sleeve_length] and lo.type in BOTTOMS[lo.drawn_cut]
+            assert draw["garments"][p.id] == [up.sleeves, lo.cut]
+            kinds[(up.sleeve_length, lo.drawn_cut)] += 1
+    assert {k for k, _ in kinds} == {"long", "short"}
+    assert {c for _, c in kinds} == {"trousers", "shorts", "skirt"}
+    assert randomise_scenario(small, 7, VOCAB)[1] == randomise_scenario(small, 7, VOCAB)[1]
+    # The other draws are those of a draw without garment kinds (their own stream).
+    flat = randomise.Ranges(short_sleeves=0.0, bottoms=(1.0, 0.0, 0.0))
+    a, da = randomise_scenario(small, 3, VOCAB)
+    b, db = randomise_scenario(small, 3, VOCAB, flat)
+    assert da["people"] == db["people"] and da["seats_taken"] == db["seats_taken"]
+    assert all(p.clothing.lower.drawn_cut == "trousers" for p in b.people)

@@ -50,6 +50,7 @@ from sim_adapters.sim.body.skeleton import (
     _build,
     _Local,
 )
+from sim_adapters.sim.body.skirt import skirt_panels
 
 
 def capsules_and_keypoints(body: Body) -> tuple[list[Capsule], np.ndarray]:
@@ -63,13 +64,15 @@ def capsules_and_keypoints(body: Body) -> tuple[list[Capsule], np.ndarray]:
 class CapsuleArrays:
     """:func:`body_capsules` as arrays (what the camera needs per body and frame, without a
     :class:`Capsule` per segment): ends ``a_m``/``b_m`` (N, 3) [m], ``radius_m`` (N,),
-    albedo ``rgb`` (N, 3) 0..255 (float) and each capsule's ``parts`` name."""
+    albedo ``rgb`` (N, 3) 0..255 (float), each capsule's ``parts`` name and ``skin`` (N,)
+    bool: drawn in the skin colour (bare forearms and shins too; None: by part name)."""
 
     a_m: np.ndarray
     b_m: np.ndarray
     radius_m: np.ndarray
     rgb: np.ndarray
     parts: tuple[str, ...]
+    skin: np.ndarray | None = None
 
 
 def capsule_arrays_and_keypoints(body: Body) -> tuple[CapsuleArrays, np.ndarray]:
@@ -171,24 +174,58 @@ _COLOUR_KEYS = ("skin", "hair", "upper", "lower", "shoes")
 _SEG_COLOUR = np.array([_COLOUR_KEYS.index(s[4]) for s in _SEGMENTS])
 
 
+_BARE_ROWS = {
+    "forearm": np.array([i for i, s in enumerate(_SEGMENTS) if s[0].startswith("forearm")]),
+    "shin": np.array([i for i, s in enumerate(_SEGMENTS) if s[0].startswith("shin")]),
+}
+
+
+@lru_cache(maxsize=16)
+def _segment_colour_keys(sleeves: str, cut: str) -> np.ndarray:
+    """Colour key (index into :data:`_COLOUR_KEYS`) of each segment: short sleeves bare the
+    forearms, shorts and knee-length skirts the shins."""
+    keys = _SEG_COLOUR.copy()
+    skin = _COLOUR_KEYS.index("skin")
+    if sleeves == "short":
+        keys[_BARE_ROWS["forearm"]] = skin
+    if cut in ("shorts", "skirt"):
+        keys[_BARE_ROWS["shin"]] = skin
+    keys.flags.writeable = False
+    return keys
+
+
 @lru_cache(maxsize=1024)
-def _segment_rgb(pr: BodyParams) -> np.ndarray:
-    """Albedo (len(_SEGMENTS), 3) of each segment of a body with these params."""
+def _segment_rgb(pr: BodyParams) -> tuple[np.ndarray, np.ndarray]:
+    """Albedo (len(_SEGMENTS), 3) of each segment of a body with these params, and which
+    segments are skin."""
     table = np.array([pr.skin_rgb, pr.hair_rgb, pr.upper_rgb, pr.lower_rgb, pr.shoes_rgb],
                      dtype=np.float64)  # fmt: skip
-    out = table[_SEG_COLOUR]
+    keys = _segment_colour_keys(pr.sleeves, pr.cut)
+    out = table[keys]
     out.flags.writeable = False
-    return out
+    skin = keys == _COLOUR_KEYS.index("skin")
+    skin.flags.writeable = False
+    return out, skin
 
 
 def _capsule_arrays(sk: _Local, j: np.ndarray) -> CapsuleArrays:
     """:func:`body_capsules` of a built skeleton ``j``, as arrays."""
     body = sk.body
+    pr = body.params
     a, b, r = _segment_arrays(sk, j)
-    rgb = _segment_rgb(body.params)
+    rgb, skin = _segment_rgb(pr)
+    seg_parts = _SEG_PARTS
+    if pr.cut in ("skirt", "long_skirt"):
+        pa, pb, prad = skirt_panels(j, pr.height_m, sk.hip_half, THIGH_SCALE * pr.leg_radius_m,
+                                    pr.cut == "long_skirt")  # fmt: skip
+        a, b, r = np.concatenate([a, pa]), np.concatenate([b, pb]), np.concatenate([r, prad])
+        rgb = np.concatenate([rgb, np.tile(np.asarray(pr.lower_rgb, dtype=np.float64),
+                                           (pa.shape[0], 1))])  # fmt: skip
+        skin = np.concatenate([skin, np.zeros(pa.shape[0], dtype=bool)])
+        seg_parts = _SEG_PARTS + ("skirt",) * pa.shape[0]
     parts = _aid_parts(sk)
     if parts is None:
-        return CapsuleArrays(a, b, r, rgb, _SEG_PARTS)
+        return CapsuleArrays(a, b, r, rgb, seg_parts, skin)
     st = body.state
     tubes = parts.tubes
     aa, bb, rr = [a, _to_map(st, tubes[:, 0:3])], [b, _to_map(st, tubes[:, 3:6])], [r, tubes[:, 6]]
@@ -201,4 +238,5 @@ def _capsule_arrays(sk: _Local, j: np.ndarray) -> CapsuleArrays:
         cols.append(np.tile(np.array(AID_RGB["tyre"], dtype=np.float64), (ring.shape[0], 1)))
     n_aid = sum(x.shape[0] for x in rr[1:])
     return CapsuleArrays(np.concatenate(aa), np.concatenate(bb), np.concatenate(rr),
-                         np.concatenate(cols), _SEG_PARTS + ("aid",) * n_aid)  # fmt: skip
+                         np.concatenate(cols), seg_parts + ("aid",) * n_aid,
+                         np.concatenate([skin, np.zeros(n_aid, dtype=bool)]))  # fmt: skip

@@ -12,6 +12,7 @@ import numpy as np
 
 from sim_adapters.sim.body.proportions import LEG_RADIUS_M, RGB, SHOULDER_WIDTH
 from sim_adapters.sim.scenario.colours import COLOURS, HAIR_COLOURS, SKIN_COLOURS
+from sim_adapters.sim.scenario.garments import laser_type
 
 if TYPE_CHECKING:
     from sim_adapters.sim.scenario.schema import PersonSpec
@@ -53,6 +54,11 @@ class BodyParams:
     glasses: bool
     lower_type: str = "trousers"
     """The lower garment's name (trousers, jeans, skirt, shorts...): how legs look to a laser."""
+    sleeves: str = "long"
+    """``long`` or ``short`` (forearms drawn in the skin colour)."""
+    cut: str = "trousers"
+    """``trousers``, ``shorts`` (shins in skin colour), ``skirt`` (a flared skirt to the knees
+    over the thighs, shins in skin colour) or ``long_skirt`` (flared to the ankles)."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -131,7 +137,9 @@ def body_params(spec: PersonSpec) -> BodyParams:
         lower_rgb=COLOURS[c.lower.colour],
         shoes_rgb=COLOURS[c.shoes_colour],
         glasses=spec.glasses,
-        lower_type=c.lower.type,
+        lower_type=laser_type(c.lower.type, c.lower.drawn_cut),
+        sleeves=c.upper.sleeve_length,
+        cut=c.lower.drawn_cut,
     )
 
 

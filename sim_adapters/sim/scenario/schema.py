@@ -24,6 +24,7 @@ from pydantic import (
 from executive.port import Capability
 from sim_adapters.sim.scenario.checks import check_scenario
 from sim_adapters.sim.scenario.colours import HAIR_COLOURS, SKIN_COLOURS, check_colour
+from sim_adapters.sim.scenario.garments import Cut, Sleeves, cut_of, sleeves_of
 from sim_adapters.sim.scenario.laser_profiles import DEFAULT_PROFILE, PROFILE_FIELDS, with_profile
 from sim_adapters.sim.scenario.shapes import box_polygon, cut_doors, polygon_area_m2
 from sim_adapters.sim.scenario.steps import Step
@@ -436,9 +437,28 @@ class GarmentSpec(Spec):
     """Free text such as ``t-shirt``, ``sweater``, ``jacket``, ``jeans``, ``skirt``."""
 
 
+class UpperGarmentSpec(GarmentSpec):
+    sleeves: Sleeves | None = None
+    """``long`` or ``short`` (forearms bare); None: from the type's words (:mod:`.garments`)."""
+
+    @property
+    def sleeve_length(self) -> str:
+        return self.sleeves if self.sleeves is not None else sleeves_of(self.type)
+
+
+class LowerGarmentSpec(GarmentSpec):
+    cut: Cut | None = None
+    """``trousers``, ``shorts`` (shins bare), ``skirt`` (flared to the knees, shins bare) or
+    ``long_skirt``; None: from the type's words (:mod:`.garments`)."""
+
+    @property
+    def drawn_cut(self) -> str:
+        return self.cut if self.cut is not None else cut_of(self.type)
+
+
 class ClothingSpec(Spec):
-    upper: GarmentSpec
-    lower: GarmentSpec
+    upper: UpperGarmentSpec
+    lower: LowerGarmentSpec
     shoes_colour: ClothingColour
 
 

@@ -73,7 +73,7 @@ _RGB_POOL_SIGMA = 32.0
 """Colour noise is pooled as uint8 around this mean with this standard deviation."""
 _KERNEL_3 = np.ones((3, 3), dtype=np.uint8)
 FOLD_DEPTH = {"torso": 0.3, "pelvis": 0.3, "upper": 0.3, "forearm": 0.3, "thigh": 0.3,
-              "shin": 0.3, "shoe": 0.08}  # fmt: skip
+              "shin": 0.3, "skirt": 0.3, "shoe": 0.08}  # fmt: skip
 """Depth of the creases per body part (the first word of ``Capsule.part``); others: none."""
 SKIN_PARTS = ("head", "neck", "hand_r", "hand_l")
 """Parts in skin colour (skin returns the IR pattern even when dark)."""
@@ -340,11 +340,12 @@ def _look(body: Body, caps: CapsuleArrays) -> _Look:
     style = face_style(body.id, pr.glasses)
     if pr.hair_rgb == pr.skin_rgb and style.hair_style != "short":  # bald
         style = replace(style, hair_style="short")
-    folds = [FOLD_DEPTH.get(part.split("_")[0], 0.0) for part in caps.parts]
+    skin = ([p in SKIN_PARTS for p in caps.parts] if caps.skin is None
+            else (caps.skin | np.isin(caps.parts, SKIN_PARTS)).tolist())  # fmt: skip
+    folds = [0.0 if bare else FOLD_DEPTH.get(part.split("_")[0], 0.0)
+             for part, bare in zip(caps.parts, skin, strict=True)]  # fmt: skip
     brightest = caps.rgb.max(axis=1).tolist()
-    absorbs = [
-        p not in SKIN_PARTS and m < DARK_ALBEDO for p, m in zip(caps.parts, brightest, strict=True)
-    ]
+    absorbs = [not bare and m < DARK_ALBEDO for bare, m in zip(skin, brightest, strict=True)]
     if style.hair_style == "long":
         folds += [0.0] * LONG_HAIR_CAPSULES
         absorbs += [max(pr.hair_rgb) < DARK_ALBEDO] * LONG_HAIR_CAPSULES
