@@ -5,7 +5,7 @@ The skill turns the head to the person's track, then takes each new frame's sigh
 within :data:`SAME_PERSON_M`) until it has ``frames`` of them; it fuses them
 (:func:`~skills.perception.camera.description.fuse_description`, with each frame's hair
 colour and, standing, height from :mod:`~skills.perception.camera.head_traits`), writes the
-perceived traits into the people model (posture, clothing and hair colours through
+perceived traits into the people model (posture, clothing colours and types, hair colour through
 :meth:`~world_model.people.PeopleModel.update`), enrols the person's face (every frame whose
 detection has a face, from the camera port's face node or from ``face_encoder`` run on the
 image, adds its encoding to the track's face set through the tracker: the set the tracker's
@@ -205,7 +205,8 @@ class DescribeGuest(PerceivingSkill):
                 f"person {target.id} seen in {desc.frames} frames{at} but nothing about them "
                 "could be made out (no posture, colours or hair agreed)"
             )
-        clothing = Clothing(upper_colour=desc.upper_colour, lower_colour=desc.lower_colour,
+        clothing = Clothing(upper_colour=desc.upper_colour, upper_type=desc.upper_type,
+                            lower_colour=desc.lower_colour, lower_type=desc.lower_type,
                             hair_colour=desc.hair_colour, glasses=desc.glasses)  # fmt: skip
         posture = Posture(desc.posture) if desc.posture is not None else None
         people.update(target.id, PersonObservation(posture=posture, clothing=clothing,

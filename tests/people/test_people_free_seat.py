@@ -114,7 +114,11 @@ def test_house_b_find_describe_and_seat_from_its_living_room() -> None:
     assert s.run(d, 30) is Status.SUCCESS, d.feedback_message
     assert (
         d.sentence == "The person is wearing a white top and black trousers, sitting on the sofa."
-    )
+    )  # a white shirt on light skin in the dim warm light: the sleeves' length is not told
+    host = s.world.people.get(fp.person.id)
+    assert host.clothing is not None  # a type, when told, is the true one (long, trousers)
+    assert host.clothing.upper_type in (None, "long-sleeved")
+    assert host.clothing.lower_type in (None, "trousers")
     fs = FindFreeSeat(s.ctx, "living_room")
     assert s.run(fs, 60) is Status.SUCCESS, fs.feedback_message
     assert [sid for sid, o in fs.occupancy.items() if o.taken] == ["sofa_north"]

@@ -116,7 +116,7 @@ def test_describe_guest_says_the_colours_and_the_sofa_and_enrols_the_face() -> N
     assert s.run(d, 30) is Status.SUCCESS, d.feedback_message
     # the host wears navy and grey and sits on the sofa's middle seat
     assert d.sentence is not None and d.sentence.startswith("Charlie is wearing a ")
-    assert "blue top" in d.sentence and "grey trousers" in d.sentence
+    assert "long-sleeved blue shirt" in d.sentence and "grey trousers" in d.sentence  # sweater
     assert d.sentence.endswith("with grey hair, sitting on the sofa.")
     track = s.world.people.by_name("Charlie")
     assert track is not None and track.clothing is not None
@@ -187,8 +187,9 @@ def test_describe_three_standing_people_hair_and_height(tmp_path: Path) -> None:
         assert desc.posture == "standing" and desc.height_m is not None
         assert abs(desc.height_m - height_m) < 0.05
         assert (said is not None and f" is {said}, " in d.sentence) or (
-            said is None and "tall" not in d.sentence and "short" not in d.sentence
-        )
+            said is None and desc.height_class not in ("tall", "short")
+            and " is tall, " not in d.sentence and " is short, " not in d.sentence
+        )  # fmt: skip
         sides.append(d.sentence.split(" is ")[0])
         track = s.world.people.get(d._track_id)
         assert track.clothing is not None and track.clothing.hair_colour == hair

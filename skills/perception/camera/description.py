@@ -11,8 +11,10 @@ frames is left out (``None``): the description says only what the robot perceive
 
 :func:`describe_sentence` words it: "Robin is tall, wearing a green top and black
 trousers, with blond hair, standing near the sofa" (an average height is not mentioned).
-The garment types are not estimated, so the words are the neutral "top" and "trousers"
-(the regions are the torso and the legs).
+The garment types (sleeve length; trousers, shorts or a skirt,
+:mod:`skills.perception.clothing`) are fused by majority like the colours, over the frames
+that decided one: "wearing a short-sleeved red shirt and blue shorts". A type not perceived
+leaves the neutral "top"; the legs are then still called "trousers".
 """
 
 from __future__ import annotations
@@ -26,6 +28,7 @@ import numpy as np
 from skills.perception.camera.head_traits import height_class
 from skills.perception.camera.percept import PersonPercept
 from skills.perception.camera.posture import BodyPosture
+from skills.perception.clothing.garment_words import garment_word
 from skills.perception.colour.colour_names import ColourName
 
 MIN_SHARE = 0.5
@@ -48,12 +51,16 @@ class PersonDescription:
     glasses: bool | None = None
     height_class: str | None = None
     height_m: float | None = None
+    upper_type: str | None = None
+    """``short-sleeved`` / ``long-sleeved`` (:mod:`skills.perception.clothing`)."""
+    lower_type: str | None = None
+    """``trousers`` / ``shorts`` / ``skirt``."""
 
     def traits(self) -> dict[str, str | bool | float]:
         """The perceived traits only, by name (for events and the world model)."""
         out: dict[str, str | bool | float] = {}
-        for key in ("posture", "upper_colour", "lower_colour", "hair_colour", "glasses",
-                    "height_class", "height_m"):  # fmt: skip
+        for key in ("posture", "upper_colour", "upper_type", "lower_colour", "lower_type",
+                    "hair_colour", "glasses", "height_class", "height_m"):  # fmt: skip
             value = getattr(self, key)
             if value is not None:
                 out[key] = value
@@ -102,6 +109,10 @@ def fuse_description(
     hair, hair_share = _vote([h for h in hair_colours if h is not None], min_frames)
     heights = [h for h in statures_m if h is not None]
     height = float(np.median(heights)) if len(heights) >= min_frames else None
+    tops = [garment_word(p.garments.upper_type, "upper") for p in percepts]
+    bottoms = [garment_word(p.garments.lower_type, "lower") for p in percepts]
+    top, top_share = _vote([t for t in tops if t is not None], min_frames)
+    bottom, bottom_share = _vote([b for b in bottoms if b is not None], min_frames)
     return PersonDescription(
         frames=len(percepts),
         posture=posture if share >= min_share else None,
@@ -110,6 +121,8 @@ def fuse_description(
         hair_colour=hair if hair_share >= min_share else None,
         height_class=height_class(height),
         height_m=None if height is None else round(height, 2),
+        upper_type=top if top_share >= min_share else None,
+        lower_type=bottom if bottom_share >= min_share else None,
     )
 
 
@@ -129,6 +142,26 @@ def side_of(bearing_rad: float, others_rad: Sequence[float]) -> str | None:
     if left == len(others_rad):
         return "on the right"
     return "in the middle" if len(others_rad) == 2 else None
+
+
+def top_phrase(desc: PersonDescription) -> str | None:
+    """ "a short-sleeved red shirt" (sleeves perceived), "a red top" (not), None without a
+    colour."""
+    if not desc.upper_colour:
+        return None
+    if desc.upper_type:
+        return f"{_article(desc.upper_type)} {desc.upper_type} {desc.upper_colour} shirt"
+    return f"{_article(desc.upper_colour)} {desc.upper_colour} top"
+
+
+def bottom_phrase(desc: PersonDescription) -> str | None:
+    """ "blue shorts", "a blue skirt", "blue trousers" (also when the type was not
+    perceived: the legs' region is read as trousers), None without a colour."""
+    if not desc.lower_colour:
+        return None
+    if desc.lower_type == "skirt":
+        return f"{_article(desc.lower_colour)} {desc.lower_colour} skirt"
+    return f"{desc.lower_colour} {desc.lower_type or 'trousers'}"
 
 
 def describe_sentence(
@@ -151,11 +184,7 @@ def describe_sentence(
         subject = (
             f"{subject} is the person {side}," if name and name.strip() else (f"The person {side}")
         )
-    clothes = []
-    if desc.upper_colour:
-        clothes.append(f"{_article(desc.upper_colour)} {desc.upper_colour} top")
-    if desc.lower_colour:
-        clothes.append(f"{desc.lower_colour} trousers")
+    clothes = [c for c in (top_phrase(desc), bottom_phrase(desc)) if c]
     parts = []
     if desc.height_class in ("tall", "short"):
         parts.append(desc.height_class)

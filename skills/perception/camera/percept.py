@@ -5,8 +5,10 @@ For each detection of a :class:`~executive.port.CameraFrame`: seed 001's certain
 test, position (RGB-D centre, else seed 000's 2D-only estimate), orientation (the 3D shoulder
 line with depth, else seed 000's continuous estimate; and seed 001's four-way class, all in
 the map frame), body and
-hand posture, and the shirt and trouser colours under a per-frame colour-constancy
-correction. Nothing here is tracked over time: re-identification, waving
+hand posture, the shirt and trouser colours under a per-frame colour-constancy
+correction, and the clothing type (sleeve length, trousers / shorts / skirt:
+:mod:`skills.perception.clothing`; the colour of shorts or a skirt is named from the thighs).
+Nothing here is tracked over time: re-identification, waving
 (:class:`~skills.perception.camera.hand_posture.WaveDetector`) and fusion belong to whoever keeps
 people across frames.
 """
@@ -39,6 +41,7 @@ from skills.perception.camera.position2d import (
     shipped_calibration,
 )
 from skills.perception.camera.posture import BodyPosture, body_posture
+from skills.perception.clothing.clothing_type import NOT_SEEN, ClothingType, clothing_type
 from skills.perception.colour.clothing_colour import region_colour
 from skills.perception.colour.clothing_regions import clothing_regions
 from skills.perception.colour.colour_constancy import corrected, correction_gain, unsaturated
@@ -94,6 +97,11 @@ class PersonPercept:
     lower_colour: ColourName | None
     face: Face | None = None
     """The face found in this detection's head box, with its encoding (None: none)."""
+    garments: ClothingType = NOT_SEEN
+    """Sleeve length and bottom type (:mod:`skills.perception.clothing`; unknown without
+    colours). One frame's guess: not put into :meth:`observation` (the tracker would keep
+    any one frame's mistake); :class:`~skills.people.describe_guest.DescribeGuest` fuses
+    several frames' and writes the result into the people model."""
 
     def observation(self, source: str = "camera") -> PersonObservation | None:
         """This percept as a world-model observation (``None`` without a position)."""
@@ -199,12 +207,17 @@ def perceive_frame(
             heading = heading_in_map(continuous_relative_rad(kp), los)
             heading_source = "seed_000"
         upper = lower = None
+        garments = NOT_SEEN
         if gain is not None:
             shirt, trousers = clothing_regions(
                 kp, (h, w), frame.depth_m, part_depths_m=body.optical_m[:, 2]
             )
             if shirt.size:
                 upper = region_colour(corrected(unsaturated(flat_rgb[shirt]), gain))
+            garments = clothing_type(kp, frame.rgb, frame.depth_m, shirt_px=shirt,
+                                     part_depths_m=body.optical_m[:, 2], gain=gain)  # fmt: skip
+            if garments.lower_type in ("shorts", "skirt") and garments.thighs.size:
+                trousers = garments.thighs  # the shins are skin: name the cloth over the thighs
             if trousers.size:
                 lower = region_colour(
                     corrected(unsaturated(flat_rgb[trousers]), gain), unlike=upper
@@ -234,6 +247,7 @@ def perceive_frame(
                 upper_colour=upper,
                 lower_colour=lower,
                 face=face,
+                garments=garments,
             )
         )
     return out
