@@ -22,11 +22,12 @@ from benchmarks._perception_data import Sample, person_samples
 from benchmarks.common import Figure
 from benchmarks.perception_posture import nearest
 from sim_adapters.sim.body import Posture
-from skills.perception.camera.percept import perceive_frame
+from skills.perception.camera.percept import PerceptionConfig, perceive_frame
 
 SEED = 9201
 TUNE_SEED = 9101
 GOAL = 0.90
+_CONFIG = PerceptionConfig(garments=True)
 _BANDS = ((0.5, 1.5), (1.5, 2.5), (2.5, 3.5), (3.5, 5.01))
 
 
@@ -43,7 +44,7 @@ def score(seed: int) -> dict[str, object]:
     """The figures of one seed's set (see the module)."""
     got: list[tuple[str, str, str, float, str]] = []  # (garment, truth, guess, distance, room)
     for s in samples(seed):
-        p = nearest(perceive_frame(s.frame), s.body.state.x_m, s.body.state.y_m)
+        p = nearest(perceive_frame(s.frame, _CONFIG), s.body.state.x_m, s.body.state.y_m)
         top, bottom = _truth(s)
         guess = ("unknown", "unknown") if p is None else (p.garments.sleeves.kind,
                                                           p.garments.bottom.kind)  # fmt: skip

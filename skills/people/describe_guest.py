@@ -104,7 +104,7 @@ class DescribeGuest(PerceivingSkill):
         name: str = "Describe the guest",
         timeout_s: float = 20.0,
     ) -> None:
-        perception = None if face_encoder is None else PerceptionConfig(face_encoder=face_encoder)
+        perception = PerceptionConfig(face_encoder=face_encoder, garments=True)
         super().__init__(name, ctx, timeout_s, perception)
         if frames < MIN_FRAMES:
             raise ValueError(f"DescribeGuest: frames must be >= {MIN_FRAMES}, got {frames}")

@@ -147,7 +147,7 @@ def sim_people() -> list[object]:
     ]  # fmt: skip
     frames = [shoot(sensor, bodies, (0.5, 3.0, 0.0), tilt_rad=-0.12, t_s=0.1 * (k + 1))
               for k in range(3)]  # fmt: skip
-    keep = PerceptionConfig(keep_flat=True)  # a row of five still people reads as flat
+    keep = PerceptionConfig(keep_flat=True, garments=True)  # a row of five reads as flat
     return [(b, [perceive_frame(f, keep) for f in frames]) for b in bodies]
 
 

@@ -6,8 +6,9 @@ test, position (RGB-D centre, else seed 000's 2D-only estimate), orientation (th
 line with depth, else seed 000's continuous estimate; and seed 001's four-way class, all in
 the map frame), body and
 hand posture, the shirt and trouser colours under a per-frame colour-constancy
-correction, and the clothing type (sleeve length, trousers / shorts / skirt:
-:mod:`skills.perception.clothing`; the colour of shorts or a skirt is named from the thighs).
+correction, and (``PerceptionConfig.garments``) the clothing type (sleeve length, trousers /
+shorts / skirt: :mod:`skills.perception.clothing`; the colour of shorts or a skirt is then
+named from the thighs).
 Nothing here is tracked over time: re-identification, waving
 (:class:`~skills.perception.camera.hand_posture.WaveDetector`) and fusion belong to whoever keeps
 people across frames.
@@ -64,6 +65,9 @@ class PerceptionConfig:
     colours: bool = True
     face_encoder: FaceEncoder | None = None
     """Run on the image when the camera port delivers no faces (None: no faces then)."""
+    garments: bool = False
+    """Tell sleeve length and bottom type (about 1 CPU ms per person: off for the every-frame
+    tracking, on where a description is gathered, as :class:`DescribeGuest` does)."""
 
 
 @dataclass(frozen=True, slots=True, eq=False)
@@ -214,8 +218,9 @@ def perceive_frame(
             )
             if shirt.size:
                 upper = region_colour(corrected(unsaturated(flat_rgb[shirt]), gain))
-            garments = clothing_type(kp, frame.rgb, frame.depth_m, shirt_px=shirt,
-                                     part_depths_m=body.optical_m[:, 2], gain=gain)  # fmt: skip
+            if cfg.garments:
+                garments = clothing_type(kp, frame.rgb, frame.depth_m, shirt_px=shirt,
+                                         part_depths_m=body.optical_m[:, 2], gain=gain)  # fmt: skip
             if garments.lower_type in ("shorts", "skirt") and garments.thighs.size:
                 trousers = garments.thighs  # the shins are skin: name the cloth over the thighs
             if trousers.size:
