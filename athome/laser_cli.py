@@ -84,10 +84,6 @@ def train_cnn(data_dir: Path, out_dir: Path, seed: int, command: str) -> dict[st
     return model.meta
 
 
-AID_NEGATIVE_SHARE = 0.1
-"""Share of the walking-aid training set's no-person origins used (seeded)."""
-
-
 def train_aids(data_dir: Path, out_dir: Path, seed: int, command: str) -> dict[str, Any]:
     """Train and write the walking-aid tree (simulated aid scans plus the real training
     files); the metadata written beside it (``laser_aid_models.json``)."""
@@ -99,12 +95,12 @@ def train_aids(data_dir: Path, out_dir: Path, seed: int, command: str) -> dict[s
     t0 = time.perf_counter()
     x, y = aid_samples(aid_set(*AID_TRAIN), read_files(data_dir, TRAIN_FILES))
     rng = np.random.default_rng(seed)
-    keep = (y != CLASSES.index("no person")) | (rng.random(y.shape[0]) < AID_NEGATIVE_SHARE)
+    keep = (y != CLASSES.index("no person")) | (rng.random(y.shape[0]) < NEGATIVE_SHARE)
     tree = fit_aid_tree(x[keep], y[keep], n_estimators=N_ESTIMATORS, max_depth=MAX_DEPTH,
                         seed=seed)  # fmt: skip
     meta: dict[str, Any] = {
         "command": command, "seed": seed, "n_estimators": N_ESTIMATORS,
-        "max_depth": MAX_DEPTH, "negative_share": AID_NEGATIVE_SHARE,
+        "max_depth": MAX_DEPTH, "negative_share": NEGATIVE_SHARE,
         "sim_train (sequences, scans each, seed)": list(AID_TRAIN),
         "sim_test (never trained on)": list(AID_TEST),
         "real_train_files": [f"{b}:{t}" for b, t in TRAIN_FILES],
