@@ -116,6 +116,17 @@ class TaskContext:
 
 
 @dataclass(frozen=True)
+class ScenarioNeeds:
+    """What a scenario must hold for a task to be scored on it (``athome eval`` checks it
+    before any trial runs): at least ``roles[role]`` people of each role, the named
+    ``locations`` and ``rooms`` of the map."""
+
+    roles: tuple[tuple[str, int], ...] = ()
+    locations: tuple[str, ...] = ()
+    rooms: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True)
 class TaskDefinition:
     """A task as registered under the ``athome.tasks`` entry point group."""
 
@@ -129,6 +140,8 @@ class TaskDefinition:
     """The task's run-time parameters (see :mod:`executive.params`); None: it takes none."""
     vocabulary: Callable[[str], TrialVocabulary] | None = None
     """rules -> the lists randomised trials draw people from (None: trials run as written)."""
+    scenario_needs: Callable[[str, TaskParams | None], ScenarioNeeds] | None = None
+    """(rules, the trial's parameters) -> what a scenario must hold (None: anything goes)."""
 
     @property
     def default_rules(self) -> str:

@@ -52,6 +52,7 @@ def check(config: CampaignConfig) -> tuple[Any, str, Any]:
     Builds the first trial's session once, so a bad scenario file fails here, before any
     worker starts."""
     from executive.adapter import ScenarioError, adapter_options, honour_trial
+    from executive.params import ParamsError
     from executive.registry import RegistryError, load_adapter, load_task
     from executive.scoring import ScoreSheetError
 
@@ -83,10 +84,53 @@ def check(config: CampaignConfig) -> tuple[Any, str, Any]:
         session, rules, _ = honour_trial(
             task, factory, options, session, rules_given=config.rules is not None
         )
-        session.close()
-    except (ScenarioError, RegistryError, ScoreSheetError) as exc:
+        try:
+            _check_needs(task, rules, session, config)
+        finally:
+            session.close()
+    except (ScenarioError, RegistryError, ScoreSheetError, ParamsError) as exc:
         raise CampaignError(str(exc)) from None
     return task, rules, task.score_sheet(rules)
+
+
+def _check_needs(task: Any, rules: str, session: Any, config: CampaignConfig) -> None:
+    """CampaignError naming the scenario file and what it lacks of the task's
+    ``scenario_needs`` (people by role, named locations, rooms)."""
+    from executive.params import validate_params
+    from world_model.places import UnknownPlace
+
+    if task.scenario_needs is None:
+        return
+    from_scenario = getattr(session, "task_params", None)
+    params = validate_params(
+        task,
+        from_scenario() if callable(from_scenario) else None,
+        config.params,
+        sources=("the scenario's trial.params", "--param"),
+    )
+    needs = task.scenario_needs(rules, params)
+    scenario = getattr(session, "scenario", None)
+    people = getattr(scenario, "people", ())
+    missing = []
+    for role, n in needs.roles:
+        have = sum(1 for q in people if q.role == role)
+        if have < n:
+            missing.append(f"{n} {role}{'s' if n > 1 else ''} (has {have})")
+    semantic = session.semantic_map()
+    for kind, names, look in (
+        ("location", needs.locations, semantic.location),
+        ("room", needs.rooms, semantic.room),
+    ):
+        for name in names:
+            try:
+                look(name)
+            except (UnknownPlace, KeyError):
+                missing.append(f"{kind} {name!r}")
+    if missing:
+        where = config.scenario or task.default_scenario
+        raise CampaignError(
+            f"{where}: scenario lacks what {task.name} {rules} needs: {', '.join(missing)}"
+        )
 
 
 def rerun_line(config: CampaignConfig, seed: int, record: str | None = None) -> str:

@@ -8,8 +8,9 @@ One tree per rulebook year (:mod:`tasks.receptionist.trees`), scored by that yea
 from __future__ import annotations
 
 from executive.adapter import TrialVocabulary
+from executive.params import TaskParams
 from executive.scoring import ScoreSheet
-from executive.task import TaskDefinition
+from executive.task import ScenarioNeeds, TaskDefinition
 from tasks.receptionist.params import ReceptionistParams
 from tasks.receptionist.trees import build
 from tasks.receptionist.vocabulary import DRINKS, INTERESTS, NAMES
@@ -32,6 +33,20 @@ def trial_vocabulary(rules: str) -> TrialVocabulary:
     )
 
 
+def scenario_needs(rules: str, params: TaskParams | None) -> ScenarioNeeds:
+    """A host, ``guests`` guests and the places the parameters name (2025: the beverage
+    table too)."""
+    p = params if isinstance(params, ReceptionistParams) else ReceptionistParams()
+    places = [p.wait_spot, p.door_spot, p.living_room, p.exit_spot]
+    if rules == "2025":
+        places.append(p.beverage_spot)
+    return ScenarioNeeds(
+        roles=(("host", 1), ("guest", p.guests)),
+        locations=tuple(dict.fromkeys(places)),
+        rooms=(p.room,),
+    )
+
+
 TASK = TaskDefinition(
     name="receptionist",
     title="Receptionist",
@@ -41,4 +56,5 @@ TASK = TaskDefinition(
     score_sheet=score_sheet,
     params=ReceptionistParams,
     vocabulary=trial_vocabulary,
+    scenario_needs=scenario_needs,
 )
