@@ -22,10 +22,12 @@ from skills.perception.camera.coco import (
 from skills.perception.colour.clothing_colour import dominant_hsv, region_colour
 from skills.perception.colour.clothing_regions import clothing_regions
 from skills.perception.colour.colour_constancy import (
+    ROOM_REFLECTANCE,
     SCENE_REFLECTANCE,
     corrected,
     correction_gain,
     illuminant,
+    people_boxes_px,
 )
 from skills.perception.colour.colour_names import BASIC_COLOURS, basic_name, fine_name, name_colour
 
@@ -109,6 +111,38 @@ def test_without_the_room_prior_a_white_shirt_turns_blue() -> None:
     assert plain[2] > plain[0] * 1.08  # blue cast without the prior
     fixed = corrected(white, correction_gain(img, p=1.0, target=0.5))[0]
     assert fixed[2] == pytest.approx(fixed[0], rel=0.03)
+
+
+def test_people_boxes_cover_their_keypoints_padded() -> None:
+    kp = np.zeros((2, 18, 3))
+    kp[0, :3] = [[100, 50, 0.9], [120, 90, 0.8], [110, 150, 0.5]]  # 100 px tall
+    kp[0, 3] = [300, 10, 0.0]  # not seen: left out
+    boxes = people_boxes_px(kp)
+    assert boxes[0] == pytest.approx([75.0, 25.0, 145.0, 200.0])  # 0.25 h each side, 0.5 h below
+    assert boxes[1] == pytest.approx([0.0, 0.0, 0.0, 0.0])  # nobody seen: an empty box
+
+
+def test_the_room_estimate_leaves_the_people_out() -> None:
+    """A blue-clad person filling a third of a frame under a warm light: the whole frame's
+    estimate turns blue (so the correction would turn the room yellow), the estimate without
+    the person's box reads the room's light (with its prior: the true cast)."""
+    rng = np.random.default_rng(2)
+    room = np.asarray(ROOM_REFLECTANCE)
+    albedo = rng.uniform(0.1, 0.9, size=(240, 320, 3)) * room
+    albedo[60:240, 100:210] = [0.05, 0.1, 0.8]  # the blue shirt and trousers
+    cast = np.array([1.25, 1.0, 0.7])
+    img = np.clip(albedo * cast * 0.8 * 255, 0, 255).astype(np.uint8)
+    kp = np.zeros((1, 18, 3))
+    kp[0, :2] = [[155, 80, 0.9], [155, 200, 0.9]]  # 120 px tall: box x 95-215, y 50-260
+    kp[0, 2:4] = [[125, 90, 0.9], [185, 90, 0.9]]
+    whole = correction_gain(img)
+    rooms = correction_gain(img, exclude_px=people_boxes_px(kp))
+    want = 1.0 / cast
+    assert (rooms / rooms[1]) == pytest.approx(want / want[1], rel=0.04)
+    assert (whole[2] / whole[1]) < 0.9 * (want[2] / want[1])  # the blue clothes took the blue
+    # Boxes over (nearly) the whole frame: the whole frame is used.
+    full = np.array([[-10.0, -10.0, 400.0, 300.0]])
+    assert illuminant(img, 2.0, full) == pytest.approx(illuminant(img, 2.0))
 
 
 def person() -> np.ndarray:

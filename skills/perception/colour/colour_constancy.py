@@ -13,6 +13,14 @@ and furniture average warmer than grey, so the estimate is too red and not blue 
 white shirt came out light blue after the correction (in every warm room). The estimate is
 divided by :data:`SCENE_REFLECTANCE`, the mean log bias of the estimate against the true light
 measured on simulator frames of a seed no benchmark uses (a known-bias grey-world).
+
+The people in the frame can be left out of the estimate (``exclude_px``, boxes from
+:func:`people_boxes_px`): the room's walls, floor and furniture are what the assumption is
+about, and a person close to the camera fills much of the frame with the colours of their
+clothes (a blue shirt filling a third of the picture turned the estimate blue, and a light
+pink garment light orange after the correction). The pipeline does not use it yet: the colour
+names' thresholds were set under the whole-frame estimate, and with the better estimate alone
+the worst room fell on the benchmark's seed (docs/perception.md).
 """
 
 from __future__ import annotations
@@ -22,32 +30,76 @@ import math
 import numpy as np
 
 DEFAULT_P = 4.0
-"""Minkowski norm of the illuminant estimate (between grey-world and white-patch)."""
+"""Minkowski norm of the illuminant estimate over the whole frame (between grey-world and
+white-patch)."""
+ROOM_P = 2.0
+"""Minkowski norm of the estimate with the people left out (the lower error of p = 1, 2, 4, 8
+on seeds 7301 and 4301: rms log error of the B/G gain 0.007, 0.005, 0.007, 0.013)."""
 DEFAULT_TARGET = 0.62
 """Level [0, 1] the estimated illuminant is mapped to."""
 SCENE_REFLECTANCE = (1.045, 1.0, 0.930)
-"""Relative (R, G, B) the shades-of-grey estimate reads for a neutral light in a furnished room
-(the room's mean reflectance colour, green = 1): measured as the mean log ratio of estimate to
-true light over 99 simulator frames (seed 7301, 10 lights; rms log error of the B/G gain
-0.085 -> 0.043, of R/G 0.052 -> 0.028)."""
+"""Relative (R, G, B) the whole frame's shades-of-grey estimate reads for a neutral light in a
+furnished room (the room's mean reflectance colour, green = 1): measured as the mean log ratio
+of estimate to true light over 99 simulator frames (seed 7301, 10 lights; rms log error of the
+B/G gain 0.085 -> 0.043, of R/G 0.052 -> 0.028)."""
+ROOM_REFLECTANCE = (1.031, 1.0, 0.934)
+"""The same for the estimate with the people left out (:data:`ROOM_P`): over 600 simulator
+frames (seeds 7301 and 4301, 20 lights; no benchmark uses them). The rms log error of the B/G
+gain about the bias: 0.031 over the whole frame (p = 4), 0.004 with the people left out; of
+R/G 0.030 -> 0.015."""
+PERSON_PAD = 0.25
+"""A person's box is their keypoints' box widened by this share of its height on each side
+and at the top (hair, hands, a shoulder whose keypoint was missed), and by half of it below
+(feet, a seated person's legs)."""
 SATURATED = 250
 """A channel at or above this level (of 255) is taken as saturated by the sensor."""
 _STRIDE = 4
 """Every fourth row and column is enough for the estimate (a sixteenth of the pixels)."""
 
 
-def illuminant(rgb: np.ndarray, p: float = DEFAULT_P) -> np.ndarray:
-    """The estimated illuminant colour (3,) in [0, 1] of an (H, W, 3) uint8 RGB image."""
+def people_boxes_px(keypoints: np.ndarray) -> np.ndarray:
+    """Boxes ``(P, 4)`` (x0, y0, x1, y1) [px] around the detections ``(P, 18, 3)`` (u, v,
+    confidence; confidence 0 = not seen), padded by :data:`PERSON_PAD`; a detection without
+    any keypoint gets an empty box."""
+    kp = np.asarray(keypoints, dtype=np.float64).reshape(-1, 18, 3)
+    seen = kp[:, :, 2] > 0
+    big = np.where(seen, 0.0, np.inf)
+    u0, u1 = np.min(kp[:, :, 0] + big, axis=1), np.max(kp[:, :, 0] - big, axis=1)
+    v0, v1 = np.min(kp[:, :, 1] + big, axis=1), np.max(kp[:, :, 1] - big, axis=1)
+    pad = PERSON_PAD * np.maximum(v1 - v0, 20.0)
+    boxes = np.stack([u0 - pad, v0 - pad, u1 + pad, v1 + 2.0 * pad], axis=1)
+    boxes[~seen.any(axis=1)] = 0.0
+    return boxes
+
+
+def illuminant(
+    rgb: np.ndarray, p: float = DEFAULT_P, exclude_px: np.ndarray | None = None
+) -> np.ndarray:
+    """The estimated illuminant colour (3,) in [0, 1] of an (H, W, 3) uint8 RGB image,
+    leaving out the boxes ``exclude_px`` ``(N, 4)`` (x0, y0, x1, y1) [px] (the people,
+    :func:`people_boxes_px`) unless they cover nearly all of it."""
     if rgb.ndim != 3 or rgb.shape[2] != 3 or rgb.size == 0:
         raise ValueError(f"image must be a non-empty (H, W, 3) array, got shape {rgb.shape}")
-    sub = rgb[::_STRIDE, ::_STRIDE].reshape(-1, 3)
+    grid = rgb[::_STRIDE, ::_STRIDE]
+    sub = grid.reshape(-1, 3)
+    if exclude_px is not None and len(exclude_px):
+        keep_px = np.ones(grid.shape[:2], dtype=bool)
+        for x0, y0, x1, y1 in np.asarray(exclude_px, dtype=np.float64).tolist():
+            c0, r0 = max(0, math.ceil(x0 / _STRIDE)), max(0, math.ceil(y0 / _STRIDE))
+            c1, r1 = math.floor(x1 / _STRIDE) + 1, math.floor(y1 / _STRIDE) + 1
+            if c1 > c0 and r1 > r0:
+                keep_px[r0:r1, c0:c1] = False
+        if np.count_nonzero(keep_px) >= 0.1 * keep_px.size:
+            sub = grid[keep_px]
     r, g, b = sub[:, 0], sub[:, 1], sub[:, 2]
     total = r.astype(np.int16) + g + b
     keep = (_channel_max(sub) < 254) & (total > 30)
     px = sub[keep].astype(np.float32) * np.float32(1.0 / 255.0)
     if px.shape[0] < 16:
         return np.full(3, 0.5, dtype=np.float32)
-    if p == 4.0:  # the default: two squarings are much faster than a general power
+    if p == 2.0:  # the room estimate's: a squaring is much faster than a general power
+        est = np.sqrt(np.mean(px * px, axis=0))
+    elif p == 4.0:  # the whole frame's default
         sq = px * px
         est = np.sqrt(np.sqrt(np.mean(sq * sq, axis=0)))
     else:
@@ -56,11 +108,20 @@ def illuminant(rgb: np.ndarray, p: float = DEFAULT_P) -> np.ndarray:
 
 
 def correction_gain(
-    rgb: np.ndarray, p: float = DEFAULT_P, target: float = DEFAULT_TARGET
+    rgb: np.ndarray,
+    p: float | None = None,
+    target: float = DEFAULT_TARGET,
+    exclude_px: np.ndarray | None = None,
 ) -> np.ndarray:
-    """Per-channel gains (3,) that map the frame's estimated illuminant to grey ``target``."""
-    prior = np.asarray(SCENE_REFLECTANCE, dtype=np.float32)
-    return (target / (illuminant(rgb, p) / prior)).astype(np.float32)
+    """Per-channel gains (3,) that map the frame's estimated illuminant to grey ``target``:
+    over the whole frame (``p`` default :data:`DEFAULT_P`, prior :data:`SCENE_REFLECTANCE`),
+    or without the boxes ``exclude_px`` (the people, :func:`people_boxes_px`; ``p`` default
+    :data:`ROOM_P`, prior :data:`ROOM_REFLECTANCE`)."""
+    room = exclude_px is not None
+    if p is None:
+        p = ROOM_P if room else DEFAULT_P
+    prior = np.asarray(ROOM_REFLECTANCE if room else SCENE_REFLECTANCE, dtype=np.float32)
+    return (target / (illuminant(rgb, p, exclude_px) / prior)).astype(np.float32)
 
 
 CLIPPED_LEVEL = 230
