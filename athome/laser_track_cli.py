@@ -48,7 +48,10 @@ def register_eval(subparsers: Any) -> None:
 
 
 def track_rows(scans: list, kind: str = TRACK_KIND) -> list[tuple[int, int, float, float]]:
-    """``(stamp_ns, track_id, x_m, y_m)`` of every reported track of every scan, in order."""
+    """``(stamp_ns, track_id, x_m, y_m)`` of every reported track of every scan, in order.
+
+    A stamp going backwards (a bag out of order) starts a new tracker; its ids are shifted
+    past every id reported so far, so one CSV never gives two people the same id."""
     from skills.perception.laser.laser_legs import detect_legs, load_leg_model
     from skills.perception.laser.laser_people import pair_legs
     from skills.perception.laser.laser_tracker import LaserTracker
@@ -57,9 +60,11 @@ def track_rows(scans: list, kind: str = TRACK_KIND) -> list[tuple[int, int, floa
     tracker = LaserTracker()
     rows: list[tuple[int, int, float, float]] = []
     last = None
+    offset = top = 0  # ids of the current tracker are shifted by offset; top: largest so far
     for sc in scans:
         if last is not None and sc.stamp_s < last:  # a bag out of order: start over
             tracker = LaserTracker()
+            offset = top
         last = sc.stamp_s
         xy, score = detect_legs(sc.ranges_m, sc.angles_rad(), sc.range_min_m, sc.range_max_m,
                                 model, kind)  # fmt: skip
@@ -67,8 +72,9 @@ def track_rows(scans: list, kind: str = TRACK_KIND) -> list[tuple[int, int, floa
         people = pair_legs(xy[legs], score[legs])
         rep = tracker.step(sc.stamp_s, people.xy_m, people.scores)
         stamp_ns = round(sc.stamp_s * 1e9)
-        rows += [(stamp_ns, int(i), float(p[0]), float(p[1]))
+        rows += [(stamp_ns, offset + int(i), float(p[0]), float(p[1]))
                  for i, p in zip(rep.ids, rep.xy_m, strict=True)]  # fmt: skip
+        top = max(top, offset + max((int(i) for i in rep.ids), default=0))
     return rows
 
 

@@ -63,10 +63,18 @@ def test_tiny_walking_aid_tree_trains_saves_and_detects(tmp_path: Path) -> None:
     back = AidTree.load(tmp_path)
     lab, sc = back.classify(x)
     assert np.array_equal(lab, tree.classify(x)[0]) and sc.shape == lab.shape
-    # on its own training scans the tiny tree finds some people
+    # on its own training scans the tiny tree finds the person (within 0.5 m of the true
+    # centre) in most of them (22 of 36 when written), and nothing in an empty scan
+    found = 0
+    for one in sim:
+        s = one.scan
+        h = detect_people(s.ranges_m, s.angles_rad(), s.range_min_m, s.range_max_m, back)
+        assert h.xy_m.ndim == 2 and h.xy_m.shape[1] == 2
+        found += bool(np.any(np.hypot(*(h.xy_m - np.asarray(one.centre_m)).T) < 0.5))
+    assert found >= 18, found
     s = sim[0].scan
-    h = detect_people(s.ranges_m, s.angles_rad(), s.range_min_m, s.range_max_m, back)
-    assert h.xy_m.shape[1] == 2
+    empty = np.full_like(s.ranges_m, np.inf)
+    assert len(detect_people(empty, s.angles_rad(), s.range_min_m, s.range_max_m, back).xy_m) == 0
     fig = walking_aid_figure(back, sim)
     assert 0.0 <= fig["value"] <= 1.0 and fig["test_scans"] == 36
     rows = fig["confusion_rows_true_cols_predicted"]

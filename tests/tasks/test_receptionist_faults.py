@@ -65,6 +65,9 @@ def test_camera_dropouts_do_not_stop_the_task() -> None:
 
 def test_laser_bursts_of_nan_and_zero_ranges_do_not_stop_the_task() -> None:
     t = faulty("laser_bursts", "2024", seed=2)
+    bursts = t.events("fault", fault="laser_bursts")
+    assert len(bursts) >= 1  # a burst really spoilt scans the robot read
+    assert all(e.data["nan_beams"] + e.data["zero_beams"] > 0 for e in bursts)
     t.assert_scored("guide_to_group", times=2)
     t.assert_scored("offer_seat", times=2)
     t.assert_scored("introduce", times=2)

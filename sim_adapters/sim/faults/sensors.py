@@ -12,6 +12,7 @@ from typing import TYPE_CHECKING, Generic, TypeVar
 
 import numpy as np
 
+from executive.events import FAULT
 from executive.port import LaserScan
 from sim_adapters.sim.faults.plan import LaserBurst
 
@@ -48,7 +49,9 @@ class FrozenFrames(Generic[R]):
 class BurstyLaser:
     """``laser_bursts``: inside a burst, one contiguous arc of each scan's beams reads NaN,
     0 or a mix of both (the arc is drawn per scan from the burst's entropy and the stamp, so
-    it does not depend on how often the laser is read)."""
+    it does not depend on how often the laser is read). The first spoilt scan of each burst
+    is a ``fault`` event (``fault: laser_bursts``, the burst's index, how many beams read NaN
+    and 0), so a test can see a burst really reached the laser."""
 
     def __init__(self, inner: SimSensor[LaserScan], bursts: tuple[LaserBurst, ...]) -> None:
         self.inner = inner
@@ -56,13 +59,23 @@ class BurstyLaser:
         self._bursts = bursts
         self._starts = [b.start_s for b in bursts]
         self._ends = [b.end_s for b in bursts]
+        self._reported: set[int] = set()
 
     def capture(self, world: SimWorld, t_s: float) -> LaserScan:
         scan = self.inner.capture(world, t_s)
         i = _window_at(self._starts, self._ends, t_s)
         if i is None:
             return scan
-        return spoil(scan, self._bursts[i], t_s)
+        spoilt = spoil(scan, self._bursts[i], t_s)
+        if i not in self._reported:
+            self._reported.add(i)
+            r = spoilt.ranges_m
+            world.emit(
+                FAULT,
+                {"fault": "laser_bursts", "burst": i, "nan_beams": int(np.isnan(r).sum()),
+                 "zero_beams": int((r == 0.0).sum())},
+            )  # fmt: skip
+        return spoilt
 
 
 def spoil(scan: LaserScan, burst: LaserBurst, t_s: float) -> LaserScan:
