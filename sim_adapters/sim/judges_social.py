@@ -119,11 +119,12 @@ class NotAcknowledging(Judge):
 
 
 class IntroducedWrong(Judge):
-    """The robot introduced the wrong persons: a statement "[<name>,] this is <name2>" (the
-    cue, at the start of the sentence or after the addressed name) said while looking at the
-    person introduced (introducing them to themselves), at someone who is not the addressed
-    <name>, or at someone who is neither host nor guest (once per pair of introduced and
-    looked-at person). A greeting ("Nice to meet you, Angel") is no introduction."""
+    """The robot introduced the wrong persons: a statement "<name>, this is <name2>" (the cue
+    at the start of the sentence or after the addressed name) said while looking at someone
+    who is neither <name> (the listener) nor <name2> (the person introduced, whom looking at
+    identifies), or, "[<name>,] this is <name2>", at someone who is neither host nor guest
+    (once per pair of introduced and looked-at person). A greeting ("Nice to meet you,
+    Angel") is no introduction."""
 
     class Params(JudgeParams):
         cues: list[str] = Field(default_factory=lambda: ["this is"], min_length=1)
@@ -146,10 +147,9 @@ class IntroducedWrong(Judge):
             introduced = [q for q in people if referee_heard(tail, str(q.spec.name))]
             addressed = [q for q in people if referee_heard(head, str(q.spec.name))]
             for who in introduced:
-                wrong = (
-                    seen.id == who.id
-                    or (addressed and seen.id not in {q.id for q in addressed})
-                    or seen.spec.role not in ("host", "guest")
+                named = {q.id for q in addressed} | {who.id}
+                wrong = seen.spec.role not in ("host", "guest") or (
+                    bool(addressed) and seen.id not in named
                 )
                 if wrong and (who.id, seen.id) not in self._seen:
                     self._seen.add((who.id, seen.id))

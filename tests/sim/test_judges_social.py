@@ -97,20 +97,22 @@ def test_a_guest_met_and_never_looked_at_while_speaking_is_not_acknowledged() ->
     assert len(_run(away, truth, 6.0)) == 1
 
 
-def test_introducing_a_person_to_themselves_or_to_the_wrong_listener_is_penalised() -> None:
+def test_introducing_while_looking_at_someone_neither_named_is_penalised() -> None:
     host = person("h", "John", 2.0, 0.0, role="host")
     guest = person("g1", "Angel", 0.0, 2.0)
-    truth = Truth(people=[host, guest])
+    other = person("g2", "Robin", -2.0, 0.0)
+    passer = person("p", "Skyler", 0.0, -2.0, role="passive")
+    truth = Truth(people=[host, guest, other, passer])
     judge = IntroducedWrong(IntroducedWrong.Params(), None)
     assert judge.on_robot_said(truth, "John, this is Angel. Angel likes cola.") is None
+    assert judge.on_robot_said(truth, "Angel, this is John.") is None  # looks at John: identifies
     assert judge.on_robot_said(truth, "What is your name?") is None
     truth.head.pan_rad = 1.5708  # looking at the guest
     assert judge.on_robot_said(truth, "Nice to meet you, Angel. Please follow me.") is None
-    truth.head.pan_rad = 0.0
-    assert judge.on_robot_said(truth, "Angel, this is John.") is not None  # looks at John
-    truth.head.pan_rad = 1.5708  # now looking at the guest
-    assert judge.on_robot_said(truth, "This is Angel. Angel likes cola.") is not None
-    assert judge.on_robot_said(truth, "Angel, this is John. John likes tea.") is None
+    assert judge.on_robot_said(truth, "Robin, this is John. John likes tea.") is not None
+    truth.head.pan_rad = -1.5708  # looking at a passer-by
+    assert judge.on_robot_said(truth, "This is Angel.") is not None
+    assert judge.on_robot_said(truth, "This is Angel.") is None  # once per pair
 
 
 def test_a_shared_interest_is_judged_against_the_true_interests() -> None:
