@@ -5,7 +5,8 @@ costmap (the target's own proxemic layer left out, everyone else's kept), the pe
 the people model. While the robot drives, the goal is recomputed whenever the person has
 moved more than ``replan_moved_m`` or turned more than ``replan_turned_rad`` since it was
 chosen (checked every ``check_period_s``). The skill ends facing the person, or fails with
-the reason no goal is admissible.
+the reason no goal is admissible, or the driving fails, or the robot has made no progress
+for ``stall_s`` (:class:`~skills.driving.StallWatch`).
 """
 
 from __future__ import annotations
@@ -17,7 +18,7 @@ from executive import events
 from executive.port import Capability, Pose2D
 from executive.skill import ExecutionResult, SkillBehaviour
 from executive.task import TaskContext
-from skills.driving import SocialDriver
+from skills.driving import NAV_STALL_S, SocialDriver, StallWatch
 from skills.navigate import PersonRef, describe, find_person
 from skills.navigation.approach import DEFAULT, ApproachGoal, ApproachWeights, choose_goal
 from skills.navigation.people_view import person_state
@@ -41,8 +42,10 @@ class ApproachSocially(SkillBehaviour):
         check_period_s: float = 1.0,
         replan_moved_m: float = 0.3,
         replan_turned_rad: float = 0.5,
+        stall_s: float = NAV_STALL_S,
     ) -> None:
         super().__init__(name or f"Approach {describe(person)}", ctx, timeout_s)
+        self.watch = StallWatch(stall_s)
         self.person = person
         self.weights = weights
         self.check_period_s = check_period_s
@@ -61,6 +64,7 @@ class ApproachSocially(SkillBehaviour):
         self.driver.replans = 0
         self.goal, self._basis, self.goals_chosen = None, None, 0
         self._last_check_s = self.ctx.now_s()
+        self.watch.restart(self.parts.base.pose(), self._last_check_s)
         self._failed = self._choose_and_drive("start")
 
     def _target(self) -> PersonState | str:
@@ -120,6 +124,7 @@ class ApproachSocially(SkillBehaviour):
             return ExecutionResult.failure(self._failed)
         assert self.driver is not None
         now = self.ctx.now_s()
+        self.watch.note_pose(self.parts.base.pose(), now)
         if now - self._last_check_s >= self.check_period_s:
             self._last_check_s = now
             why = self._moved()
@@ -131,7 +136,11 @@ class ApproachSocially(SkillBehaviour):
         state = self.driver.poll()
         if state == "running":
             self.feedback(f"approaching {describe(self.person)}")
-            return None
+            stalled = self.watch.stalled(now)
+            if stalled is None:
+                return None
+            self.driver.cancel()
+            state = stalled
         if state != "arrived":
             self.ctx.emit(events.NAV_RESULT, {"status": "FAILED", "message": state})
             return ExecutionResult.failure(f"approach failed: {state}")

@@ -8,6 +8,10 @@ the newest laser scan and the people model, plans with
 ``CHECK_AHEAD_M`` of the path against the newest scan and the people; when something
 blocks it, or the base gives up, it plans again (at most ``max_replans`` times).
 
+:class:`StallWatch` is what the navigation skills use to end a goal that stopped making
+progress (the robot neither moved nor turned for :data:`NAV_STALL_S`) with a reason, as
+Nav2's progress checker aborts a goal, well before the rulebook's 30 s no-progress rule.
+
 Trace events: ``nav_plan`` (the waypoints, length, cost and why it was planned) and
 ``nav_feedback`` (``blocked``, ``replanned``, ``no_path``, ``base``: the base's own
 feedback such as waiting for a person).
@@ -54,6 +58,11 @@ MOVED_M = 0.1
 TURNED_RAD = 0.3
 """... moving meaning this far [m] or this much turning [rad]."""
 
+NAV_STALL_S = 20.0
+"""A navigation skill whose robot has made no progress (:class:`StallWatch`) for this long
+fails [s]: 10 s inside the rulebook's 30 s no-progress rule, so the tree's fallback (a
+retry, another way, a request for help) acts before the referee takes the robot out."""
+
 DriveState = Literal["running", "arrived"]
 
 NAV_PLAN = events.NAV_PLAN
@@ -71,6 +80,51 @@ def path_poses(path_m: np.ndarray, final_theta_rad: float) -> list[Pose2D]:
             theta = final_theta_rad
         out.append(Pose2D(float(path_m[i, 0]), float(path_m[i, 1]), theta))
     return out
+
+
+class StallWatch:
+    """Since when a navigation skill's robot has made no progress.
+
+    Progress is what the rulebook's no-progress rule counts for a moving robot: moving
+    :data:`MOVED_M` or turning :data:`TURNED_RAD` from the last pose that counted. A skill
+    that waits on purpose (for a blocked way to clear, for a person to follow) notes its own
+    progress with :meth:`note_progress` when it asks for what it waits for; a goal the base
+    keeps "active" while the robot stands still does not count, whatever the base says.
+    """
+
+    def __init__(self, stall_s: float = NAV_STALL_S) -> None:
+        if not stall_s > 0:  # also rejects NaN
+            raise ValueError(f"StallWatch: stall_s must be > 0, got {stall_s!r}")
+        self.stall_s = float(stall_s)
+        self.since_s = 0.0
+        """When progress was last made [s]."""
+        self._anchor: Pose2D | None = None
+
+    def restart(self, pose: Pose2D, t_s: float) -> None:
+        """A new run starts at ``t_s`` with the robot at ``pose``."""
+        self._anchor, self.since_s = pose, t_s
+
+    def note_pose(self, pose: Pose2D, t_s: float) -> None:
+        """The robot is at ``pose`` at ``t_s``: progress if it moved or turned enough."""
+        a = self._anchor
+        if (
+            a is None
+            or math.hypot(pose.x_m - a.x_m, pose.y_m - a.y_m) >= MOVED_M
+            or abs(math.remainder(pose.theta_rad - a.theta_rad, math.tau)) >= TURNED_RAD
+        ):
+            self._anchor = pose
+            self.note_progress(t_s)
+
+    def note_progress(self, t_s: float) -> None:
+        """Something counts as progress at ``t_s`` (e.g. asking for a blocked way)."""
+        self.since_s = max(self.since_s, t_s)
+
+    def stalled(self, t_s: float) -> str | None:
+        """Why the run has stalled (no progress for :attr:`stall_s`), or None."""
+        still_s = t_s - self.since_s
+        if still_s < self.stall_s:
+            return None
+        return f"no progress for {still_s:.0f} s: the robot has not moved"
 
 
 class SocialDriver:

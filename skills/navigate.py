@@ -5,6 +5,12 @@ base's ``follow_path`` through :class:`~skills.driving.SocialDriver`; ``Navigate
 planner="base")`` hands the goal to the base's own planner instead (``navigate_to``, e.g.
 Nav2 on a real robot). Targets are resolved when the skill starts, so a place learned during
 the trial can be a target. Pre-emption cancels the goal.
+
+Every navigation skill fails with a reason once its robot has made no progress for
+``stall_s`` (:class:`~skills.driving.StallWatch`: it neither moved nor turned, whatever the
+base's goal says), so a goal that hangs never outlasts the rulebook's 30 s no-progress rule;
+time spent waiting on purpose (for a blocked way, for the guided person) counts as progress
+each time the robot asks for what it waits for.
 """
 
 from __future__ import annotations
@@ -16,7 +22,7 @@ from executive import events
 from executive.port import ActionHandle, Capability, GoalStatus, Pose2D
 from executive.skill import ExecutionResult, SkillBehaviour
 from executive.task import TaskContext
-from skills.driving import SocialDriver
+from skills.driving import NAV_STALL_S, SocialDriver, StallWatch
 from skills.speech import speak
 from world_model.people import PersonTrack, UnknownTrack
 
@@ -59,7 +65,10 @@ class NavigateTo(SkillBehaviour):
 
     ``planner="social"`` (the default) plans around people and the laser's obstacles on the
     robot's costmap and replans when the path ahead gets blocked; ``"base"`` uses the base's
-    ``navigate_to``. Succeeds within ``tolerance_m`` of the goal.
+    ``navigate_to``. When the social path keeps failing it hands the goal to the base's
+    planner once, within the same ``stall_s``. Succeeds within ``tolerance_m`` of the goal;
+    fails with the reason when there is no way, the way stays blocked, the base gives up,
+    or the robot has made no progress for ``stall_s``.
     """
 
     requires: ClassVar[tuple[Capability, ...]] = (Capability.BASE,)
@@ -74,8 +83,10 @@ class NavigateTo(SkillBehaviour):
         tolerance_m: float = 0.2,
         tolerance_rad: float = 0.35,
         planner: Literal["social", "base"] = "social",
+        stall_s: float = NAV_STALL_S,
     ) -> None:
         super().__init__(name or f"Navigate to {place_label(target)}", ctx, timeout_s)
+        self.watch = StallWatch(stall_s)
         self.target = target
         self.tolerance_m = tolerance_m
         self.tolerance_rad = tolerance_rad
@@ -123,6 +134,7 @@ class NavigateTo(SkillBehaviour):
              "target": self.target if isinstance(self.target, str) else None},
         )  # fmt: skip
         self._failed = None
+        self.watch.restart(self.parts.base.pose(), self.ctx.now_s())
         self.planner, self._fell_back = self._planner, False
         if self.planner == "base":
             self._handle = self.track(
@@ -136,13 +148,14 @@ class NavigateTo(SkillBehaviour):
 
     def step(self) -> ExecutionResult | None:
         self._note_trail()
+        self.watch.note_pose(self.parts.base.pose(), self.ctx.now_s())
         if self.planner == "base":
             h = self._handle
             assert h is not None
             if h.status is GoalStatus.ACTIVE:
                 if h.message:
                     self.feedback(h.message)
-                return None
+                return self._unless_stalled(h.message)
             return self._finish(h.status.value, h.message)
         if self._failed is not None:
             return self._finish("FAILED", f"no path: {self._failed}")
@@ -153,7 +166,9 @@ class NavigateTo(SkillBehaviour):
             if h is not None and h.message:
                 self.feedback(h.message)
             self._ask_for_way()
-            return None
+            if self.driver.waiting_since is not None:
+                return self._unless_stalled("waiting for the way to clear")
+            return self._unless_stalled(h.message if h is not None else "")
         if state == "arrived":
             return self._finish("SUCCEEDED", "goal reached")
         if not self._fell_back and self.goal is not None and "stayed blocked" not in state:
@@ -184,6 +199,18 @@ class NavigateTo(SkillBehaviour):
             self._asked_way_s = now
             self.feedback("waiting for the way to clear")
             self.track(speak(self.ctx, ASK_WAY_TEXT))
+            if self.driver.waiting_since is not None:
+                self.watch.note_progress(now)  # waiting on purpose, and saying so
+
+    def _unless_stalled(self, doing: str) -> ExecutionResult | None:
+        """None while the robot makes progress; else stop and fail, saying why."""
+        stalled = self.watch.stalled(self.ctx.now_s())
+        if stalled is None:
+            return None
+        if self.driver is not None:
+            self.driver.cancel()
+        self.cancel_handles()
+        return self._finish("FAILED", f"{stalled} ({doing})" if doing else stalled)
 
     def _finish(self, status: str, message: str) -> ExecutionResult:
         self.ctx.emit(events.NAV_RESULT, {"status": status, "message": message})
@@ -210,8 +237,9 @@ class Guide(SkillBehaviour):
     and not ahead of it (bearing from the robot's heading at least 90 deg, or closer than
     ``beside_m``). When they stop following, the robot stops, asks them to follow (if it can
     speak; again every ``call_period_s``) and waits; it drives on once they follow again, and
-    fails after waiting ``wait_timeout_s`` in one go. The guided person's own proxemic layer
-    is left out of the costmap (they walk right behind).
+    fails after waiting ``wait_timeout_s`` in one go (each call counts as progress), and
+    while driving once the robot has made no progress for ``stall_s``. The guided person's
+    own proxemic layer is left out of the costmap (they walk right behind).
     """
 
     requires: ClassVar[tuple[Capability, ...]] = (Capability.BASE,)
@@ -230,10 +258,12 @@ class Guide(SkillBehaviour):
         call_period_s: float = 10.0,
         check_period_s: float = 0.5,
         call_text: str = "Please follow me.",
+        stall_s: float = NAV_STALL_S,
     ) -> None:
         super().__init__(
             name or f"Guide {describe(person)} to {place_label(place)}", ctx, timeout_s
         )
+        self.watch = StallWatch(stall_s)
         self.person = person
         self.place = place
         self.follow_max_m = follow_max_m
@@ -259,6 +289,7 @@ class Guide(SkillBehaviour):
             self.ctx.world.places.pose_of(self.place) if isinstance(self.place, str) else self.place
         )
         self.driver = SocialDriver(self.ctx, self.track)
+        self.watch.restart(self.parts.base.pose(), self.ctx.now_s())
         self._waiting_since: float | None = None
         self._called_at = -math.inf
         self._last_check = -math.inf
@@ -301,12 +332,14 @@ class Guide(SkillBehaviour):
             self._called_at = now
             self.ctx.emit(events.SAID, {"text": self.call_text})
             self.track(speech.say(self.call_text))
+            self.watch.note_progress(now)  # waiting for the person on purpose, calling them
 
     def step(self) -> ExecutionResult | None:
         assert self.driver is not None
         if self._failed is not None:
             return ExecutionResult.failure(f"guiding failed: no path: {self._failed}")
         now = self.ctx.now_s()
+        self.watch.note_pose(self.parts.base.pose(), now)
         if self._waiting_since is not None:
             if self.following() is None:
                 self._waiting_since = None
@@ -319,7 +352,7 @@ class Guide(SkillBehaviour):
                     f"{now - self._waiting_since:.0f} s ({self.following()})"
                 )
             self._call()
-            return None
+            return self._unless_stalled("waiting for the person to follow")
         if now - self._last_check >= self.check_period_s:
             self._last_check = now
             lost = self.following()
@@ -335,12 +368,25 @@ class Guide(SkillBehaviour):
         state = self.driver.poll()
         if state == "running":
             self.feedback(f"guiding {describe(self.person)}")
-            return None
+            h = self.driver.handle
+            return self._unless_stalled(h.message if h is not None else "")
         if state == "arrived":
             self.ctx.emit(events.NAV_RESULT, {"status": "SUCCEEDED", "message": "arrived"})
             return ExecutionResult.success(f"arrived with {describe(self.person)}")
         self.ctx.emit(events.NAV_RESULT, {"status": "FAILED", "message": state})
         return ExecutionResult.failure(f"guiding failed: {state}")
+
+    def _unless_stalled(self, doing: str) -> ExecutionResult | None:
+        """None while the robot makes progress; else stop and fail, saying why."""
+        stalled = self.watch.stalled(self.ctx.now_s())
+        if stalled is None:
+            return None
+        assert self.driver is not None
+        self.driver.cancel()
+        self.cancel_handles()
+        reason = f"{stalled} ({doing})" if doing else stalled
+        self.ctx.emit(events.NAV_RESULT, {"status": "FAILED", "message": reason})
+        return ExecutionResult.failure(f"guiding failed: {reason}")
 
     def on_preempt(self) -> None:
         if self.driver is not None:

@@ -5,7 +5,10 @@ sees, :mod:`.nav.costmap`) and follows the path with pure pursuit; when the lase
 something in the way it waits, and after a while plans around what it sees; ``follow`` drives
 along given waypoints without planning. One goal at a time: a new goal or a velocity command
 pre-empts the old goal (it fails, saying so). Its messages say only what a robot can know
-("path blocked by an obstacle", "no path to the goal").
+("path blocked by an obstacle", "no path to the goal"). Whatever happens on the way, a goal
+during which the robot has not moved for :data:`PROGRESS_TIMEOUT_S` fails, as Nav2's
+progress checker aborts it: the way clearing for a moment, a turn on the spot or a new plan
+do not count as progress.
 """
 
 from __future__ import annotations
@@ -28,6 +31,11 @@ BLOCKED_TIMEOUT_S = 20.0
 """A goal whose path stays blocked this long fails [s]."""
 STUCK_S = 10.0
 """A goal during which the robot has not moved for this long is re-planned, then fails [s]."""
+PROGRESS_TIMEOUT_S = 25.0
+"""A goal during which the robot has not moved :data:`PROGRESS_M` for this long fails [s]
+(longer than :data:`BLOCKED_TIMEOUT_S`, which ends a way that stays blocked first)."""
+PROGRESS_M = 0.1
+"""How far the robot must move for progress [m] (turning on the spot is not progress)."""
 CHECK_AHEAD_M = 1.0
 """How far along the path ahead obstacles are looked for [m]."""
 AHEAD_SAMPLES = 11
@@ -81,6 +89,8 @@ class BaseController:
         self._still_since = 0.0
         self._anchor = (0.0, 0.0, 0.0)
         self._stuck_replans = 0
+        self._progress_since = 0.0
+        self._progress_xy = (0.0, 0.0)
 
     # ------------------------------------------------------------------ commands
     def _preempt(self, why: str) -> None:
@@ -170,6 +180,18 @@ class BaseController:
             return (0.0, 0.0)
         x, y, th = host.robot_xyth()
         t = host.t_s
+        # Progress checker: however the goal went on, the robot has not moved for too long.
+        px, py = self._progress_xy
+        if math.hypot(x - px, y - py) >= PROGRESS_M:
+            self._progress_xy, self._progress_since = (x, y), t
+        elif t - self._progress_since > PROGRESS_TIMEOUT_S:
+            why = (
+                f" (path blocked by {self._blocked_by})" if self._blocked_since is not None else ""
+            )
+            self._finish_failed(
+                f"no progress: the robot has not moved for {PROGRESS_TIMEOUT_S:.0f} s{why}"
+            )
+            return (0.0, 0.0)
         # Watchdog: the robot has not moved for a long time (pushing into something).
         ax, ay, ath = self._anchor
         if math.hypot(x - ax, y - ay) > MOVED_M or abs(wrap_angle(th - ath)) > TURNED_RAD:
@@ -220,6 +242,8 @@ class BaseController:
         self._still_since = host.t_s
         self._anchor = host.robot_xyth()
         self._stuck_replans = 0
+        self._progress_since = host.t_s
+        self._progress_xy = self._anchor[:2]
 
     def _finish_failed(self, reason: str) -> None:
         handle, self.handle = self.handle, None

@@ -4,10 +4,14 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 import pytest
 from sim_world_helpers import run_until, scenario, wait
 
 from executive.port import GoalStatus, Twist2D
+from sim_adapters.sim.base_control import PROGRESS_TIMEOUT_S, BaseController
+from sim_adapters.sim.nav.diff_drive import DiffDriveLimits
+from sim_adapters.sim.nav.planner import PlanResult
 from sim_adapters.sim.robot import SimRobot
 from sim_adapters.sim.world import SimWorld
 from world_model.geometry import Pose2D
@@ -148,3 +152,48 @@ def test_bad_goals_fail_at_once() -> None:
     inside_sofa = world.base.navigate(world.nav, Pose2D(6.5, 3.95, 0.0), 0.15, 0.3)
     assert inside_sofa.status is GoalStatus.FAILED
     assert "inside an obstacle" in inside_sofa.message
+
+
+class FlickeringHost:
+    """A NavHost whose laser sees something on the path but for one step every 8 s, when
+    the controller turns the robot a little (on the spot): the blocked and stuck timers of
+    old both restarted on it, and the goal stayed active for ever."""
+
+    def __init__(self) -> None:
+        self.t_s = 0.0
+        self.theta = 0.0
+
+    def robot_xyth(self) -> tuple[float, float, float]:
+        return (1.0, 1.0, self.theta)
+
+    def plan_robot(self, start_xy, goal_xy, tolerance_m, around_obstacles):  # type: ignore[no-untyped-def]
+        path = np.array([start_xy, goal_xy], dtype=np.float64)
+        return PlanResult(True, path, float(np.hypot(*(path[1] - path[0]))), "")
+
+    def clear(self) -> bool:
+        return self.t_s % 8.0 < 0.05
+
+    def obstacle_blocking(self, points_xy: np.ndarray) -> bool:
+        return not self.clear()
+
+    def map_blocked(self, points_xy: np.ndarray) -> bool:
+        return False
+
+
+def test_a_goal_that_makes_no_progress_fails_however_often_the_way_clears() -> None:
+    host = FlickeringHost()
+    base = BaseController(DiffDriveLimits())
+    handle = base.navigate(host, Pose2D(3.0, 1.0, 0.0), 0.15, 0.3)
+    turned = 0
+    while host.t_s < 60.0 and handle.status is GoalStatus.ACTIVE:
+        host.t_s = round(host.t_s + 0.05, 2)
+        if base.command(host) != (0.0, 0.0) and host.clear():
+            turned += 1
+            host.theta += 0.15 * (-1) ** turned  # the robot turns a little while it can
+    assert turned >= 2  # the way did clear, and the robot did turn
+    assert handle.status is GoalStatus.FAILED
+    assert handle.message == (
+        f"no progress: the robot has not moved for {PROGRESS_TIMEOUT_S:.0f} s "
+        "(path blocked by an obstacle)"
+    )
+    assert PROGRESS_TIMEOUT_S <= host.t_s < PROGRESS_TIMEOUT_S + 0.2
