@@ -63,6 +63,10 @@ NAV_STALL_S = 20.0
 fails [s]: 10 s inside the rulebook's 30 s no-progress rule, so the tree's fallback (a
 retry, another way, a request for help) acts before the referee takes the robot out."""
 
+ESCAPE_M = 0.02
+"""A path counts as getting closer to something the robot is already too close to only by
+more than this [m] (scan noise does not shut the way out)."""
+
 DriveState = Literal["running", "arrived"]
 
 NAV_PLAN = events.NAV_PLAN
@@ -344,24 +348,28 @@ class SocialDriver:
         return "running" if failed is None else failed
 
     def blocked_ahead(self) -> str | None:
-        """What blocks the next stretch of the path (a scan return or a person), if any."""
+        """What blocks the next stretch of the path (a scan return or a person), if any.
+
+        Something the robot is already closer to than the clearance blocks only a path that
+        gets closer still (the way out stays open: a seated person's feet that came near)."""
         base = self.ctx.robot.base
         if base is None or len(self.path_m) < 2:
             return None
         pose = base.pose()
-        ahead = _path_ahead(self.path_m, np.array([pose.x_m, pose.y_m]), CHECK_AHEAD_M)
+        here = np.array([pose.x_m, pose.y_m])
+        ahead = _path_ahead(self.path_m, here, CHECK_AHEAD_M)
         if len(ahead) < 2:
             return None
         laser = self.ctx.robot.laser
         scan = laser.latest_scan() if laser is not None else None
         if scan is not None:
             pts = scan_points_m(scan)
-            if len(pts) and _min_distance(ahead, pts) < CLEARANCE_M:
+            if len(pts) and _blocks(here, ahead, pts, CLEARANCE_M):
                 return "an obstacle on the path ahead"
         people = [p for p in self.people() if p.id not in self._exclude]
         if people:
             xy = np.array([[p.x_m, p.y_m] for p in people])
-            if _min_distance(ahead, xy) < CLEARANCE_M + PERSON_BODY_RADIUS_M:
+            if _blocks(here, ahead, xy, CLEARANCE_M + PERSON_BODY_RADIUS_M):
                 return "a person on the path ahead"
         return None
 
@@ -401,5 +409,13 @@ def _path_ahead(path_m: np.ndarray, here: np.ndarray, ahead_m: float) -> np.ndar
     return np.stack([np.interp(at, s, rest[:, 0]), np.interp(at, s, rest[:, 1])], axis=1)
 
 
-def _min_distance(a: np.ndarray, b: np.ndarray) -> float:
-    return float(np.sqrt(((a[:, None, :] - b[None, :, :]) ** 2).sum(axis=2)).min())
+def _blocks(
+    here_m: np.ndarray, ahead_m: np.ndarray, points_m: np.ndarray, clearance_m: float
+) -> bool:
+    """Whether a point of ``points_m`` (M, 2) comes within ``clearance_m`` of the path
+    ``ahead_m`` (N, 2) of a robot at ``here_m`` (2,): one the robot is already that close to
+    only if the path gets closer to it than the robot is (by more than :data:`ESCAPE_M`)."""
+    along = np.sqrt(((ahead_m[:, None, :] - points_m[None, :, :]) ** 2).sum(axis=2)).min(axis=0)
+    here = np.hypot(*(points_m - here_m).T)
+    hit = (along < clearance_m) & ((here >= clearance_m) | (along < here - ESCAPE_M))
+    return bool(hit.any())

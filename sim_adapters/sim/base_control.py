@@ -63,8 +63,11 @@ class NavHost(Protocol):
         """A path on the map, and around the obstacles the laser sees if asked."""
         ...  # fmt: skip
 
-    def obstacle_blocking(self, points_xy: np.ndarray) -> bool:
-        """Whether the robot at any of the points would run into an obstacle the laser sees."""
+    def obstacle_blocking(
+        self, points_xy: np.ndarray, from_xy: tuple[float, float] | None = None
+    ) -> bool:
+        """Whether the robot at any of the points would run into an obstacle the laser sees
+        (moving away from one it is already too close to, from ``from_xy``, does not)."""
         ...
 
     def map_blocked(self, points_xy: np.ndarray) -> bool:
@@ -207,7 +210,7 @@ class BaseController:
                 return (0.0, 0.0)
         # Something the laser sees (or, on a given path, the map) in the way: wait, then plan
         # around what the laser sees.
-        blocker = self._blocked(host)
+        blocker = self._blocked(host, (x, y))
         if blocker is not None:
             if self._blocked_since is None:
                 self._blocked_since, self._blocked_by = t, blocker
@@ -283,12 +286,12 @@ class BaseController:
             max_angular_radps=lim.max_angular_radps,
         )
 
-    def _blocked(self, host: NavHost) -> str | None:
+    def _blocked(self, host: NavHost, here_xy: tuple[float, float]) -> str | None:
         follower = self._follower
         pts = follower.path_ahead(CHECK_AHEAD_M, AHEAD_SAMPLES) if follower is not None else None
         if pts is None:
             return None
-        if host.obstacle_blocking(pts[1:]):
+        if host.obstacle_blocking(pts[1:], here_xy):
             return "an obstacle"
         if self.mode == "path" and host.map_blocked(pts[1:]):
             return "the map's walls or furniture"

@@ -51,8 +51,10 @@ class WorldNavHost:
     ) -> PlanResult:
         return self._see().plan(start_xy, goal_xy, tolerance_m, around_obstacles)
 
-    def obstacle_blocking(self, points_xy: np.ndarray) -> bool:
-        return self._see().blocked(points_xy)
+    def obstacle_blocking(
+        self, points_xy: np.ndarray, from_xy: tuple[float, float] | None = None
+    ) -> bool:
+        return self._see().blocked(points_xy, from_xy)
 
     def map_blocked(self, points_xy: np.ndarray) -> bool:
         return self.costmap.map_blocked(points_xy)

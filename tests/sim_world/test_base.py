@@ -173,7 +173,7 @@ class FlickeringHost:
     def clear(self) -> bool:
         return self.t_s % 8.0 < 0.05
 
-    def obstacle_blocking(self, points_xy: np.ndarray) -> bool:
+    def obstacle_blocking(self, points_xy: np.ndarray, from_xy=None) -> bool:  # type: ignore[no-untyped-def]
         return not self.clear()
 
     def map_blocked(self, points_xy: np.ndarray) -> bool:

@@ -28,6 +28,11 @@ OBSTACLE_RADIUS_M = 0.15
 robot keeps its body about as far from a person's legs as from the circle they occupy."""
 
 
+ESCAPE_M2 = 0.02**2
+"""A point ahead counts as closer to an obstacle the robot is already too close to only by
+more than this (squared, [m^2]): noise in the scan does not shut the way out."""
+
+
 class LaserCostmap:
     """Static map plus laser obstacles, for planning and for checking the path ahead."""
 
@@ -66,9 +71,13 @@ class LaserCostmap:
         near_map[inside] = self._map_distance_m[row[inside], col[inside]] <= MAP_EXPLAINS_M
         self.obstacles_xy = pts[~near_map]
 
-    def blocked(self, points_xy: np.ndarray) -> bool:
+    def blocked(self, points_xy: np.ndarray, from_xy: tuple[float, float] | None = None) -> bool:
         """Whether the robot centred at any of the points would be inside an obstacle's
-        inflation (the map's own obstacles are not checked: the plan already avoids them)."""
+        inflation (the map's own obstacles are not checked: the plan already avoids them).
+
+        With ``from_xy`` (where the robot is), an obstacle the robot is already that close
+        to blocks only points closer to it than the robot is: the way out of an inflation
+        (a seated person's feet that came near) stays open."""
         obs = self.obstacles_xy
         if obs.shape[0] == 0 or points_xy.shape[0] == 0:
             return False
@@ -78,7 +87,11 @@ class LaserCostmap:
         if near.shape[0] == 0:
             return False
         d2 = ((points_xy[:, None, :] - near[None, :, :]) ** 2).sum(axis=2)
-        return bool(d2.min() < reach * reach)
+        hit = d2 < reach * reach
+        if from_xy is not None:
+            here2 = ((near - np.asarray(from_xy, dtype=np.float64)) ** 2).sum(axis=1)
+            hit &= (here2[None, :] >= reach * reach) | (d2 < here2[None, :] - ESCAPE_M2)
+        return bool(hit.any())
 
     def map_blocked(self, points_xy: np.ndarray) -> bool:
         """Whether any point lies in the inflated static map."""
