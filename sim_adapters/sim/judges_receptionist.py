@@ -19,6 +19,7 @@ from typing import Any, Literal, Protocol
 
 from pydantic import Field
 
+from sim_adapters.sim.judges_follow import FollowedHost
 from sim_adapters.sim.referee import Judge, JudgeContext, JudgeParams, TruthView, referee_heard
 from sim_adapters.sim.scenario.colours import COLOURS, HAIR_COLOURS
 
@@ -552,5 +553,6 @@ JUDGES: dict[str, type[Judge]] = {
     "guide_to_room": GuideToRoom,
     "look_at_talker": LookAtTalker,
     "wrong_info": WrongInfo,
+    "followed_host": FollowedHost,
 }
 """The Receptionist's judge types, registered by :func:`referee.default_registry`."""

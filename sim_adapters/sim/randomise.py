@@ -8,7 +8,7 @@ ranges):
 - names of the host and the guests: distinct names from the task's list; drinks (distinct)
   and interests (independent, so two people may share one) from the task's lists; every
   ``answers`` text, ``say`` text and ``wait_for_robot_to_say`` phrase naming the old value
-  names the new one;
+  names the new one (and so does a ``lead_robot`` step's ``when_asked``);
 - clothing colours (guests' tops all different), heights; each person's top (long or short
   sleeves) and bottom (trousers, shorts or a skirt) with a matching garment name, on a stream
   of their own (``SeedSequence(seed)``'s child (6, 1)), so adding them moved no other draw;
@@ -257,6 +257,8 @@ def _rename_texts(p: dict[str, Any], replace: dict[str, str]) -> None:
             step["text"] = sub(step["text"])
         elif step.get("do") == "wait_for_robot_to_say":
             step["any_of"] = [sub(t) for t in step["any_of"]]
+        elif step.get("do") == "lead_robot" and step.get("when_asked"):
+            step["when_asked"] = [sub(t) for t in step["when_asked"]]
 
 
 def _arrive_t(p: dict[str, Any]) -> float | None:

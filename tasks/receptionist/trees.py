@@ -10,6 +10,9 @@ what differs between years is a subtree chosen here by name, never a flag inside
 - ``seat``: look at the seats, point at one seen free, watch the guest sit on it.
 - ``introduce``: to everyone present with name and drink (first moving closer when someone is
   far), looking at the person introduced to (and the reverse, looking at the guest).
+
+After the guests, per year (``FINISH``): 2026 asks the host to show the way to the bag drop
+area (the robot has no arm to take the bag) and follows them there; other years nothing.
 """
 
 from __future__ import annotations
@@ -28,6 +31,7 @@ from skills.gaze import LookWhereGoing
 from skills.navigate import NavigateTo
 from skills.rules import AskForExtraTime, AskForHelp, TimeRunningOut
 from skills.speech import Say
+from tasks.receptionist.follow import FollowHost, GoNearPerson, ask_for_the_way
 from tasks.receptionist.host import IdentifyHost
 from tasks.receptionist.params import ReceptionistParams
 from tasks.receptionist.state import Person, Reception, head_of
@@ -351,6 +355,20 @@ def _introduce_pair(
     )
 
 
+def follow_host(ctx: TaskContext, st: Reception, p: ReceptionistParams) -> Behaviour:
+    """2026, after the introductions: go near the host, look at them, say that the robot
+    cannot take the bag (no arm) and ask to be shown the way to the bag drop area, then
+    follow the host's track there (fails with the follower's reason: the host did not set
+    off, was lost after a search, or the time ran out)."""
+    return sequence(
+        "Follow the host to the bag drop area",
+        optional(while_moving(ctx, GoNearPerson(ctx, st.host, "Go near the host"))),
+        optional(LookAtSpot(ctx, lambda: head_of(ctx, st.host), name="Look at the host")),
+        SayNow(ctx, lambda: ask_for_the_way(st), name="Ask the host to show the way"),
+        FollowHost(ctx, st),
+    )
+
+
 # --------------------------------------------------------------------------- years
 
 Step = Callable[[TaskContext, Reception, int, ReceptionistParams], Behaviour]
@@ -364,6 +382,10 @@ RECEIVE: dict[str, Step] = {
 LearnStep = Callable[[TaskContext, Reception, int, str, ReceptionistParams], Behaviour]
 LEARN: dict[str, LearnStep] = {"2025": learn_2025}
 INTRODUCE: dict[str, Step] = {"2025": introduce_2025}
+FinishStep = Callable[[TaskContext, Reception, ReceptionistParams], Behaviour]
+FINISH: dict[str, FinishStep] = {"2026": follow_host}
+"""What a year does after the last guest's introduction (2026: follow the host to the bag
+drop area); years without an entry do nothing more."""
 
 EXTRA_TIME_S = 180.0
 ASK_EXTRA_TIME_AT_S = 75.0
@@ -403,10 +425,11 @@ def build(ctx: TaskContext) -> Behaviour:
                 )
             )
         )
+    finish = [optional(FINISH[rules](ctx, st, p))] if rules in FINISH else []
     task = py_trees.composites.Parallel(
         name="Receive the guests in time",
         policy=py_trees.common.ParallelPolicy.SuccessOnOne(),
-        children=[sequence("Guests", *guests), keep_time(ctx)],
+        children=[sequence("Guests", *guests, *finish), keep_time(ctx)],
     )
     return sequence(
         f"Receptionist {rules}",

@@ -72,6 +72,7 @@ items:
     points: 200
     times: 1
     what: "follow the host to the bag drop area"
+    judge: {type: followed_host, area: bag_drop}
   - id: drop_bag
     kind: main
     points: 50

@@ -5,6 +5,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 from sim_adapters.sim.people.host import PeopleHost, StepRunner
+from sim_adapters.sim.people.leading import LeadRobotRunner
 from sim_adapters.sim.people.moving import (
     DoorRunner,
     FollowRobotRunner,
@@ -32,6 +33,7 @@ from sim_adapters.sim.scenario.steps import (
     GestureStep,
     GoToStep,
     KnockStep,
+    LeadRobotStep,
     LeaveStep,
     LieDownStep,
     OpenDoorStep,
@@ -76,6 +78,8 @@ def make_runner(step: StepModel, p: Person, host: PeopleHost, doors: Sequence[st
             return SayRunner(step, host)
         case FollowRobotStep():
             return FollowRobotRunner(step, host)
+        case LeadRobotStep():
+            return LeadRobotRunner(step, p, host)
         case SitStep():
             return SitRunner(step, host)
         case PaceStep():

@@ -21,6 +21,7 @@ from sim_adapters.sim.scenario.steps import (
     CloseDoorStep,
     FollowRobotStep,
     GoToStep,
+    LeadRobotStep,
     LeaveStep,
     LieDownStep,
     OpenDoorStep,
@@ -314,6 +315,11 @@ def _check_step(
     elif isinstance(step, WaitForRobotStep):
         if step.near != "me":
             _ref(f"{at}.near", step.near, ["me", *locations], "location")
+    elif isinstance(step, LeadRobotStep):
+        if isinstance(step.to, str):
+            _ref(f"{at}.to", step.to, locations, "location")
+        else:
+            _in_free_space(f"{at}.to", arena, *step.to)
     elif isinstance(step, FollowRobotStep):
         if step.until is not None:
             _ref(f"{at}.until", step.until, locations, "location")

@@ -148,6 +148,30 @@ class FollowRobotStep(StepModel):
     until: Name | None = None
 
 
+class LeadRobotStep(StepModel):
+    """Show the robot the way to ``to`` (a location or an ``[x, y]`` point), as a host leads a
+    visitor: once this person hears the robot say a sentence containing any of ``when_asked``
+    (whole words, case and punctuation ignored; within earshot, or within ``within_m`` [m]),
+    they stand up, walk there at ``speed_mps`` [m/s] and stop. Like a host glancing back,
+    they stop and turn to the robot while it is more than ``wait_beyond_m`` [m] away, and
+    walk on once it is within ``resume_within_m`` [m]. Until asked nothing changes (a seated
+    person stays seated and still). Without ``when_asked`` they set off at once."""
+
+    do: Literal["lead_robot"]
+    to: Target
+    when_asked: tuple[Name, ...] | None = Field(default=None, min_length=1)
+    within_m: Float | None = Field(default=None, gt=0)
+    speed_mps: Float = Field(default=0.8, gt=0, le=2.0)
+    wait_beyond_m: Float = Field(default=3.5, gt=0)
+    resume_within_m: Float = Field(default=2.0, gt=0)
+
+    @model_validator(mode="after")
+    def _resume_inside_wait(self) -> LeadRobotStep:
+        if self.resume_within_m >= self.wait_beyond_m:
+            raise ValueError("resume_within_m must be less than wait_beyond_m")
+        return self
+
+
 class SitStep(StepModel):
     """Walk in front of a seat and sit down: ``seat`` by id, or (no ``seat``) the seat
     nearest to where the robot points."""
@@ -219,6 +243,7 @@ Step = Annotated[
     | WaitForRobotToSayStep
     | SayStep
     | FollowRobotStep
+    | LeadRobotStep
     | SitStep
     | PaceStep
     | SwapSeatsStep
@@ -245,6 +270,7 @@ STEP_KINDS: dict[str, type[StepModel]] = {
         WaitForRobotToSayStep,
         SayStep,
         FollowRobotStep,
+        LeadRobotStep,
         SitStep,
         PaceStep,
         SwapSeatsStep,

@@ -204,6 +204,7 @@ arena:
     - {name: kitchen, pose: [8.3, 6.0, 3.141593]}            # facing the kitchen table
     - {name: bedroom, pose: [2.2, 4.8, 1.570796]}
     - {name: exit, pose: [11.5, 2.0, 0.0]}                   # outside, 1.5 m past the exit door
+    - {name: bag_drop, pose: [8.6, 6.2, 1.570796]}          # the bag drop area (2026), kitchen
 
 robot:
   start: [1.55, 1.4, -1.570796]   # in the hallway, facing the entrance door
@@ -230,6 +231,8 @@ people:
     start: [6.5, 3.35, -1.570796]   # just in front of the sofa's middle seat
     script:
       - {do: sit, seat: sofa_middle}
+      # 2026: asked to show the way to the bag drop area, the host leads the robot there
+      - {do: lead_robot, to: bag_drop, when_asked: [drop area], speed_mps: 0.7}
 
   - id: guest_1
     name: Angel

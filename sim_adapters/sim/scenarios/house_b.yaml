@@ -175,6 +175,7 @@ arena:
     - {name: kitchen, pose: [6.5, 1.8, 0.0]}                 # facing the kitchen table
     - {name: study, pose: [3.5, 2.5, 3.141593]}
     - {name: exit, pose: [9.5, 10.5, 1.570796]}              # outside, 1.5 m past the exit door
+    - {name: bag_drop, pose: [1.3, 7.9, 1.570796]}           # the bag drop area (2026), by the bench
 
 robot:
   start: [1.3, 7.0, 3.141593]   # in the hallway, facing the entrance door
@@ -204,6 +205,8 @@ people:
     start: [9.9, 6.9, 3.141593]   # just in front of the sofa's north seat
     script:
       - {do: sit, seat: sofa_north}
+      # 2026: asked to show the way to the bag drop area, the host leads the robot there
+      - {do: lead_robot, to: bag_drop, when_asked: [drop area], speed_mps: 0.7}
 
   - id: guest_1
     name: Morgan
