@@ -211,6 +211,18 @@ COCO18_KEYPOINTS: tuple[str, ...] = (
 
 
 @dataclass(frozen=True, slots=True)
+class ObjectDetection:
+    """One object an object-detector node found in a camera frame: its class ``label`` (one
+    of the classes the detector was trained on, e.g. the competition's drinks), ``score`` in
+    [0, 1] and ``box_px`` ``(x, y, w, h)`` in the frame's image. Detectors miss small and
+    occluded objects, confuse similar classes and sometimes fire on nothing."""
+
+    label: str
+    score: float
+    box_px: tuple[float, float, float, float]
+
+
+@dataclass(frozen=True, slots=True)
 class CameraFrame:
     """One RGB-D frame with 2D pose keypoints, as an OpenPose node would give.
 
@@ -224,6 +236,9 @@ class CameraFrame:
     are the faces a face node (detector plus encoder, e.g. dlib's 128-D ResNet) found in this
     frame, in no particular order and not tied to the keypoint rows (the robot assigns them by
     the head box); empty when the camera has no face node.
+
+    ``objects`` are what an object-detector node (a YOLO-style network trained on the
+    competition's objects) found in this frame; empty when the robot has none.
     """
 
     stamp_s: float
@@ -237,6 +252,7 @@ class CameraFrame:
     frame_id: str = "head_camera_optical"
     face_boxes_px: np.ndarray = field(default_factory=lambda: np.zeros((0, 4), dtype=np.float32))
     face_encodings: np.ndarray = field(default_factory=lambda: np.zeros((0, 128), dtype=np.float32))
+    objects: tuple[ObjectDetection, ...] = ()
 
 
 @dataclass(frozen=True, slots=True)

@@ -310,10 +310,11 @@ def default_registry() -> JudgeRegistry:
     reg.register("robot_stopped_at", RobotStoppedAt)
     reg.register("collision", CollisionJudge)
     reg.register("said_contains", SaidContains)
+    from sim_adapters.sim.judges_drinks import JUDGES as DRINK_JUDGES  # imports this module
     from sim_adapters.sim.judges_receptionist import JUDGES  # imports this module
     from sim_adapters.sim.judges_social import JUDGES as SOCIAL
 
-    for name, judge_type in {**JUDGES, **SOCIAL}.items():
+    for name, judge_type in {**JUDGES, **SOCIAL, **DRINK_JUDGES}.items():
         reg.register(name, judge_type)
     return reg
 

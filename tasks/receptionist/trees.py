@@ -29,8 +29,10 @@ from executive.task import TaskContext
 from skills.dialogue.ask import Topic
 from skills.gaze import LookWhereGoing
 from skills.navigate import NavigateTo
+from skills.objects import FindObjectsOnTable
 from skills.rules import AskForExtraTime, AskForHelp, TimeRunningOut
 from skills.speech import Say
+from tasks.receptionist.drinks import TellDrinkPosition
 from tasks.receptionist.follow import FollowHost, GoNearPerson, ask_for_the_way
 from tasks.receptionist.host import IdentifyHost
 from tasks.receptionist.params import ReceptionistParams
@@ -230,6 +232,7 @@ def learn_2025(
     """2025: name and interest at the door, then the drink at the beverage table (asked
     facing the guest, who followed behind)."""
     to_table = NavigateTo(ctx, p.beverage_spot, name="Lead to the beverage table")
+    look = FindObjectsOnTable(ctx, p.beverage_spot, name="Look at the drinks")
     return sequence(
         f"Learn about guest {i + 1} (2025)",
         greet(ctx, st, i, rules),
@@ -239,8 +242,10 @@ def learn_2025(
         follow_me(ctx, st, i),
         while_moving(ctx, retry(to_table, 2)),
         Say(ctx, "Here are the drinks.", name="Show the drinks"),
+        optional(look),
         turn_to_follower(ctx, st, i, to_table),
         ask(ctx, st, i, "drink", p.drinks or DRINKS, True),
+        TellDrinkPosition(ctx, st, i, look),
         SayNow(
             ctx,
             lambda: f"Thank you. Let me take you to the living room, {st.guest(i).name}.",

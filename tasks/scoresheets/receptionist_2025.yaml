@@ -30,6 +30,7 @@ items:
     points: 20
     times: 2
     what: "say whether and where (left/centre/right) the favourite drink stands on the table"
+    judge: {type: tell_drink_position}
   - id: look_at_talker
     kind: main
     points: 75

@@ -12,6 +12,7 @@ from functools import partial
 import pytest
 
 from athome.testing import load, never_answers, run_trial, said
+from athome.testing.scenarios import derive, scenario_data
 
 scripted = partial(run_trial, as_written=True)
 
@@ -90,6 +91,20 @@ def test_2025_drinks_at_the_beverage_table_interests_and_both_introduced() -> No
     t.assert_said("you share no interest")  # ... which the robot says after the last guest
     t.assert_scored("shared_interest", times=1)
     assert t.items["introduce_wrong_persons"] == 0  # "Nice to meet you, Angel" is no intro
+    # where the favourite drink stands, from the object detector's boxes on the table top
+    t.assert_scored("tell_drink_position", times=2)
+    t.assert_said("Your orange juice is in the centre of the table")
+    t.assert_said("Your cola is in the centre of the table")
+
+
+def test_2025_a_drink_missing_from_the_table_is_said_to_be_missing() -> None:
+    base = load("apartment")
+    data = scenario_data(base)
+    drinks = [d for d in data["arena"]["drinks"] if d["name"] != "cola"]
+    scenario = derive(base, {"arena": {**data["arena"], "drinks": drinks}}, name="no-cola")
+    t = scripted("receptionist", scenario, seed=2, rules="2025", params={"guests": 1})
+    t.assert_said("I do not see cola on the table")
+    t.assert_scored("tell_drink_position", times=1)
 
 
 def test_a_guest_who_never_answers_gets_a_loud_help_request_counted_as_deus_ex_machina() -> None:

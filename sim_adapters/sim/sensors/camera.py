@@ -56,6 +56,7 @@ from sim_adapters.sim.sensors.keypoints import (
     body_normals,
 )
 from sim_adapters.sim.sensors.lighting import rgb_noise_scale
+from sim_adapters.sim.sensors.objects import ObjectDetector
 from sim_adapters.sim.sensors.optics import angular_rate, blob_pool, lens_blur, motion_blur
 from sim_adapters.sim.sensors.render import Capsules, Rendered, Renderer, View, optical_rotation
 from sim_adapters.sim.sensors.scene import DARK_ALBEDO
@@ -165,6 +166,7 @@ class CameraSensor:
         self._picture_subjects = self.renderer.display_subjects(self.detector.config.picture_factor)
         self.faces = FacePainter(k)
         self.face_coder = FaceCoder(k, np.random.default_rng(seed.spawn(1)[0]))
+        self.object_detector = ObjectDetector(arena, k, np.random.default_rng(seed.spawn(1)[0]))
         self._looks: dict[str, _Look] = {}
 
     # ------------------------------------------------------------------ capture
@@ -196,8 +198,10 @@ class CameraSensor:
         )
         rgb = self._rgb(rendered, brightness, view, t_s)
         depth = self._depth(rendered, brightness)
+        objects = self.object_detector.detect(view, rendered.depth_m)
         return CameraFrame(t_s, pose_of(view), self.intrinsics, rgb, depth, keypoints,
-                           face_boxes_px=face_boxes, face_encodings=face_codes)  # fmt: skip
+                           face_boxes_px=face_boxes, face_encodings=face_codes,
+                           objects=objects)  # fmt: skip
 
     def _maybe_in_view(self, view: View, bodies: Sequence[Body]) -> list[Body]:
         """The bodies that may show in ``view``: within the horizontal field of view (widened
