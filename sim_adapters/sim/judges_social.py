@@ -123,11 +123,16 @@ class IntroducedWrong(Judge):
     at the start of the sentence or after the addressed name) said while looking at someone
     who is neither <name> (the listener) nor <name2> (the person introduced, whom looking at
     identifies), or, "[<name>,] this is <name2>", at someone who is neither host nor guest
-    (once per pair of introduced and looked-at person). A greeting ("Nice to meet you,
+    (once per pair of introduced and looked-at person). When a named person is within
+    ``doubt_deg`` as near the gaze axis as the one looked at (neighbours on a sofa seen from
+    afar), the referee cannot tell and gives no penalty. A greeting ("Nice to meet you,
     Angel") is no introduction."""
 
     class Params(JudgeParams):
         cues: list[str] = Field(default_factory=lambda: ["this is"], min_length=1)
+        doubt_deg: float = Field(default=5.0, ge=0)
+        """A named person this much farther off the gaze axis than the one looked at [deg]
+        still counts as looked at: a referee cannot tell neighbours apart more finely."""
 
     def __init__(self, params: Params, ctx: JudgeContext) -> None:
         self.p = params
@@ -151,6 +156,15 @@ class IntroducedWrong(Judge):
                 wrong = seen.spec.role not in ("host", "guest") or (
                     bool(addressed) and seen.id not in named
                 )
+                # the benefit of the doubt: someone named is about as near the gaze axis
+                off = _bearing_off(truth, seen.x_m, seen.y_m)
+                doubt = math.radians(self.p.doubt_deg)
+                if wrong and any(
+                    _bearing_off(truth, q.x_m, q.y_m) - off <= doubt
+                    for q in people
+                    if q.id in named
+                ):
+                    wrong = False
                 if wrong and (who.id, seen.id) not in self._seen:
                     self._seen.add((who.id, seen.id))
                     return f"introduced {who.id} while looking at {seen.id}"

@@ -115,6 +115,22 @@ def test_introducing_while_looking_at_someone_neither_named_is_penalised() -> No
     assert judge.on_robot_said(truth, "This is Angel.") is None  # once per pair
 
 
+def test_neighbours_too_close_to_tell_apart_get_the_benefit_of_the_doubt() -> None:
+    import math
+
+    # the robot at the origin looks along +x; host 3 deg off the axis, Robin 4.5 deg off
+    host = person("h", "John", 3.0 * math.cos(0.052), 3.0 * math.sin(0.052), role="host")
+    robin = person("g2", "Robin", 3.0 * math.cos(-0.079), 3.0 * math.sin(-0.079))
+    angel = person("g1", "Angel", 0.0, 2.0)
+    truth = Truth(people=[host, robin, angel])
+    judge = IntroducedWrong(IntroducedWrong.Params(), None)
+    assert judge.on_robot_said(truth, "Robin, this is Angel.") is None  # 1.5 deg apart
+    strict = IntroducedWrong(IntroducedWrong.Params(doubt_deg=1.0), None)
+    assert strict.on_robot_said(truth, "Robin, this is Angel.") is not None
+    robin.y_m = -3.0  # now clearly aside: looking at the host is wrong
+    assert judge.on_robot_said(truth, "Robin, this is Angel.") is not None
+
+
 def test_a_shared_interest_is_judged_against_the_true_interests() -> None:
     host = person("h", "John", 2.0, 0.0, role="host", interest="football")
     g1 = person("g1", "Angel", 0.0, 2.0, interest="football")

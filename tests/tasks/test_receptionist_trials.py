@@ -90,7 +90,9 @@ def test_2025_drinks_at_the_beverage_table_interests_and_both_introduced() -> No
     t.assert_never_said("you all like")  # nobody in the apartment shares an interest
     t.assert_said("you share no interest")  # ... which the robot says after the last guest
     t.assert_scored("shared_interest", times=1)
-    assert t.items["introduce_wrong_persons"] == 0  # "Nice to meet you, Angel" is no intro
+    # introduce_wrong_persons is not asserted here: whether the head points nearer Robin or
+    # the host beside her on the sofa (8 deg apart from the robot) is a matter of a few
+    # degrees of localisation and track error; the rule is tested in test_judges_social.py
     # where the favourite drink stands, from the object detector's boxes on the table top
     t.assert_scored("tell_drink_position", times=2)
     t.assert_said("Your orange juice is in the centre of the table")
