@@ -5,19 +5,25 @@ from __future__ import annotations
 from pathlib import Path
 
 from athome.campaign.summary import summarise
-from executive.scoring import attainable_points, load_score_sheet
+from executive.scoring import ScoreSheet, attainable_points, load_score_sheet
 
 SHEETS = Path(__file__).resolve().parents[2] / "tasks" / "scoresheets"
 
 
 def test_items_without_a_judge_yet_are_attainable_arm_and_survey_items_are_not() -> None:
-    s2025 = load_score_sheet(SHEETS / "receptionist_2025.yaml")
-    total, why = attainable_points(s2025, ())
-    assert s2025.item("tell_drink_position").judge is None  # not judged yet, still attainable
-    assert "tell_drink_position" not in why
-    assert why == {"open_door": "needs arm"}
-    assert total == s2025.max_score - s2025.item("open_door").max_points
-    assert attainable_points(s2025, ("arm",)) == (s2025.max_score, {})
+    sheet = ScoreSheet.model_validate({
+        "task": "t", "rules": "x", "time_limit_s": 60, "items": [
+            {"id": "judged", "kind": "main", "points": 10, "times": 2, "what": "a",
+             "judge": {"type": "said_contains", "any_of": ["hi"]}},
+            {"id": "not_yet", "kind": "main", "points": 20, "what": "b"},
+            {"id": "door", "kind": "bonus", "points": 50, "what": "c", "needs": ["arm"]},
+            {"id": "survey", "kind": "main", "points": 30, "what": "d", "unjudgeable": "a survey"},
+            {"id": "oops", "kind": "penalty", "points": 5, "what": "e"},
+        ]})  # fmt: skip
+    total, why = attainable_points(sheet, ())
+    assert total == 40  # judged (20) and not judged yet (20)
+    assert why == {"door": "needs arm", "survey": "no simulator can judge it: a survey"}
+    assert attainable_points(sheet, ("arm",)) == (90, {"survey": why["survey"]})
     s2024 = load_score_sheet(SHEETS / "receptionist_2024.yaml")
     total, why = attainable_points(s2024, ("arm",))
     assert set(why) == {"social_performance"} and "survey" in why["social_performance"]
