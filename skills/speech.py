@@ -45,8 +45,16 @@ def conversing(ctx: TaskContext) -> bool:
     return any(not h.status.done for h in _IN_PROGRESS.get(ctx, []))
 
 
+INTERRUPTED = "interrupted"
+"""A sentence's handle fails with a message containing this when another sentence cut it."""
+
+
 class Say(HandleSkill):
-    """Say one sentence and succeed when it has been spoken."""
+    """Say one sentence and succeed when it has been spoken.
+
+    A sentence cut off by another one (an interjection running beside the task, such as the
+    request for extra time) is said again, once, when the other sentence has ended; the
+    timeout grows by the time that takes."""
 
     requires: ClassVar[tuple[Capability, ...]] = (Capability.SPEECH_OUT,)
 
@@ -57,9 +65,36 @@ class Say(HandleSkill):
             name or f'Say "{text[:32]}"', ctx, timeout_s or 2.0 * speaking_time_s(text)
         )
         self.text = text
+        self._base_timeout_s = self.timeout_s
+        self._again = False
+        self._retried = False
 
     def send(self) -> ActionHandle[None]:
         return speak(self.ctx, self.text)
+
+    def start(self) -> None:
+        self.timeout_s, self._again, self._retried = self._base_timeout_s, False, False
+        super().start()
+
+    def step(self) -> ExecutionResult | None:
+        if self._again:
+            if conversing(self.ctx):
+                return None
+            self._again = False
+            self.handle = self.track(self.send())
+            return None
+        h = self.handle
+        if (
+            h is not None
+            and h.status is GoalStatus.FAILED
+            and INTERRUPTED in (h.message or "")
+            and not self._retried
+        ):
+            self._retried, self._again = True, True
+            self.timeout_s = self.elapsed_s + 2.0 * speaking_time_s(self.text) + 20.0
+            self.feedback("cut off by another sentence: saying it again after it")
+            return None
+        return super().step()
 
 
 class SpeakThenListen(SkillBehaviour):

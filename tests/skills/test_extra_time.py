@@ -55,3 +55,60 @@ def test_the_request_does_not_wait_past_its_limit_for_a_pause() -> None:
         extra.tick_once()
     assert ask_name.status is Status.RUNNING  # still listening for the answer
     assert ctx.extra_time_s == 120.0  # asked after waiting 5 s for a pause
+
+
+class _InterruptingSpeech:
+    """Speech out where a new sentence cuts off the one being said (as the simulator's)."""
+
+    def __init__(self, clock) -> None:  # noqa: ANN001
+        from executive.port import ActionHandle
+
+        self.clock, self.log, self._live = clock, [], None
+        self._handle_type = ActionHandle
+        clock.listeners.append(self._advance)
+
+    def say(self, text: str):  # noqa: ANN201
+        if self._live is not None and not self._live[1].status.done:
+            self._live[1].fail("interrupted by a new sentence")
+        h = self._handle_type("say")
+        self._live = (self.clock.now_s() + 1.0, h)
+        self.log.append((self.clock.now_s(), text))
+        return h
+
+    def _advance(self, t_s: float) -> None:
+        if self._live is not None and t_s >= self._live[0] and not self._live[1].status.done:
+            self._live[1].succeed(None)
+
+
+def test_a_sentence_cut_off_by_another_is_said_again_after_it() -> None:
+    from executive.task import TaskContext
+    from tests.executive.fakes import FakeRobot
+    from tests.skills.test_speak_then_listen import Sink
+    from world_model import WorldModel
+    from world_model.places import SemanticMap
+
+    robot = FakeRobot()
+    speech = _InterruptingSpeech(robot.clock)
+    robot.speech_out = speech  # type: ignore[assignment]
+    ctx = TaskContext("t", "2025")
+    ctx.bind(robot, WorldModel.create(SemanticMap()), Sink())  # type: ignore[arg-type]
+    say = Say(ctx, "Angel is wearing a red top.")
+    ask = AskForExtraTime(ctx, 180.0, pause_within_s=0.2)
+    say.setup()
+    ask.setup()
+    say.tick_once()
+    for _ in range(100):
+        robot.clock.advance(0.1)
+        ask.tick_once()  # after 0.2 s it speaks over the sentence
+        say.tick_once()
+        if say.status is not Status.RUNNING:
+            break
+    texts = [text for _, text in speech.log]
+    assert texts == [
+        "Angel is wearing a red top.",
+        "I need more time. May I have 3 more minutes, please?",
+        "Angel is wearing a red top.",
+    ]
+    assert say.status is Status.SUCCESS
+    # the second time it is said only once the request has ended
+    assert speech.log[2][0] >= speech.log[1][0] + 1.0 - 1e-9
