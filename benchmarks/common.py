@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Any, TypeVar
@@ -50,3 +51,22 @@ def median_of(repeats: int, measure: Callable[[int], float]) -> tuple[float, lis
     """Run ``measure(i)`` ``repeats`` times; the :func:`middle` sample and all samples."""
     samples = [measure(i) for i in range(repeats)]
     return middle(samples), samples
+
+
+def figures_by_name(
+    run: Callable[[int], list[Figure]], names: tuple[str, ...]
+) -> dict[str, Callable[[int], Figure]]:
+    """``BENCHMARKS`` entries for a ``run`` that measures several figures at once: one runner
+    per figure name (so ``--only`` takes each), all sharing one measurement per process."""
+
+    @functools.cache
+    def measured(repeats: int) -> tuple[Figure, ...]:
+        return tuple(run(repeats))
+
+    def one(name: str) -> Callable[[int], Figure]:
+        def runner(repeats: int) -> Figure:
+            return next(f for f in measured(repeats) if f.name == name)
+
+        return runner
+
+    return {n: one(n) for n in names}

@@ -16,14 +16,12 @@ same data (the best it can do for recall at that precision).
 
 from __future__ import annotations
 
-import functools
 import math
-from collections.abc import Callable
 
 import numpy as np
 
 from benchmarks._perception_data import BASIC, Room, rooms
-from benchmarks.common import Figure
+from benchmarks.common import Figure, figures_by_name
 from sim_adapters.sim.body import Posture
 from sim_adapters.sim.perception_scenes import shoot, still_body
 from skills.perception.camera.flat_filter import depth_relief_m, depth_spread_m
@@ -31,7 +29,6 @@ from skills.perception.camera.percept import PerceptionConfig, perceive_frame
 
 FIGURE_NAMES = ("perception_flat_filter_precision", "perception_flat_filter_recall")
 """The figures ``run`` measures together; ``--only`` takes either name."""
-Runner = Callable[[int], Figure]
 
 SEED = 8401
 GOAL = 0.99
@@ -137,18 +134,4 @@ def run(repeats: int) -> list[Figure]:
     ]
 
 
-def _one(name: str) -> Runner:
-    """A runner for one of ``run``'s two figures; both share one measurement per process."""
-
-    def one(repeats: int) -> Figure:
-        return next(f for f in _cached(repeats) if f.name == name)
-
-    return one
-
-
-@functools.cache
-def _cached(repeats: int) -> tuple[Figure, ...]:
-    return tuple(run(repeats))
-
-
-BENCHMARKS = {name: _one(name) for name in FIGURE_NAMES}
+BENCHMARKS = figures_by_name(run, FIGURE_NAMES)

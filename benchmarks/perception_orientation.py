@@ -17,12 +17,10 @@ does not report counts as wrong (class) and is left out of the MAE (counted).
 
 from __future__ import annotations
 
-import functools
 import math
-from collections.abc import Callable
 
 from benchmarks._perception_data import person_samples
-from benchmarks.common import Figure
+from benchmarks.common import Figure, figures_by_name
 from benchmarks.perception_posture import nearest
 from sim_adapters.sim.body import Posture
 from skills.perception.camera.orientation import (
@@ -37,7 +35,6 @@ from skills.perception.camera.percept import perceive_frame
 SEED = 8101
 FIGURE_NAMES = ("perception_orientation_4way_accuracy", "perception_orientation_mae_deg")
 """The figures ``run`` measures together; ``--only`` takes either name."""
-Runner = Callable[[int], Figure]
 
 GOAL_ACC = 0.90
 GOAL_MAE_DEG = 30.0
@@ -114,18 +111,4 @@ def run(repeats: int) -> list[Figure]:
     ]
 
 
-def _one(name: str) -> Runner:
-    """A runner for one of ``run``'s two figures; both share one measurement per process."""
-
-    def one(repeats: int) -> Figure:
-        return next(f for f in _cached(repeats) if f.name == name)
-
-    return one
-
-
-@functools.cache
-def _cached(repeats: int) -> tuple[Figure, ...]:
-    return tuple(run(repeats))
-
-
-BENCHMARKS = {name: _one(name) for name in FIGURE_NAMES}
+BENCHMARKS = figures_by_name(run, FIGURE_NAMES)

@@ -6,7 +6,7 @@ import pytest
 
 from benchmarks import perception_flat, perception_orientation
 from benchmarks.__main__ import collect
-from benchmarks.common import Figure
+from benchmarks.common import Figure, figures_by_name
 
 ISSUE_FIGURES = (
     # issue 8 (people perception)
@@ -30,20 +30,20 @@ def test_every_issue_figure_is_a_benchmark_name() -> None:
 
 
 @pytest.mark.parametrize("module", [perception_flat, perception_orientation])
-def test_a_shared_measurement_runs_once_and_each_name_gets_its_figure(
-    module: object, monkeypatch: pytest.MonkeyPatch
-) -> None:
+def test_each_figure_of_a_shared_measurement_is_a_benchmark(module: object) -> None:
+    assert tuple(module.BENCHMARKS) == module.FIGURE_NAMES  # type: ignore[attr-defined]
+
+
+def test_a_shared_measurement_runs_once_and_each_name_gets_its_figure() -> None:
     calls: list[int] = []
-    names = module.FIGURE_NAMES  # type: ignore[attr-defined]
+    names = ("a_figure", "b_figure")
 
     def fake_run(repeats: int) -> list[Figure]:
         calls.append(repeats)
         return [Figure(n, float(i), ">= 0", True, "fraction") for i, n in enumerate(names)]
 
-    monkeypatch.setattr(module, "run", fake_run)
-    module._cached.cache_clear()  # type: ignore[attr-defined]
-    got = [module.BENCHMARKS[n](1) for n in reversed(names)]  # type: ignore[attr-defined]
+    runners = figures_by_name(fake_run, names)
+    got = [runners[n](1) for n in reversed(names)]
     assert [f.name for f in got] == list(reversed(names))
-    assert [f.value for f in got] == [float(len(names) - 1 - i) for i in range(len(names))]
+    assert [f.value for f in got] == [1.0, 0.0]
     assert calls == [1]
-    module._cached.cache_clear()  # type: ignore[attr-defined]
